@@ -1,0 +1,1 @@
+# Tests of the data-side classes; none of them renders.

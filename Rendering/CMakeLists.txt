@@ -1,0 +1,29 @@
+set(classes
+  vtkDistanceBinnedToonPainter
+  vtkToonDistanceMapping
+  vtkToonRenderEnvironment)
+
+set(private_classes
+  vtkToonPainterPass)
+
+# GLSL snippets live in glsl/ and become C strings at build time.
+set(shader_files
+  glsl/vtkToonBandsDec.glsl
+  glsl/vtkToonBandsImpl.glsl)
+
+set(shader_sources)
+set(shader_headers)
+foreach (shader_file IN LISTS shader_files)
+  vtk_encode_string(
+    INPUT         "${shader_file}"
+    HEADER_OUTPUT header
+    SOURCE_OUTPUT source)
+  list(APPEND shader_sources "${source}")
+  list(APPEND shader_headers "${header}")
+endforeach ()
+
+vtk_module_add_module(ToonVTK::RenderingToon
+  CLASSES         ${classes}
+  PRIVATE_CLASSES ${private_classes}
+  SOURCES         ${shader_sources}
+  PRIVATE_HEADERS ${shader_headers})

@@ -1,0 +1,113 @@
+// The original design's demonstration: the same model near and far. With
+// K / d = 36 / d the near sphere (d = 6.1) gets 6 bands and the far one
+// (d = 16.3) gets 2. The numeric check counts the distinct shading levels in
+// each sphere's pixels: 6 near, 2 far, and then the highlight as one more.
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkDistanceBinnedToonPainter.h"
+#include "vtkNew.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSphereSource.h"
+#include "vtkToonDistanceMapping.h"
+
+#include "vtkToonTestUtilities.h"
+
+namespace
+{
+vtkSmartPointer<vtkActor> MakeSphere(double x, double y, double z)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(x, y, z);
+  sphere->SetRadius(1.0);
+  sphere->SetThetaResolution(96);
+  sphere->SetPhiResolution(96);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(sphere->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(0.95, 0.55, 0.2);
+  actor->GetProperty()->SetAmbient(0.0);
+  actor->GetProperty()->SetDiffuse(1.0);
+  actor->GetProperty()->SetSpecular(0.0);
+  return actor;
+}
+}
+
+int TestToonNearFar(int argc, char* argv[])
+{
+  if (toontest::SkipWithoutDisplay())
+  {
+    return toontest::SkipReturnCode;
+  }
+
+  auto nearActor = MakeSphere(-1.3, 0.0, -6.0);
+  auto farActor = MakeSphere(3.0, 0.0, -16.0);
+
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1.0, 1.0, 1.0);
+  renderer->AddActor(nearActor);
+  renderer->AddActor(farActor);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(0.0, 0.0, 0.0);
+  camera->SetFocalPoint(0.0, 0.0, -1.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  camera->SetViewAngle(30.0);
+  renderer->ResetCameraClippingRange();
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(480, 300);
+  window->AddRenderer(renderer);
+
+  vtkNew<vtkDistanceBinnedToonPainter> painter;
+  painter->GetBandMapping()->SetModeToInverseDistance();
+  painter->GetBandMapping()->SetK(36.0);
+  painter->SetMinimumBands(2);
+  painter->SetMaximumBands(8);
+  bool ok = painter->Attach(nearActor) && painter->Attach(farActor);
+
+  toontest::Image image = toontest::Capture(window);
+  const toontest::RGB white = { 255, 255, 255 };
+  const auto nearRegion = toontest::ScreenRegion(renderer, nearActor->GetBounds());
+  const auto farRegion = toontest::ScreenRegion(renderer, farActor->GetBounds());
+  const auto nearLevels = toontest::Levels(image, nearRegion, toontest::NotBackground(white));
+  const auto farLevels = toontest::Levels(image, farRegion, toontest::NotBackground(white), 4);
+
+  std::cout << "near: distance " << painter->GetLastDistance(nearActor) << ", bands "
+            << painter->GetLastBandCount(nearActor) << ", levels " << nearLevels.size() << "\n"
+            << "far:  distance " << painter->GetLastDistance(farActor) << ", bands "
+            << painter->GetLastBandCount(farActor) << ", levels " << farLevels.size() << "\n";
+
+  ok &=
+    toontest::Check(std::abs(painter->GetLastDistance(nearActor) - std::sqrt(1.69 + 36.0)) < 1e-6,
+      "the near actor's distance is measured to its bounds centre");
+  ok &= toontest::Check(painter->GetLastBandCount(nearActor) == 6, "K/d: 36 / 6.14 gives 6 bands");
+  ok &= toontest::Check(painter->GetLastBandCount(farActor) == 2, "K/d: 36 / 16.3 gives 2 bands");
+  ok &= toontest::Check(nearLevels.size() == 6, "the near sphere shows 6 shading levels");
+  ok &= toontest::Check(farLevels.size() == 2, "the far sphere shows 2 shading levels");
+  ok &= toontest::Check(nearLevels.size() > farLevels.size(), "near shows more levels than far");
+
+  // Every level keeps the orange colour: red > green > blue in each band.
+  bool orange = true;
+  for (const auto& level : nearLevels)
+  {
+    orange &= level.first[0] > level.first[1] && level.first[1] > level.first[2];
+  }
+  ok &= toontest::Check(orange, "every band keeps the actor's colour");
+
+  ok &= toontest::Check(toontest::CompareWithBaseline(argc, argv, window),
+    "the picture matches the baseline TestToonNearFar.png");
+
+  // The highlight is quantized on its own: one hard spot, one more level.
+  nearActor->GetProperty()->SetSpecular(0.6);
+  nearActor->GetProperty()->SetSpecularPower(30.0);
+  image = toontest::Capture(window);
+  const auto withSpot = toontest::Levels(image, nearRegion, toontest::NotBackground(white));
+  ok &= toontest::Check(withSpot.size() == 7, "a hard specular spot adds exactly one level (7)");
+
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}

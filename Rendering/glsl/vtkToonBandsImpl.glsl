@@ -1,0 +1,18 @@
+  // ToonVTK: cel shading (vtkDistanceBinnedToonPainter). Runs after VTK's own
+  // lighting, which left the summed light of all lights in `diffuse` and
+  // `specular`; both are rescaled to their banded level, keeping their colour.
+  {
+    float toonLevel = toonLightLevel(diffuse, diffuseColor);
+    float toonBanded = toonBand(toonLevel, toonBands);
+    vec3 toonDiffuse = toonLevel > 0.0001 ? diffuse * (toonBanded / toonLevel)
+                                          : diffuseColor * toonBanded;
+    vec3 toonSpecular = specular;
+    if (toonQuantizeSpecular != 0)
+    {
+      float toonSpecLevel = toonLightLevel(specular, specularColor);
+      float toonSpecBanded = toonQuantizeSpecularLevel(toonSpecLevel, toonSpecularBands);
+      toonSpecular = toonSpecLevel > 0.0001 ? specular * (toonSpecBanded / toonSpecLevel)
+                                            : vec3(0.0);
+    }
+    gl_FragData[0] = vec4(ambientColor + toonDiffuse + toonSpecular, opacity);
+  }

@@ -1,0 +1,462 @@
+#include "vtkDistanceBinnedToonPainter.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCommand.h"
+#include "vtkInformation.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLPolyDataMapper.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkToonPainterPass.h"
+#include "vtkWeakPointer.h"
+
+#include "vtkToonBandsDec.h"
+#include "vtkToonBandsImpl.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <utility>
+
+vtkStandardNewMacro(vtkDistanceBinnedToonPainter);
+
+namespace
+{
+// Uniform names shared with glsl/vtkToonBandsDec.glsl.
+constexpr const char* BandsUniform = "toonBands";
+constexpr const char* SpecularBandsUniform = "toonSpecularBands";
+constexpr const char* QuantizeSpecularUniform = "toonQuantizeSpecular";
+}
+
+struct vtkDistanceBinnedToonPainter::Internals
+{
+  struct AttachedActor
+  {
+    vtkWeakPointer<vtkActor> Actor;
+    vtkSmartPointer<vtkToonPainterPass> Pass;
+    unsigned long DeleteTag = 0;
+  };
+  struct DrawRecord
+  {
+    double Distance = -1.0;
+    double Bands = -1.0;
+  };
+  struct WatchedRenderer
+  {
+    vtkWeakPointer<vtkRenderer> Renderer;
+    unsigned long StartTag = 0;
+    unsigned long EndTag = 0;
+    unsigned long DeleteTag = 0;
+  };
+
+  std::map<vtkActor*, AttachedActor> Actors;
+  std::map<std::pair<vtkActor*, vtkRenderer*>, DrawRecord> Draws;
+  std::map<vtkActor*, vtkRenderer*> LastRenderer;
+  std::map<vtkRenderer*, WatchedRenderer> Renderers;
+  // The renderer between its StartEvent and EndEvent, if one of ours.
+  vtkRenderer* Current = nullptr;
+
+  void ForgetActor(vtkActor* actor)
+  {
+    this->Actors.erase(actor);
+    this->LastRenderer.erase(actor);
+    for (auto it = this->Draws.begin(); it != this->Draws.end();)
+    {
+      it = it->first.first == actor ? this->Draws.erase(it) : std::next(it);
+    }
+  }
+
+  void ForgetRenderer(vtkRenderer* renderer)
+  {
+    this->Renderers.erase(renderer);
+    if (this->Current == renderer)
+    {
+      this->Current = nullptr;
+    }
+    for (auto it = this->Draws.begin(); it != this->Draws.end();)
+    {
+      it = it->first.second == renderer ? this->Draws.erase(it) : std::next(it);
+    }
+    for (auto& last : this->LastRenderer)
+    {
+      if (last.second == renderer)
+      {
+        last.second = nullptr;
+      }
+    }
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkDistanceBinnedToonPainter::vtkDistanceBinnedToonPainter()
+  : BandMapping(vtkSmartPointer<vtkToonDistanceMapping>::New())
+  , Internal(new Internals)
+{
+}
+
+//------------------------------------------------------------------------------
+vtkDistanceBinnedToonPainter::~vtkDistanceBinnedToonPainter()
+{
+  this->DetachAll();
+  for (auto& watched : this->Internal->Renderers)
+  {
+    if (vtkRenderer* renderer = watched.second.Renderer)
+    {
+      renderer->RemoveObserver(watched.second.StartTag);
+      renderer->RemoveObserver(watched.second.EndTag);
+      renderer->RemoveObserver(watched.second.DeleteTag);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkDistanceBinnedToonPainter::Attach(vtkActor* actor)
+{
+  if (!actor)
+  {
+    vtkErrorMacro("Attach: no actor given.");
+    return false;
+  }
+  if (this->IsAttached(actor))
+  {
+    vtkWarningMacro("Attach: actor " << actor << " is already attached; nothing changed.");
+    return true;
+  }
+  vtkMapper* mapper = actor->GetMapper();
+  if (!mapper)
+  {
+    vtkErrorMacro("Attach: actor " << actor << " has no mapper; give it one before attaching.");
+    return false;
+  }
+  if (!vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
+  {
+    vtkErrorMacro("Attach: the actor's mapper is a "
+      << mapper->GetClassName()
+      << ", not a vtkOpenGLPolyDataMapper (vtkPolyDataMapper or vtkCompositePolyDataMapper2 "
+         "with the OpenGL2 rendering module initialized).");
+    return false;
+  }
+  if (mapper->GetNumberOfInputConnections(0) == 0 && !mapper->GetInputDataObject(0, 0))
+  {
+    vtkWarningMacro("Attach: the actor's mapper has no input yet; it is shaded once it has one.");
+  }
+
+  vtkInformation* keys = actor->GetPropertyKeys();
+  if (!keys)
+  {
+    vtkNew<vtkInformation> newKeys;
+    actor->SetPropertyKeys(newKeys);
+    keys = newKeys;
+  }
+  Internals::AttachedActor attached;
+  attached.Actor = actor;
+  attached.Pass = vtkSmartPointer<vtkToonPainterPass>::New();
+  attached.Pass->Painter = this;
+  keys->Append(vtkOpenGLRenderPass::RenderPasses(), attached.Pass);
+  attached.DeleteTag = actor->AddObserver(
+    vtkCommand::DeleteEvent, this, &vtkDistanceBinnedToonPainter::OnActorDeleted);
+  this->Internal->Actors[actor] = attached;
+  this->Modified();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkDistanceBinnedToonPainter::Detach(vtkActor* actor)
+{
+  auto found = this->Internal->Actors.find(actor);
+  if (found == this->Internal->Actors.end())
+  {
+    return;
+  }
+  Internals::AttachedActor& attached = found->second;
+  if (vtkActor* live = attached.Actor)
+  {
+    live->RemoveObserver(attached.DeleteTag);
+    if (vtkInformation* keys = live->GetPropertyKeys())
+    {
+      keys->Remove(vtkOpenGLRenderPass::RenderPasses(), attached.Pass);
+      if (keys->Length(vtkOpenGLRenderPass::RenderPasses()) == 0)
+      {
+        keys->Remove(vtkOpenGLRenderPass::RenderPasses());
+      }
+    }
+  }
+  attached.Pass->Painter = nullptr;
+  this->Internal->ForgetActor(actor);
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkDistanceBinnedToonPainter::DetachAll()
+{
+  while (!this->Internal->Actors.empty())
+  {
+    this->Detach(this->Internal->Actors.begin()->first);
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkDistanceBinnedToonPainter::IsAttached(vtkActor* actor) const
+{
+  return actor && this->Internal->Actors.count(actor) > 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkDistanceBinnedToonPainter::GetNumberOfAttachedActors() const
+{
+  return static_cast<int>(this->Internal->Actors.size());
+}
+
+//------------------------------------------------------------------------------
+void vtkDistanceBinnedToonPainter::OnActorDeleted(vtkObject* caller, unsigned long, void*)
+{
+  // The actor is going away together with its property keys and our pass.
+  auto* actor = static_cast<vtkActor*>(caller);
+  auto found = this->Internal->Actors.find(actor);
+  if (found != this->Internal->Actors.end())
+  {
+    found->second.Pass->Painter = nullptr;
+  }
+  this->Internal->ForgetActor(actor);
+}
+
+//------------------------------------------------------------------------------
+void vtkDistanceBinnedToonPainter::OnRendererEvent(vtkObject* caller, unsigned long event, void*)
+{
+  auto* renderer = static_cast<vtkRenderer*>(caller);
+  switch (event)
+  {
+    case vtkCommand::StartEvent:
+      this->Internal->Current = renderer;
+      break;
+    case vtkCommand::EndEvent:
+      if (this->Internal->Current == renderer)
+      {
+        this->Internal->Current = nullptr;
+      }
+      break;
+    case vtkCommand::DeleteEvent:
+      this->Internal->ForgetRenderer(renderer);
+      break;
+    default:
+      break;
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkRenderer* vtkDistanceBinnedToonPainter::FindRenderer(vtkActor* actor)
+{
+  // A renderer registers itself as a consumer of each prop it holds. When the
+  // actor is in several, the one drawing now is the one between its StartEvent
+  // and EndEvent; watch every consumer so that this is known from the next frame.
+  vtkRenderer* first = nullptr;
+  bool currentHoldsActor = false;
+  for (int i = 0; i < actor->GetNumberOfConsumers(); ++i)
+  {
+    vtkRenderer* renderer = vtkRenderer::SafeDownCast(actor->GetConsumer(i));
+    if (!renderer)
+    {
+      continue;
+    }
+    this->WatchRenderer(renderer);
+    first = first ? first : renderer;
+    currentHoldsActor = currentHoldsActor || renderer == this->Internal->Current;
+  }
+  if (currentHoldsActor || !first)
+  {
+    // No consumer renderer: the actor is part of an assembly; the renderer
+    // drawing now is the best answer.
+    return this->Internal->Current;
+  }
+  return first;
+}
+
+//------------------------------------------------------------------------------
+void vtkDistanceBinnedToonPainter::WatchRenderer(vtkRenderer* renderer)
+{
+  if (this->Internal->Renderers.count(renderer))
+  {
+    return;
+  }
+  Internals::WatchedRenderer watched;
+  watched.Renderer = renderer;
+  watched.StartTag = renderer->AddObserver(
+    vtkCommand::StartEvent, this, &vtkDistanceBinnedToonPainter::OnRendererEvent);
+  watched.EndTag = renderer->AddObserver(
+    vtkCommand::EndEvent, this, &vtkDistanceBinnedToonPainter::OnRendererEvent);
+  watched.DeleteTag = renderer->AddObserver(
+    vtkCommand::DeleteEvent, this, &vtkDistanceBinnedToonPainter::OnRendererEvent);
+  this->Internal->Renderers[renderer] = watched;
+}
+
+//------------------------------------------------------------------------------
+double vtkDistanceBinnedToonPainter::ComputeBandCount(double distance) const
+{
+  double bands = this->SmoothTransitions ? this->BandMapping->Evaluate(distance)
+                                         : this->BandMapping->Quantize(distance);
+  if (!std::isfinite(bands))
+  {
+    bands = MinimumBandCount;
+  }
+  bands = std::min<double>(MaximumBandCount, std::max<double>(MinimumBandCount, bands));
+  return this->SmoothTransitions ? bands : std::round(bands);
+}
+
+//------------------------------------------------------------------------------
+void vtkDistanceBinnedToonPainter::InjectShaderCode(std::string& fragmentShader)
+{
+  ++this->ShaderBuildCount;
+  // Only VTK's Blinn-Phong style light code leaves `diffuse` and `specular`
+  // behind; unlit fragments (complexity 0, value passes) and PBR stay as VTK
+  // writes them.
+  const bool lit = fragmentShader.find("vec3 diffuse") != std::string::npos &&
+    fragmentShader.find("vec3 specular") != std::string::npos;
+  const bool pbr = fragmentShader.find("F_Schlick") != std::string::npos;
+  const bool done = fragmentShader.find(BandsUniform) != std::string::npos;
+  const std::string::size_type mainAt = fragmentShader.find("void main()");
+  if (!lit || pbr || done || mainAt == std::string::npos ||
+    fragmentShader.find("//VTK::Light::Impl") == std::string::npos)
+  {
+    return;
+  }
+  fragmentShader.insert(mainAt, std::string(vtkToonBandsDec) + "\n");
+  // Keep the tag so that later replacements still find it.
+  vtkShaderProgram::Substitute(fragmentShader,
+    "//VTK::Light::Impl",
+    std::string(vtkToonBandsImpl) + "\n  //VTK::Light::Impl",
+    false);
+}
+
+//------------------------------------------------------------------------------
+void vtkDistanceBinnedToonPainter::SetDrawUniforms(vtkShaderProgram* program, vtkActor* actor)
+{
+  vtkRenderer* renderer = this->FindRenderer(actor);
+  const double distance = renderer ? vtkToonDistanceMapping::ComputeDistance(
+                                       actor, renderer->GetActiveCamera(), this->ReferencePoint)
+                                   : std::nan("");
+  const double bands = this->ComputeBandCount(distance);
+
+  Internals::DrawRecord& record = this->Internal->Draws[std::make_pair(actor, renderer)];
+  record.Distance = std::isfinite(distance) ? distance : -1.0;
+  record.Bands = bands;
+  this->Internal->LastRenderer[actor] = renderer;
+
+  if (program->IsUniformUsed(BandsUniform))
+  {
+    program->SetUniformf(BandsUniform, static_cast<float>(bands));
+    program->SetUniformf(SpecularBandsUniform, static_cast<float>(this->SpecularBands));
+    program->SetUniformi(QuantizeSpecularUniform, this->QuantizeSpecular ? 1 : 0);
+  }
+}
+
+//------------------------------------------------------------------------------
+double vtkDistanceBinnedToonPainter::GetLastDistance(vtkActor* actor, vtkRenderer* renderer) const
+{
+  if (!renderer)
+  {
+    auto last = this->Internal->LastRenderer.find(actor);
+    if (last == this->Internal->LastRenderer.end())
+    {
+      return -1.0;
+    }
+    renderer = last->second;
+  }
+  auto found = this->Internal->Draws.find(std::make_pair(actor, renderer));
+  return found == this->Internal->Draws.end() ? -1.0 : found->second.Distance;
+}
+
+//------------------------------------------------------------------------------
+double vtkDistanceBinnedToonPainter::GetLastBandCount(vtkActor* actor, vtkRenderer* renderer) const
+{
+  if (!renderer)
+  {
+    auto last = this->Internal->LastRenderer.find(actor);
+    if (last == this->Internal->LastRenderer.end())
+    {
+      return -1.0;
+    }
+    renderer = last->second;
+  }
+  auto found = this->Internal->Draws.find(std::make_pair(actor, renderer));
+  return found == this->Internal->Draws.end() ? -1.0 : found->second.Bands;
+}
+
+//------------------------------------------------------------------------------
+vtkToonDistanceMapping* vtkDistanceBinnedToonPainter::GetBandMapping()
+{
+  return this->BandMapping;
+}
+
+//------------------------------------------------------------------------------
+void vtkDistanceBinnedToonPainter::SetBandMapping(vtkToonDistanceMapping* mapping)
+{
+  if (!mapping)
+  {
+    vtkErrorMacro("SetBandMapping: a painter needs a mapping; nullptr refused.");
+    return;
+  }
+  if (mapping != this->BandMapping)
+  {
+    this->BandMapping = mapping;
+    this->Modified();
+  }
+}
+
+namespace
+{
+int ClampWithWarning(vtkObject* self, const char* what, int value, int lo, int hi)
+{
+  if (value < lo || value > hi)
+  {
+    const int clamped = std::min(hi, std::max(lo, value));
+    vtkWarningWithObjectMacro(self,
+      << what << " " << value << " is outside [" << lo << ", " << hi << "]; clamped to " << clamped
+      << ".");
+    return clamped;
+  }
+  return value;
+}
+}
+
+//------------------------------------------------------------------------------
+void vtkDistanceBinnedToonPainter::SetMinimumBands(int bands)
+{
+  this->BandMapping->SetMinimum(
+    ClampWithWarning(this, "MinimumBands", bands, MinimumBandCount, MaximumBandCount));
+}
+
+//------------------------------------------------------------------------------
+void vtkDistanceBinnedToonPainter::SetMaximumBands(int bands)
+{
+  this->BandMapping->SetMaximum(
+    ClampWithWarning(this, "MaximumBands", bands, MinimumBandCount, MaximumBandCount));
+}
+
+//------------------------------------------------------------------------------
+void vtkDistanceBinnedToonPainter::SetSpecularBands(int bands)
+{
+  bands =
+    ClampWithWarning(this, "SpecularBands", bands, MinimumSpecularBands, MaximumSpecularBands);
+  if (bands != this->SpecularBands)
+  {
+    this->SpecularBands = bands;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkDistanceBinnedToonPainter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "BandMapping:\n";
+  this->BandMapping->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "ReferencePoint: "
+     << (this->ReferencePoint == vtkToonDistanceMapping::Origin ? "Origin" : "BoundsCenter")
+     << "\n";
+  os << indent << "SmoothTransitions: " << this->SmoothTransitions << "\n";
+  os << indent << "QuantizeSpecular: " << this->QuantizeSpecular << "\n";
+  os << indent << "SpecularBands: " << this->SpecularBands << "\n";
+  os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";
+  os << indent << "AttachedActors: " << this->Internal->Actors.size() << "\n";
+}

@@ -1,0 +1,144 @@
+/**
+ * @class   vtkToonDistanceMapping
+ * @brief   Maps a camera distance to a value clamped to [Minimum, Maximum].
+ *
+ * One mapping turns the distance from the camera to an actor into the number of
+ * shading bands (vtkDistanceBinnedToonPainter) or into an outline width in pixels
+ * (the silhouette and hull outline actors). It is the only place where such a
+ * value is computed; everything else reads it from here.
+ *
+ * Three modes:
+ * - InverseDistance (default), the original design's N = K / d;
+ * - Linear: Maximum at NearDistance falling linearly to Minimum at FarDistance;
+ * - Logarithmic: X-Toon's detail axis D = 1 - log(d / near) / log(far / near)
+ *   (Barla et al., NPAR 2006), mapped to [Minimum, Maximum].
+ *
+ * The result is always clamped to [Minimum, Maximum]. Degenerate input gives a
+ * defined value, never NaN: a distance of 0 (or less) counts as nearest and gives
+ * Maximum, a NaN or infinite distance counts as farthest and gives Minimum.
+ * FarDistance <= NearDistance makes Linear and Logarithmic a step at NearDistance.
+ *
+ * Quantize() rounds a mapped value to the nearest integer inside the clamp range:
+ * the band count used when smooth transitions are off.
+ */
+#ifndef vtkToonDistanceMapping_h
+#define vtkToonDistanceMapping_h
+
+#include "ToonVTKRenderingToonModule.h" // For export macro
+#include "vtkObject.h"
+
+class vtkCamera;
+class vtkProp3D;
+
+class TOONVTKRENDERINGTOON_EXPORT vtkToonDistanceMapping : public vtkObject
+{
+public:
+  static vtkToonDistanceMapping* New();
+  vtkTypeMacro(vtkToonDistanceMapping, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum MappingModes
+  {
+    InverseDistance = 0,
+    Linear = 1,
+    Logarithmic = 2
+  };
+
+  ///@{
+  /**
+   * How distance turns into a value. Default InverseDistance (K / d).
+   */
+  vtkSetClampMacro(Mode, int, InverseDistance, Logarithmic);
+  vtkGetMacro(Mode, int);
+  void SetModeToInverseDistance() { this->SetMode(InverseDistance); }
+  void SetModeToLinear() { this->SetMode(Linear); }
+  void SetModeToLogarithmic() { this->SetMode(Logarithmic); }
+  const char* GetModeAsString() const;
+  ///@}
+
+  ///@{
+  /**
+   * K of the InverseDistance mode: the value at distance 1. Default 20.
+   * Must be positive; a non-positive or non-finite K is refused with a warning.
+   */
+  void SetK(double k);
+  vtkGetMacro(K, double);
+  ///@}
+
+  ///@{
+  /**
+   * Distances where the Linear and Logarithmic modes reach Maximum (near) and
+   * Minimum (far), in world units. Defaults 1 and 100. NearDistance must be
+   * positive; negative or non-finite values are refused with a warning.
+   */
+  void SetNearDistance(double d);
+  vtkGetMacro(NearDistance, double);
+  void SetFarDistance(double d);
+  vtkGetMacro(FarDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * The clamp range of the result. Defaults 2 and 8. Minimum must not be
+   * negative; a Maximum below Minimum is raised to Minimum with a warning
+   * (and the other way round).
+   */
+  void SetMinimum(double v);
+  vtkGetMacro(Minimum, double);
+  void SetMaximum(double v);
+  vtkGetMacro(Maximum, double);
+  void SetRange(double minimum, double maximum);
+  ///@}
+
+  /**
+   * The mapped value at distance d, clamped to [Minimum, Maximum]. Never NaN.
+   */
+  double Evaluate(double distance) const;
+
+  /**
+   * Evaluate(distance) rounded to the nearest integer, kept inside
+   * [ceil(Minimum), floor(Maximum)] where that range holds an integer.
+   */
+  int Quantize(double distance) const;
+
+  /**
+   * Which point of a prop its camera distance is measured to.
+   * BoundsCenter (the default everywhere in ToonVTK) is the centre of the prop's
+   * world-space bounds; Origin is the world position of the prop's model origin,
+   * as in the original design.
+   */
+  enum ReferencePoints
+  {
+    BoundsCenter = 0,
+    Origin = 1
+  };
+
+  /**
+   * Distance in world units from the camera position to the prop's reference
+   * point. A prop whose bounds are empty or invalid falls back to Origin.
+   * Returns NaN when prop or camera is null; Evaluate() maps NaN to Minimum.
+   */
+  static double ComputeDistance(vtkProp3D* prop, vtkCamera* camera, int referencePoint);
+
+  /**
+   * Copies every setting from another mapping.
+   */
+  void DeepCopy(vtkToonDistanceMapping* other);
+
+protected:
+  vtkToonDistanceMapping() = default;
+  ~vtkToonDistanceMapping() override = default;
+
+  int Mode = InverseDistance;
+  double K = 20.0;
+  double NearDistance = 1.0;
+  double FarDistance = 100.0;
+  double Minimum = 2.0;
+  double Maximum = 8.0;
+
+private:
+  vtkToonDistanceMapping(const vtkToonDistanceMapping&) = delete;
+  void operator=(const vtkToonDistanceMapping&) = delete;
+};
+
+#endif

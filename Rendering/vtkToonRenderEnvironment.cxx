@@ -1,0 +1,83 @@
+#include "vtkToonRenderEnvironment.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkRenderingOpenGLConfigure.h"
+
+#include <cstdlib>
+#if !defined(VTK_OPENGL_HAS_OSMESA) && !defined(VTK_OPENGL_HAS_EGL) && !defined(_WIN32) &&         \
+  !defined(__APPLE__)
+#define TOONVTK_USES_X 1
+#include <dlfcn.h>
+#endif
+
+vtkStandardNewMacro(vtkToonRenderEnvironment);
+
+//------------------------------------------------------------------------------
+const char* vtkToonRenderEnvironment::GetOpenGLBackend()
+{
+#if defined(VTK_OPENGL_HAS_OSMESA)
+  return "OSMesa";
+#elif defined(VTK_OPENGL_HAS_EGL)
+  return "EGL";
+#elif defined(_WIN32)
+  return "WGL";
+#elif defined(__APPLE__)
+  return "Cocoa";
+#else
+  return "X";
+#endif
+}
+
+//------------------------------------------------------------------------------
+std::string vtkToonRenderEnvironment::GetCannotRenderReason()
+{
+#ifdef TOONVTK_USES_X
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+  {
+    return "no X display: this VTK renders through X, and DISPLAY is not set "
+           "(run under xvfb-run -a, or use a VTK built with OSMesa or EGL)";
+  }
+  // Ask libX11, which VTK's X render window links anyway, without linking it
+  // here: VTK aborts the process when it cannot connect.
+  void* x11 = dlopen("libX11.so.6", RTLD_LAZY | RTLD_LOCAL);
+  if (!x11)
+  {
+    return "libX11.so.6 cannot be loaded, so no X display can be opened";
+  }
+  using OpenDisplay = void* (*)(const char*);
+  using CloseDisplay = int (*)(void*);
+  auto openDisplay = reinterpret_cast<OpenDisplay>(dlsym(x11, "XOpenDisplay"));
+  auto closeDisplay = reinterpret_cast<CloseDisplay>(dlsym(x11, "XCloseDisplay"));
+  std::string reason;
+  if (!openDisplay || !closeDisplay)
+  {
+    reason = "libX11.so.6 lacks XOpenDisplay";
+  }
+  else if (void* connection = openDisplay(nullptr))
+  {
+    closeDisplay(connection);
+  }
+  else
+  {
+    reason = std::string("cannot connect to the X display \"") + display + "\"";
+  }
+  dlclose(x11);
+  return reason;
+#else
+  return std::string();
+#endif
+}
+
+//------------------------------------------------------------------------------
+bool vtkToonRenderEnvironment::CanRender()
+{
+  return GetCannotRenderReason().empty();
+}
+
+//------------------------------------------------------------------------------
+void vtkToonRenderEnvironment::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "OpenGLBackend: " << GetOpenGLBackend() << "\n";
+}

@@ -1,0 +1,1 @@
+# Project-wide tests: the installed package, the command-line tool.

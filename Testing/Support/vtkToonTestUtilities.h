@@ -1,0 +1,235 @@
+/**
+ * Helpers shared by ToonVTK's rendering tests (header only, not installed).
+ *
+ * - SkipWithoutDisplay(): a test that needs OpenGL and cannot get it reports
+ *   itself skipped (VTK_SKIP_RETURN_CODE, 125) with the reason, never passed.
+ * - Capture(): the render window's pixels as RGB bytes.
+ * - Levels(): the distinct colours (or grey levels) inside a region, counting
+ *   only colours that cover enough pixels to be a band rather than an edge.
+ * - CompareWithBaseline(): the explicit vtkTesting image comparison.
+ */
+#ifndef vtkToonTestUtilities_h
+#define vtkToonTestUtilities_h
+
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkTesting.h"
+#include "vtkToonRenderEnvironment.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace toontest
+{
+constexpr int SkipReturnCode = 125; // VTK_SKIP_RETURN_CODE in vtkTesting.h
+
+/// Returns true (and prints why) when this process cannot render.
+inline bool SkipWithoutDisplay()
+{
+  const std::string reason = vtkToonRenderEnvironment::GetCannotRenderReason();
+  if (!reason.empty())
+  {
+    std::cout << "Skipped: " << reason << std::endl;
+    return true;
+  }
+  return false;
+}
+
+using RGB = std::array<unsigned char, 3>;
+
+/// The pixels of a rendered window, bottom row first, as VTK stores images.
+struct Image
+{
+  int Width = 0;
+  int Height = 0;
+  std::vector<RGB> Pixels;
+
+  const RGB& At(int x, int y) const { return this->Pixels[y * this->Width + x]; }
+};
+
+inline Image Capture(vtkRenderWindow* window)
+{
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff();
+  grab->Update();
+  vtkImageData* data = grab->GetOutput();
+  int dims[3];
+  data->GetDimensions(dims);
+  Image image;
+  image.Width = dims[0];
+  image.Height = dims[1];
+  image.Pixels.resize(static_cast<size_t>(dims[0]) * dims[1]);
+  auto* scalars = vtkUnsignedCharArray::SafeDownCast(data->GetPointData()->GetScalars());
+  const int comps = scalars->GetNumberOfComponents();
+  for (vtkIdType i = 0; i < static_cast<vtkIdType>(image.Pixels.size()); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      image.Pixels[i][c] = scalars->GetValue(i * comps + c);
+    }
+  }
+  return image;
+}
+
+/// A pixel rectangle [x0, x1) x [y0, y1).
+struct Region
+{
+  int X0, Y0, X1, Y1;
+};
+
+/**
+ * Distinct colours among the pixels of `region` that `keep` accepts. Colours
+ * within `tolerance` per channel of a more frequent one count as that colour
+ * (float rounding in the shader varies the last bit), and only colours that
+ * cover at least `minPixels` pixels count: band interiors do, the few pixels
+ * along band edges and silhouettes do not. Maps each colour to its pixel count.
+ */
+inline std::map<RGB, int> Levels(const Image& image,
+  const Region& region,
+  const std::function<bool(const RGB&)>& keep,
+  int minPixels = 12,
+  int tolerance = 2)
+{
+  std::map<RGB, int> counts;
+  for (int y = std::max(0, region.Y0); y < std::min(image.Height, region.Y1); ++y)
+  {
+    for (int x = std::max(0, region.X0); x < std::min(image.Width, region.X1); ++x)
+    {
+      const RGB& p = image.At(x, y);
+      if (keep(p))
+      {
+        ++counts[p];
+      }
+    }
+  }
+  std::vector<std::pair<RGB, int>> byCount(counts.begin(), counts.end());
+  std::sort(byCount.begin(),
+    byCount.end(),
+    [](const std::pair<RGB, int>& a, const std::pair<RGB, int>& b) { return a.second > b.second; });
+  std::map<RGB, int> clusters;
+  for (const auto& colour : byCount)
+  {
+    bool merged = false;
+    for (auto& cluster : clusters)
+    {
+      bool close = true;
+      for (int c = 0; c < 3; ++c)
+      {
+        close &= std::abs(int(cluster.first[c]) - int(colour.first[c])) <= tolerance;
+      }
+      if (close)
+      {
+        cluster.second += colour.second;
+        merged = true;
+        break;
+      }
+    }
+    if (!merged)
+    {
+      clusters[colour.first] = colour.second;
+    }
+  }
+  for (auto it = clusters.begin(); it != clusters.end();)
+  {
+    it = it->second < minPixels ? clusters.erase(it) : std::next(it);
+  }
+  return clusters;
+}
+
+/// Accepts every pixel that is not the background colour.
+inline std::function<bool(const RGB&)> NotBackground(const RGB& background)
+{
+  return [background](const RGB& p) { return p != background; };
+}
+
+/// Number of pixels of `region` that `keep` accepts.
+inline int CountPixels(const Image& image,
+  const Region& region,
+  const std::function<bool(const RGB&)>& keep)
+{
+  int n = 0;
+  for (int y = std::max(0, region.Y0); y < std::min(image.Height, region.Y1); ++y)
+  {
+    for (int x = std::max(0, region.X0); x < std::min(image.Width, region.X1); ++x)
+    {
+      n += keep(image.At(x, y)) ? 1 : 0;
+    }
+  }
+  return n;
+}
+
+/**
+ * Compares the window with the baseline named by -V, writing the test image
+ * and a difference image into -T. Returns true when the images match.
+ */
+inline bool CompareWithBaseline(int argc,
+  char* argv[],
+  vtkRenderWindow* window,
+  double threshold = 0.05)
+{
+  vtkNew<vtkTesting> testing;
+  for (int i = 0; i < argc; ++i)
+  {
+    testing->AddArgument(argv[i]);
+  }
+  if (!testing->IsValidImageSpecified())
+  {
+    std::cerr << "No baseline image given (-V)." << std::endl;
+    return false;
+  }
+  testing->SetRenderWindow(window);
+  return testing->RegressionTest(threshold) == vtkTesting::PASSED;
+}
+
+/**
+ * The screen rectangle covering a prop's world bounds in a renderer, grown by
+ * `margin` pixels.
+ */
+inline Region ScreenRegion(vtkRenderer* renderer, const double bounds[6], int margin = 2)
+{
+  double lo[2] = { 1e30, 1e30 };
+  double hi[2] = { -1e30, -1e30 };
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    renderer->SetWorldPoint(
+      bounds[corner & 1 ? 1 : 0], bounds[corner & 2 ? 3 : 2], bounds[corner & 4 ? 5 : 4], 1.0);
+    renderer->WorldToDisplay();
+    const double* d = renderer->GetDisplayPoint();
+    for (int i = 0; i < 2; ++i)
+    {
+      lo[i] = std::min(lo[i], d[i]);
+      hi[i] = std::max(hi[i], d[i]);
+    }
+  }
+  return Region{ static_cast<int>(lo[0]) - margin,
+    static_cast<int>(lo[1]) - margin,
+    static_cast<int>(hi[0]) + margin + 1,
+    static_cast<int>(hi[1]) + margin + 1 };
+}
+
+/// Prints a check's outcome in words and returns it.
+inline bool Check(bool ok, const std::string& what)
+{
+  std::cout << (ok ? "  ok: " : "  FAILED: ") << what << std::endl;
+  return ok;
+}
+}
+
+#endif
