@@ -11,12 +11,18 @@
 #ifndef vtkToonTestUtilities_h
 #define vtkToonTestUtilities_h
 
+#include "vtkActor.h"
+#include "vtkCamera.h"
 #include "vtkImageData.h"
+#include "vtkLight.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkSphereSource.h"
 #include "vtkTesting.h"
 #include "vtkToonRenderEnvironment.h"
 #include "vtkUnsignedCharArray.h"
@@ -222,6 +228,70 @@ inline Region ScreenRegion(vtkRenderer* renderer, const double bounds[6], int ma
     static_cast<int>(lo[1]) - margin,
     static_cast<int>(hi[0]) + margin + 1,
     static_cast<int>(hi[1]) + margin + 1 };
+}
+
+/**
+ * A finely tessellated sphere actor with a matte colour (no ambient, no
+ * specular), so that its pixels show the diffuse bands alone.
+ */
+inline vtkSmartPointer<vtkActor> MakeSphereActor(double x,
+  double y,
+  double z,
+  double radius = 1.0,
+  int resolution = 96)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(x, y, z);
+  sphere->SetRadius(radius);
+  sphere->SetThetaResolution(resolution);
+  sphere->SetPhiResolution(resolution);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(sphere->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(0.95, 0.55, 0.2);
+  actor->GetProperty()->SetAmbient(0.0);
+  actor->GetProperty()->SetDiffuse(1.0);
+  actor->GetProperty()->SetSpecular(0.0);
+  return actor;
+}
+
+/// An offscreen window without multisampling, so band edges stay exact.
+inline vtkSmartPointer<vtkRenderWindow> MakeWindow(int width, int height)
+{
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(width, height);
+  return window;
+}
+
+/// Camera at `eye` looking down -z with a 30 degree view angle.
+inline void LookDownZ(vtkRenderer* renderer, double x, double y, double z)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(x, y, z);
+  camera->SetFocalPoint(x, y, z - 1.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  camera->SetViewAngle(30.0);
+  renderer->ResetCameraClippingRange();
+}
+
+/**
+ * Replaces the headlight with one white light (default: from the upper left) fixed to
+ * the camera. Under a headlight a sphere's rim is never darker than r / d (its
+ * silhouette normals still face the camera a little), so the darkest bands can
+ * hide; a side light shows every band along the terminator.
+ */
+inline void UseSideLight(vtkRenderer* renderer, double x = -1.0, double y = 1.0, double z = 0.8)
+{
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToCameraLight();
+  light->SetPosition(x, y, z);
+  light->SetFocalPoint(0.0, 0.0, 0.0);
+  renderer->RemoveAllLights();
+  renderer->AddLight(light);
+  renderer->AutomaticLightCreationOff();
 }
 
 /// Prints a check's outcome in words and returns it.

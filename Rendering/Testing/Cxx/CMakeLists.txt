@@ -1,6 +1,13 @@
 vtk_add_test_cxx(ToonVTKRenderingCxxTests tests
   TestToonDistanceMapping.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonNearFar.cxx,NO_DATA
+  TestToonTwoRenderers.cxx,NO_DATA
+  TestToonScalarColors.cxx,NO_DATA
+  TestToonLighting.cxx,NO_DATA
+  TestToonNoRecompile.cxx,NO_VALID,NO_DATA,NO_OUTPUT
+  TestToonSmoothTransitions.cxx,NO_VALID,NO_DATA,NO_OUTPUT
+  TestToonCompositeMapper.cxx,NO_VALID,NO_DATA,NO_OUTPUT
+  TestToonBadInput.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   )
 vtk_test_cxx_executable(ToonVTKRenderingCxxTests tests RENDERING_FACTORY)
 target_include_directories(ToonVTKRenderingCxxTests

@@ -3,38 +3,13 @@
 // (d = 16.3) gets 2. The numeric check counts the distinct shading levels in
 // each sphere's pixels: 6 near, 2 far, and then the highlight as one more.
 #include "vtkActor.h"
-#include "vtkCamera.h"
 #include "vtkDistanceBinnedToonPainter.h"
 #include "vtkNew.h"
-#include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
-#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkSphereSource.h"
 #include "vtkToonDistanceMapping.h"
 
 #include "vtkToonTestUtilities.h"
-
-namespace
-{
-vtkSmartPointer<vtkActor> MakeSphere(double x, double y, double z)
-{
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetCenter(x, y, z);
-  sphere->SetRadius(1.0);
-  sphere->SetThetaResolution(96);
-  sphere->SetPhiResolution(96);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(sphere->GetOutputPort());
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetColor(0.95, 0.55, 0.2);
-  actor->GetProperty()->SetAmbient(0.0);
-  actor->GetProperty()->SetDiffuse(1.0);
-  actor->GetProperty()->SetSpecular(0.0);
-  return actor;
-}
-}
 
 int TestToonNearFar(int argc, char* argv[])
 {
@@ -43,24 +18,15 @@ int TestToonNearFar(int argc, char* argv[])
     return toontest::SkipReturnCode;
   }
 
-  auto nearActor = MakeSphere(-1.3, 0.0, -6.0);
-  auto farActor = MakeSphere(3.0, 0.0, -16.0);
+  auto nearActor = toontest::MakeSphereActor(-1.3, 0.0, -6.0);
+  auto farActor = toontest::MakeSphereActor(3.0, 0.0, -16.0);
 
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 1.0, 1.0);
   renderer->AddActor(nearActor);
   renderer->AddActor(farActor);
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetPosition(0.0, 0.0, 0.0);
-  camera->SetFocalPoint(0.0, 0.0, -1.0);
-  camera->SetViewUp(0.0, 1.0, 0.0);
-  camera->SetViewAngle(30.0);
-  renderer->ResetCameraClippingRange();
-
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(480, 300);
+  toontest::LookDownZ(renderer, 0.0, 0.0, 0.0);
+  auto window = toontest::MakeWindow(480, 300);
   window->AddRenderer(renderer);
 
   vtkNew<vtkDistanceBinnedToonPainter> painter;

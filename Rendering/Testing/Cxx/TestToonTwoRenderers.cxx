@@ -1,0 +1,64 @@
+// The same actor in two renderers whose cameras stand at different distances
+// gets its own band count in each: 36 / 5 gives 7 bands on the left, 36 / 15
+// gives 2 on the right. The numeric check counts the levels in each viewport.
+#include "vtkActor.h"
+#include "vtkDistanceBinnedToonPainter.h"
+#include "vtkNew.h"
+#include "vtkRenderer.h"
+#include "vtkToonDistanceMapping.h"
+
+#include "vtkToonTestUtilities.h"
+
+int TestToonTwoRenderers(int argc, char* argv[])
+{
+  if (toontest::SkipWithoutDisplay())
+  {
+    return toontest::SkipReturnCode;
+  }
+  auto actor = toontest::MakeSphereActor(0.0, 0.0, 0.0);
+
+  vtkNew<vtkRenderer> nearRenderer;
+  nearRenderer->SetViewport(0.0, 0.0, 0.5, 1.0);
+  vtkNew<vtkRenderer> farRenderer;
+  farRenderer->SetViewport(0.5, 0.0, 1.0, 1.0);
+  for (vtkRenderer* renderer : { nearRenderer.Get(), farRenderer.Get() })
+  {
+    renderer->SetBackground(1.0, 1.0, 1.0);
+    renderer->AddActor(actor);
+    toontest::UseSideLight(renderer);
+  }
+  toontest::LookDownZ(nearRenderer, 0.0, 0.0, 5.0);
+  toontest::LookDownZ(farRenderer, 0.0, 0.0, 15.0);
+
+  auto window = toontest::MakeWindow(500, 250);
+  window->AddRenderer(nearRenderer);
+  window->AddRenderer(farRenderer);
+
+  vtkNew<vtkDistanceBinnedToonPainter> painter;
+  painter->GetBandMapping()->SetK(36.0);
+  bool ok = painter->Attach(actor);
+
+  const toontest::Image image = toontest::Capture(window);
+  const toontest::RGB white = { 255, 255, 255 };
+  const auto nearLevels = toontest::Levels(image,
+    toontest::ScreenRegion(nearRenderer, actor->GetBounds()),
+    toontest::NotBackground(white));
+  const auto farLevels = toontest::Levels(image,
+    toontest::ScreenRegion(farRenderer, actor->GetBounds()),
+    toontest::NotBackground(white),
+    4);
+  const double nearBands = painter->GetLastBandCount(actor, nearRenderer);
+  const double farBands = painter->GetLastBandCount(actor, farRenderer);
+  std::cout << "near renderer: " << nearBands << " bands, " << nearLevels.size() << " levels\n"
+            << "far renderer:  " << farBands << " bands, " << farLevels.size() << " levels\n";
+
+  ok &= toontest::Check(painter->GetLastDistance(actor, nearRenderer) == 5.0 &&
+      painter->GetLastDistance(actor, farRenderer) == 15.0,
+    "each renderer measures the distance from its own camera (5 and 15)");
+  ok &= toontest::Check(nearBands == 7 && farBands == 2, "36/5 gives 7 bands, 36/15 gives 2");
+  ok &= toontest::Check(nearLevels.size() == 7, "the near view shows 7 levels");
+  ok &= toontest::Check(farLevels.size() == 2, "the far view shows 2 levels");
+  ok &= toontest::Check(toontest::CompareWithBaseline(argc, argv, window),
+    "the picture matches the baseline TestToonTwoRenderers.png");
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
