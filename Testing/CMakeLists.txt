@@ -1,1 +1,2 @@
 # Project-wide tests: the installed package, the command-line tool.
+add_subdirectory(Install)

@@ -1,0 +1,10 @@
+# find_package(ToonVTK) from an installed tree works for another project.
+add_test(NAME ToonVTK-InstalledPackage
+  COMMAND "${CMAKE_COMMAND}"
+    "-DBUILD_DIR=${CMAKE_BINARY_DIR}"
+    "-DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer"
+    "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/InstalledPackage"
+    "-DGENERATOR=${CMAKE_GENERATOR}"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/TestInstalledPackage.cmake")
+set_tests_properties(ToonVTK-InstalledPackage PROPERTIES
+  FAIL_REGULAR_EXPRESSION "ERROR: ")
