@@ -1,0 +1,17 @@
+# Speed of cel shading against plain VTK shading, measured in the same run.
+# Not a test: run it by hand (see the README's Benchmarks section).
+find_package(benchmark QUIET)
+if (NOT benchmark_FOUND)
+  message(STATUS "ToonVTK: Google Benchmark not found; rendering benchmarks not built")
+  return ()
+endif ()
+
+add_executable(toon-benchmark-painter BenchmarkToonPainter.cxx)
+target_link_libraries(toon-benchmark-painter
+  PRIVATE
+    ToonVTK::RenderingToon
+    VTK::FiltersSources
+    VTK::RenderingOpenGL2
+    benchmark::benchmark)
+vtk_module_autoinit(TARGETS toon-benchmark-painter
+  MODULES ToonVTK::RenderingToon VTK::RenderingOpenGL2)
