@@ -1,5 +1,5 @@
 set(classes
-  )
+  vtkToonSurfaceFilter)
 
 vtk_module_add_module(ToonVTK::FiltersToon
   CLASSES ${classes})

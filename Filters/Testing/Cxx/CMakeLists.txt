@@ -1,1 +1,7 @@
-# Tests of the data-side classes; none of them renders.
+# Tests of the data-side classes; none of them renders, all check numbers.
+vtk_add_test_cxx(ToonVTKFiltersCxxTests tests
+  NO_VALID
+  TestToonSurfaceFilter.cxx
+  TestToonSurfaceFilterComposite.cxx
+  TestToonSurfaceFilterInputs.cxx)
+vtk_test_cxx_executable(ToonVTKFiltersCxxTests tests)

@@ -1,0 +1,144 @@
+/**
+ * @class   vtkToonSurfaceFilter
+ * @brief   Turns any data set or composite of data sets into a shading surface and a topology
+ *          surface of triangles.
+ *
+ * The filter is the entry point of the toon pipeline: whatever the data, it produces the two
+ * polygonal surfaces that the rendering side needs.
+ *
+ * Input: any vtkDataSet (poly data, unstructured, structured and rectilinear grids, image data)
+ * or a composite data set (vtkMultiBlockDataSet, vtkPartitionedDataSet,
+ * vtkPartitionedDataSetCollection, ...). Each leaf data set is processed on its own: its outer
+ * surface is extracted (vtkDataSetSurfaceFilter; poly data is used as it is), polygons and strips
+ * are cut into triangles (vtkTriangleFilter), and the leaves' results are appended into one
+ * vtkPolyData per output. For composite input, an int cell array "BlockId" holds the leaf's
+ * index: its position in a depth-first walk over all leaves of the tree, empty leaves counted,
+ * so the ids do not change when one block is empty. Vertices and lines are kept, so points-only
+ * and lines-only data pass through (they get no normals).
+ *
+ * Output port 0 (ShadingSurfacePort), the shading surface: the triangles with point normals
+ * from vtkPolyDataNormals, split at FeatureAngle when Splitting is on, so hard edges stay hard.
+ * Winding is made consistent; cell normals are not computed.
+ *
+ * Output port 1 (TopologySurfacePort), the topology surface: the same triangles with
+ * coincident points merged (exact coordinates, tolerance 0), so that a seam where the input or
+ * the shading surface split its points is not a border, and with point normals averaged over
+ * all incident triangles (no splitting), stored as the active point normals. Silhouette and
+ * outline extraction read this one. It always gets these averaged normals, whatever
+ * ComputeNormals says, because silhouettes need normals that are continuous across seams.
+ *
+ * Point and cell data arrays of the input pass to both outputs. On the topology surface a
+ * merged point keeps the data of one of the points it replaces. For composite input only the
+ * arrays that every non-empty leaf has survive the append (vtkAppendPolyData keeps the common
+ * arrays).
+ *
+ * Empty input gives two empty outputs and no error. Input that is neither a data set nor a
+ * composite data set (a vtkTable, a graph, ...) is refused with an error naming its type, and so
+ * is a missing input. Non-data-set leaves inside a composite are skipped with a warning.
+ */
+#ifndef vtkToonSurfaceFilter_h
+#define vtkToonSurfaceFilter_h
+
+#include "ToonVTKFiltersToonModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class vtkDataSet;
+
+class TOONVTKFILTERSTOON_EXPORT vtkToonSurfaceFilter : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkToonSurfaceFilter* New();
+  vtkTypeMacro(vtkToonSurfaceFilter, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * The output ports, for GetOutputPort(vtkToonSurfaceFilter::TopologySurfacePort).
+   */
+  enum OutputPorts
+  {
+    ShadingSurfacePort = 0,
+    TopologySurfacePort = 1
+  };
+
+  /**
+   * The range of FeatureAngle, in degrees.
+   */
+  static constexpr double MinimumFeatureAngle = 0.0;
+  static constexpr double MaximumFeatureAngle = 180.0;
+
+  ///@{
+  /**
+   * The angle in degrees between two triangles' normals above which their shared edge is sharp
+   * and the shading surface's normals are split there. Used only when Splitting is on.
+   * Default 30, clamped to [MinimumFeatureAngle, MaximumFeatureAngle] = [0, 180].
+   */
+  vtkSetClampMacro(FeatureAngle, double, MinimumFeatureAngle, MaximumFeatureAngle);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
+  ///@{
+  /**
+   * Whether the shading surface's normals are split at sharp edges (see FeatureAngle), which
+   * keeps hard-surface models faceted there. Default on.
+   */
+  vtkSetMacro(Splitting, vtkTypeBool);
+  vtkGetMacro(Splitting, vtkTypeBool);
+  vtkBooleanMacro(Splitting, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Whether the shading surface gets point normals computed from its triangles. When off, the
+   * shading surface carries whatever point data the input has, its normals included (none if
+   * the input has none). Does not affect the topology surface. Default on.
+   */
+  vtkSetMacro(ComputeNormals, vtkTypeBool);
+  vtkGetMacro(ComputeNormals, vtkTypeBool);
+  vtkBooleanMacro(ComputeNormals, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Whether computed normals are turned to point out of the surface
+   * (vtkPolyDataNormals::AutoOrientNormals). Only meaningful for closed manifold surfaces, so
+   * default off: the input's winding, made consistent, decides the side.
+   */
+  vtkSetMacro(AutoOrientNormals, vtkTypeBool);
+  vtkGetMacro(AutoOrientNormals, vtkTypeBool);
+  vtkBooleanMacro(AutoOrientNormals, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * The two outputs: GetOutput(ShadingSurfacePort) and GetOutput(TopologySurfacePort).
+   */
+  vtkPolyData* GetShadingSurface();
+  vtkPolyData* GetTopologySurface();
+  ///@}
+
+protected:
+  vtkToonSurfaceFilter();
+  ~vtkToonSurfaceFilter() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation* request,
+    vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  /**
+   * Surfaces of one data set: fills shading and topology, which stay empty for an empty
+   * data set.
+   */
+  void ProcessLeaf(vtkDataSet* input, vtkPolyData* shading, vtkPolyData* topology);
+
+  double FeatureAngle = 30.0;
+  vtkTypeBool Splitting = 1;
+  vtkTypeBool ComputeNormals = 1;
+  vtkTypeBool AutoOrientNormals = 0;
+
+private:
+  vtkToonSurfaceFilter(const vtkToonSurfaceFilter&) = delete;
+  void operator=(const vtkToonSurfaceFilter&) = delete;
+};
+
+#endif
