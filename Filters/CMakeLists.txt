@@ -1,4 +1,5 @@
 set(classes
+  vtkOFFReader
   vtkToonSurfaceFilter)
 
 vtk_module_add_module(ToonVTK::FiltersToon

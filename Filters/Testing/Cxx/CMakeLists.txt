@@ -1,6 +1,8 @@
 # Tests of the data-side classes; none of them renders, all check numbers.
 vtk_add_test_cxx(ToonVTKFiltersCxxTests tests
   NO_VALID
+  TestOFFReader.cxx
+  TestOFFReaderErrors.cxx
   TestToonSurfaceFilter.cxx
   TestToonSurfaceFilterComposite.cxx
   TestToonSurfaceFilterInputs.cxx)
