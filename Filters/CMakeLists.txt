@@ -1,5 +1,6 @@
 set(classes
   vtkOFFReader
+  vtkTeapotSource
   vtkToonSurfaceFilter)
 
 vtk_module_add_module(ToonVTK::FiltersToon

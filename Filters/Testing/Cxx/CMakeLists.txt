@@ -3,6 +3,7 @@ vtk_add_test_cxx(ToonVTKFiltersCxxTests tests
   NO_VALID
   TestOFFReader.cxx
   TestOFFReaderErrors.cxx
+  TestTeapotSource.cxx
   TestToonSurfaceFilter.cxx
   TestToonSurfaceFilterComposite.cxx
   TestToonSurfaceFilterInputs.cxx)
