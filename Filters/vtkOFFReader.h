@@ -5,10 +5,10 @@
  * The ASCII Object File Format of Geomview and of the Princeton Shape Benchmark:
  *
  * @code
- * OFF                      # header: OFF, COFF, NOFF or CNOFF; counts may follow on this line
- * nv nf ne                 # vertex, face and edge counts (the edge count is ignored, may be left
- * out) x y z [nx ny nz] [r g b [a]]            # nv vertex lines; normal with N, colour with C n i0
- * i1 ... i(n-1) [r g b [a]]          # nf face lines, an optional colour per face
+ * OFF                             # or COFF, NOFF, CNOFF; the counts may follow on this line
+ * nv nf ne                        # vertex, face, edge counts (edges ignored, may be left out)
+ * x y z [nx ny nz] [r g b [a]]    # nv vertex lines: normal with N, colour with C
+ * n i0 i1 ... [r g b [a]]         # nf face lines: n indices, an optional colour
  * @endcode
  *
  * `#` starts a comment that runs to the end of the line; comments and blank lines may appear

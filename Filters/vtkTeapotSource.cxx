@@ -29,10 +29,11 @@ constexpr int NumberOfControlPoints = 306;
 // The Utah teapot, Martin Newell (University of Utah, 1975), public domain: 306 control points
 // in Newell's coordinates (Z up) and 32 bicubic Bezier patches of 16 control points each, given
 // row by row (4 rows along u of 4 points along v), as 1-based indices into ControlPoints, exactly
-// as in the classic listing. Typed in from that listing as reproduced, for example, in the
-// teapot.c of the K-3D project (modules/aqsis) and in DigiPen's models.cpp teaching code, which
-// agree to the digit; the bottom patches (28-31) are the later addition found in all modern
-// copies. Control points 205, 206, 216 and 223 are in the listing but no patch uses them.
+// as in the classic listing. Typed in from that listing as reproduced in two independent
+// programs, K-3D's Aqsis teapot plugin and DigiPen Institute of Technology's OpenGL teaching
+// code, which agree to the digit. The bottom (patches 28-31) was not on Newell's original
+// teapot; it is the later addition that those copies carry. Control points 205, 206, 216 and
+// 223 are in the listing but no patch uses them.
 constexpr double ControlPoints[NumberOfControlPoints][3] = {
   { 1.4, 0.0, 2.4 },            // 1
   { 1.4, -0.784, 2.4 },         // 2

@@ -24,7 +24,8 @@
  * body 4-11, handle 12-15, spout 16-19, lid 20-27, bottom 28-31).
  *
  * The teapot is not a closed surface: the lid does not meet the rim, and the handle and the
- * spout go through the body without sharing its points.
+ * spout are open tubes that pass through the body's wall instead of being joined to it (the
+ * handle's lower end touches the body at one point).
  */
 #ifndef vtkTeapotSource_h
 #define vtkTeapotSource_h
