@@ -27,7 +27,7 @@ set(toonvtk_vtk_components
   ImagingCore ImagingSources
   IOCore IOGeometry IOImage IOLegacy IOPLY IOXML
   InteractionStyle
-  RenderingCore RenderingOpenGL2
+  RenderingCore RenderingOpenGL2 RenderingUI
   TestingCore TestingRendering)
 find_package(VTK 9.1 REQUIRED COMPONENTS ${toonvtk_vtk_components})
 include(ToonVTKOpenGLBackend)

@@ -1,0 +1,57 @@
+# toon-render: any dataset file to a cel-shaded picture (docs/toon-render.md).
+find_package(Threads REQUIRED)
+
+add_executable(toon-render
+  toon-render.cxx
+  ToonRenderColorMaps.cxx
+  ToonRenderColorMaps.h
+  ToonRenderError.h
+  ToonRenderLoader.cxx
+  ToonRenderLoader.h
+  ToonRenderOptions.cxx
+  ToonRenderOptions.h
+  ToonRenderOutline.cxx
+  ToonRenderOutline.h
+  ToonRenderOutput.cxx
+  ToonRenderOutput.h
+  ToonRenderProgress.cxx
+  ToonRenderProgress.h
+  ToonRenderReport.cxx
+  ToonRenderReport.h
+  ToonRenderScene.cxx
+  ToonRenderScene.h
+  vtkToonRenderOutputWindow.cxx
+  vtkToonRenderOutputWindow.h)
+
+set(toon_render_vtk_modules
+  VTK::CommonColor
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::CommonExecutionModel
+  VTK::IOGeometry
+  VTK::IOImage
+  VTK::IOLegacy
+  VTK::IOPLY
+  VTK::IOXML
+  VTK::InteractionStyle
+  VTK::RenderingCore
+  VTK::RenderingOpenGL2
+  VTK::RenderingUI
+  VTK::vtksys)
+
+target_link_libraries(toon-render
+  PRIVATE
+    ToonVTK::FiltersToon
+    ToonVTK::RenderingToon
+    ${toon_render_vtk_modules}
+    Threads::Threads)
+
+# The object factories of the rendering modules (the OpenGL render window, the X
+# interactor) register only in executables that ask for them.
+vtk_module_autoinit(
+  TARGETS toon-render
+  MODULES ${toon_render_vtk_modules})
+
+install(TARGETS toon-render
+  RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}"
+  COMPONENT runtime)

@@ -1,0 +1,95 @@
+/**
+ * toonrender::Options: everything toon-render's command line can set, with its defaults, and
+ * ParseOptions(), which fills it or throws a toonrender::Error (exit code Usage) naming the
+ * option and the value it could not use. HelpText() is built from the same table as the
+ * parser, so --help lists every option, each with its default.
+ */
+#ifndef ToonRenderOptions_h
+#define ToonRenderOptions_h
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace toonrender
+{
+/// The largest image side toon-render renders: what an offscreen framebuffer holds on common
+/// OpenGL implementations (GL_MAX_RENDERBUFFER_SIZE is 16384 on llvmpipe and most GPUs).
+constexpr int MaximumImageSide = 16384;
+
+struct Options
+{
+  using Vector = std::array<double, 3>;
+
+  /// Files to render, in order from near to far. Empty: the built-in scene.
+  std::vector<std::string> Inputs;
+
+  // Output
+  std::string Output = "toon.png";
+  bool OutputGiven = false;
+  int Width = 800;
+  int Height = 480;
+  bool ReportJson = false;
+  bool Interactive = false;
+  bool Verbose = false;
+  bool Help = false;
+
+  // Camera. Without Position and FocalPoint the camera frames the scene, looking down -z with
+  // +y up, turned by Azimuth and Elevation (degrees).
+  double Azimuth = 0.0;
+  double Elevation = 15.0;
+  double Zoom = 1.0;
+  bool HasPosition = false;
+  bool HasFocalPoint = false;
+  Vector Position = { 0.0, 0.0, 1.0 };
+  Vector FocalPoint = { 0.0, 0.0, 0.0 };
+  Vector ViewUp = { 0.0, 1.0, 0.0 };
+
+  // Layout of several inputs: each one DepthStep scene sizes further along the view direction
+  // than the one before, and to its right: SideStep 1 puts them side by side on the picture,
+  // just touching.
+  double DepthStep = 3.0;
+  double SideStep = 1.0;
+
+  // Look
+  std::string Background = "white";
+  std::string Color = "#f28c38";
+  std::string ColorBy;
+  std::string ColorByAssociation; // "", "point" or "cell"
+  std::string ColorMap = "viridis";
+  bool Plain = false;
+
+  // Bands. Distances are in scene sizes (the largest input's bounding-box diagonal) unless
+  // WorldUnits is on.
+  std::string BandMapping = "kd"; // kd, linear or log
+  double K = 10.5;
+  double Near = 1.5;
+  double Far = 4.5;
+  int MinBands = 2;
+  int MaxBands = 8;
+  int Bands = 0; // > 0: this band count for every actor
+  bool WorldUnits = false;
+
+  // Outline
+  std::string Outline = "silhouette"; // silhouette, hull or none
+  double WidthK = 5.0;
+  double MinWidth = 1.0;
+  double MaxWidth = 4.0;
+};
+
+/**
+ * Reads argv[1..argc-1]. Options may be written "--size 640x480" or "--size=640x480"; "--"
+ * ends the options. Throws toonrender::Error(..., Error::Usage) for an unknown option, a
+ * missing value, or a value out of range.
+ */
+Options ParseOptions(int argc, char* argv[]);
+
+/// The --help text: usage, every option with its value, meaning and default, the formats.
+std::string HelpText();
+
+/// Parses a colour: a name known to vtkNamedColors, #rrggbb, or r,g,b in [0, 1].
+/// Throws toonrender::Error naming `option` when it cannot.
+Options::Vector ParseColor(const std::string& option, const std::string& text);
+}
+
+#endif

@@ -1,0 +1,125 @@
+#include "ToonRenderReport.h"
+
+#include "ToonRenderOptions.h"
+#include "ToonRenderScene.h"
+
+#include "vtkCamera.h"
+#include "vtkRenderer.h"
+#include "vtkToonDistanceMapping.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <string>
+
+namespace toonrender
+{
+namespace
+{
+std::string String(const std::string& text)
+{
+  std::string out = "\"";
+  for (unsigned char c : text)
+  {
+    switch (c)
+    {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      default:
+        if (c < 0x20)
+        {
+          char code[8];
+          std::snprintf(code, sizeof(code), "\\u%04x", c);
+          out += code;
+        }
+        else
+        {
+          out += static_cast<char>(c);
+        }
+    }
+  }
+  return out + "\"";
+}
+
+std::string Number(double value)
+{
+  if (!std::isfinite(value))
+  {
+    return "null";
+  }
+  std::ostringstream out;
+  out.precision(8);
+  out << value;
+  return out.str();
+}
+
+std::string Array(const double* values, int n)
+{
+  std::string out = "[";
+  for (int i = 0; i < n; ++i)
+  {
+    out += (i ? ", " : "") + Number(values[i]);
+  }
+  return out + "]";
+}
+
+std::string Mapping(vtkToonDistanceMapping* m, const std::string& mode)
+{
+  return "{ \"mode\": " + String(mode) + ", \"k\": " + Number(m->GetK()) +
+    ", \"near\": " + Number(m->GetNearDistance()) + ", \"far\": " + Number(m->GetFarDistance()) +
+    ", \"min\": " + Number(m->GetMinimum()) + ", \"max\": " + Number(m->GetMaximum()) + " }";
+}
+}
+
+//------------------------------------------------------------------------------
+void WriteJsonReport(std::ostream& out,
+  const Options& options,
+  const Scene& scene,
+  bool wroteOutput)
+{
+  vtkCamera* camera = scene.GetRenderer()->GetActiveCamera();
+  const bool toon = !options.Plain;
+  const bool lines = toon && options.Outline != "none";
+  out << "{\n";
+  out << "  \"output\": " << (wroteOutput ? String(options.Output) : "null") << ",\n";
+  out << "  \"width\": " << options.Width << ",\n";
+  out << "  \"height\": " << options.Height << ",\n";
+  out << "  \"shading\": " << String(toon ? "toon" : "plain") << ",\n";
+  out << "  \"outline\": " << String(lines ? options.Outline : "none") << ",\n";
+  out << "  \"sceneSize\": " << Number(scene.GetSceneSize()) << ",\n";
+  out << "  \"distanceUnit\": " << Number(scene.GetDistanceUnit()) << ",\n";
+  out << "  \"bandMapping\": "
+      << (toon ? Mapping(scene.GetBandMapping(), options.BandMapping) : "null") << ",\n";
+  out << "  \"widthMapping\": "
+      << (lines ? Mapping(scene.GetWidthMapping(), options.BandMapping) : "null") << ",\n";
+  out << "  \"camera\": { \"position\": " << Array(camera->GetPosition(), 3)
+      << ", \"focalPoint\": " << Array(camera->GetFocalPoint(), 3)
+      << ", \"viewUp\": " << Array(camera->GetViewUp(), 3)
+      << ", \"viewAngle\": " << Number(camera->GetViewAngle()) << " },\n";
+  out << "  \"actors\": [";
+  const auto states = scene.GetActorStates();
+  for (std::size_t i = 0; i < states.size(); ++i)
+  {
+    const ActorState& s = states[i];
+    out << (i ? ",\n" : "\n") << "    { \"name\": " << String(s.Name)
+        << ", \"file\": " << (s.File.empty() ? "null" : String(s.File))
+        << ", \"dataType\": " << String(s.DataType) << ", \"points\": " << s.Points
+        << ", \"triangles\": " << s.Triangles << ", \"distance\": " << Number(s.Distance)
+        << ", \"relativeDistance\": " << Number(s.Distance / scene.GetDistanceUnit())
+        << ", \"bands\": " << (s.Bands >= 0.0 ? Number(s.Bands) : "null")
+        << ", \"lineWidth\": " << (s.LineWidth >= 0.0 ? Number(s.LineWidth) : "null")
+        << ", \"screenBox\": " << Array(s.ScreenBox, 4) << " }";
+  }
+  out << "\n  ]\n}\n";
+}
+}

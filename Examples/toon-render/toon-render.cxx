@@ -1,0 +1,104 @@
+// toon-render: any dataset file to a cel-shaded picture.
+//
+// The steps, each in its own file: the command line (ToonRenderOptions), reading the files
+// and making their surfaces (ToonRenderLoader), the actors, bands, outlines and camera
+// (ToonRenderScene, ToonRenderOutline), the picture or the window (ToonRenderOutput), and the
+// --report json output (ToonRenderReport). Every problem ends here as one line on stderr.
+#include "ToonRenderError.h"
+#include "ToonRenderLoader.h"
+#include "ToonRenderOptions.h"
+#include "ToonRenderOutput.h"
+#include "ToonRenderProgress.h"
+#include "ToonRenderReport.h"
+#include "ToonRenderScene.h"
+#include "vtkToonRenderOutputWindow.h"
+
+#include <exception>
+#include <iostream>
+#include <new>
+#include <string>
+#include <vector>
+
+namespace
+{
+int Fail(std::string what, int exitCode)
+{
+  for (char& c : what)
+  {
+    c = (c == '\n' || c == '\r') ? ' ' : c;
+  }
+  std::cerr << "toon-render: error: " << what << std::endl;
+  return exitCode;
+}
+
+int Run(int argc, char* argv[], vtkToonRenderOutputWindow* messages)
+{
+  using namespace toonrender;
+  const Options options = ParseOptions(argc, argv);
+  if (options.Help)
+  {
+    std::cout << HelpText();
+    return 0;
+  }
+  messages->SetVerbose(options.Verbose);
+  const bool writeFile = !options.Interactive || options.OutputGiven;
+  if (writeFile)
+  {
+    CheckOutputPath(options.Output);
+  }
+
+  Progress progress;
+  Loader loader(messages, progress);
+  std::vector<Input> inputs;
+  if (options.Inputs.empty())
+  {
+    inputs = loader.LoadBuiltInScene();
+  }
+  for (const auto& path : options.Inputs)
+  {
+    inputs.push_back(loader.Load(path));
+  }
+
+  Scene scene(options);
+  scene.Build(inputs);
+  CheckCanRender(options);
+  const auto report = [&]()
+  {
+    if (options.ReportJson)
+    {
+      WriteJsonReport(std::cout, options, scene, writeFile);
+      std::cout.flush();
+    }
+  };
+  if (options.Interactive)
+  {
+    RunInteractive(scene, options, messages, progress, report);
+  }
+  else
+  {
+    RenderToFile(scene, options, messages, progress, report);
+  }
+  return 0;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  vtkToonRenderOutputWindow* messages = vtkToonRenderOutputWindow::Install();
+  try
+  {
+    return Run(argc, argv, messages);
+  }
+  catch (const toonrender::Error& e)
+  {
+    return Fail(e.what(), e.GetExitCode());
+  }
+  catch (const std::bad_alloc&)
+  {
+    return Fail("out of memory", toonrender::Error::Failure);
+  }
+  catch (const std::exception& e)
+  {
+    return Fail(e.what(), toonrender::Error::Failure);
+  }
+}
