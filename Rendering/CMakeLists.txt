@@ -1,15 +1,25 @@
 set(classes
   vtkDistanceBinnedToonPainter
   vtkToonDistanceMapping
-  vtkToonRenderEnvironment)
+  vtkToonEdgeExtractor
+  vtkToonHullActor
+  vtkToonOutline
+  vtkToonOutlineActor
+  vtkToonPolyDataSilhouetteExtractor
+  vtkToonRenderEnvironment
+  vtkToonSilhouetteActor)
 
 set(private_classes
+  vtkToonHullPass
+  vtkToonLineWidthProperty
   vtkToonPainterPass)
 
 # GLSL snippets live in glsl/ and become C strings at build time.
 set(shader_files
   glsl/vtkToonBandsDec.glsl
-  glsl/vtkToonBandsImpl.glsl)
+  glsl/vtkToonBandsImpl.glsl
+  glsl/vtkToonHullDec.glsl
+  glsl/vtkToonHullImpl.glsl)
 
 set(shader_sources)
 set(shader_headers)

@@ -8,6 +8,9 @@ vtk_add_test_cxx(ToonVTKRenderingCxxTests tests
   TestToonSmoothTransitions.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonCompositeMapper.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonBadInput.cxx,NO_VALID,NO_DATA,NO_OUTPUT
+  TestToonOutlineSilhouette.cxx,NO_DATA
+  TestToonOutlineHull.cxx,NO_DATA
+  TestToonOutlineWidth.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   )
 vtk_test_cxx_executable(ToonVTKRenderingCxxTests tests RENDERING_FACTORY)
 target_include_directories(ToonVTKRenderingCxxTests

@@ -1,0 +1,199 @@
+// Inverted-hull outlines on three closed shapes: a cube (hard edges and corners, split
+// points), a torus (concave inside, seams where its source duplicates points) and an
+// L-shaped block extruded from a polygon (a concave corner, hard edges, triangle strips on
+// its sides, checked below). The checks, in words:
+// - the hull covers at least 95% of each object's contour (every contour pixel of the
+//   object drawn alone has an outline pixel within 2 pixels);
+// - there is no gap: next to every contour pixel, on the outside, there is outline, never
+//   background; this is checked on the concave torus and L-shape too, and at the cube's hard
+//   corners, where hulls extruded along split normals crack open;
+// - after the camera turns by 90 degrees the outline pixels change, and both checks above
+//   still hold;
+// - the picture matches the baseline TestToonOutlineHull.png.
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCubeSource.h"
+#include "vtkDistanceBinnedToonPainter.h"
+#include "vtkLinearExtrusionFilter.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSuperquadricSource.h"
+#include "vtkToonHullActor.h"
+#include "vtkToonOutline.h"
+#include "vtkTriangleFilter.h"
+
+#include "vtkToonOutlineTestUtilities.h"
+
+namespace
+{
+vtkSmartPointer<vtkActor> MakeActor(vtkAlgorithmOutput* port, double r, double g, double b)
+{
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(port);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(r, g, b);
+  actor->GetProperty()->SetAmbient(0.1);
+  actor->GetProperty()->SetDiffuse(0.9);
+  return actor;
+}
+
+// An L-shaped polygon in the xy plane, clockwise seen from +z.
+vtkSmartPointer<vtkPolyData> MakeLShape()
+{
+  const double corners[6][2] = {
+    { 0.0, 0.0 }, { 1.4, 0.0 }, { 1.4, 0.5 }, { 0.5, 0.5 }, { 0.5, 1.4 }, { 0.0, 1.4 }
+  };
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> polys;
+  polys->InsertNextCell(6);
+  for (int i = 5; i >= 0; --i)
+  {
+    polys->InsertCellPoint(points->InsertNextPoint(corners[i][0] - 0.7, corners[i][1] - 0.7, -0.3));
+  }
+  auto shape = vtkSmartPointer<vtkPolyData>::New();
+  shape->SetPoints(points);
+  shape->SetPolys(polys);
+  return shape;
+}
+}
+
+int TestToonOutlineHull(int argc, char* argv[])
+{
+  if (toontest::SkipWithoutDisplay())
+  {
+    return toontest::SkipReturnCode;
+  }
+
+  vtkNew<vtkCubeSource> cubeSource;
+  cubeSource->SetXLength(1.3);
+  cubeSource->SetYLength(1.3);
+  cubeSource->SetZLength(1.3);
+  vtkNew<vtkSuperquadricSource> torusSource;
+  torusSource->ToroidalOn();
+  torusSource->SetThetaRoundness(1.0);
+  torusSource->SetPhiRoundness(1.0);
+  torusSource->SetSize(1.0);
+  torusSource->SetThickness(0.4);
+  torusSource->SetThetaResolution(48);
+  torusSource->SetPhiResolution(24);
+  // Triangulated first: VTK's mapper draws a concave polygon as a fan, wrongly.
+  vtkNew<vtkTriangleFilter> lTriangles;
+  lTriangles->SetInputData(MakeLShape());
+  vtkNew<vtkLinearExtrusionFilter> lSource;
+  lSource->SetInputConnection(lTriangles->GetOutputPort());
+  lSource->SetExtrusionTypeToNormalExtrusion();
+  lSource->SetVector(0.0, 0.0, 1.0);
+  lSource->SetScaleFactor(0.6);
+  lSource->CappingOn();
+
+  auto cube = MakeActor(cubeSource->GetOutputPort(), 0.9, 0.75, 0.2);
+  cube->SetPosition(-2.4, 0.0, 0.0);
+  cube->RotateX(25.0);
+  cube->RotateY(35.0);
+  auto torus = MakeActor(torusSource->GetOutputPort(), 0.3, 0.8, 0.4);
+  torus->RotateX(25.0);
+  auto lShape = MakeActor(lSource->GetOutputPort(), 0.3, 0.6, 0.9);
+  lShape->SetPosition(2.4, 0.0, 0.0);
+  lShape->RotateX(-30.0);
+  lShape->RotateY(30.0);
+
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1.0, 1.0, 1.0);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(600, 300);
+  window->AddRenderer(renderer);
+
+  vtkNew<vtkDistanceBinnedToonPainter> painter;
+  std::vector<vtkActor*> shaded = { cube, torus, lShape };
+  std::vector<vtkSmartPointer<vtkToonOutlineActor>> outlines;
+  bool ok = true;
+  for (vtkActor* actor : shaded)
+  {
+    renderer->AddActor(actor);
+    ok &= painter->Attach(actor);
+    auto outline = vtkToonOutline::AddOutline(renderer, actor, vtkToonOutline::Hull);
+    ok &= toontest::Check(
+      vtkToonHullActor::SafeDownCast(outline) != nullptr, "AddOutline(hull) makes a hull actor");
+    if (!outline)
+    {
+      return EXIT_FAILURE;
+    }
+    outline->GetWidthMapping()->SetK(30.0);
+    outline->SetMaximumWidth(5.0);
+    outline->SetOutlineColor(1.0, 0.0, 0.0);
+    outlines.push_back(outline);
+  }
+
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(0.0, 2.0, 9.0);
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  camera->SetViewAngle(30.0);
+  renderer->ResetCameraClippingRange();
+
+  const toontest::RGB red = { 255, 0, 0 };
+  const toontest::RGB white = { 255, 255, 255 };
+  const char* names[] = { "cube", "torus", "L-shape" };
+  auto checkContour = [&](const char* when)
+  {
+    const toontest::Image image = toontest::Capture(window);
+    const toonoutline::Mask outlinePixels = toonoutline::MaskOf(image, toonoutline::IsColour(red));
+    bool all = true;
+    for (size_t i = 0; i < shaded.size(); ++i)
+    {
+      const toonoutline::Mask object = toonoutline::ObjectMask(window, renderer, { shaded[i] });
+      const auto boundary = toonoutline::Boundary(object);
+      const double coverage = toonoutline::Coverage(boundary, outlinePixels, 2);
+      const int gaps =
+        toonoutline::CountGaps(boundary, object, image, toonoutline::IsColour(white, 0));
+      std::cout << "  " << names[i] << " " << when << ": " << boundary.size() << " contour pixels, "
+                << 100.0 * coverage << "% within 2 px of the outline, " << gaps
+                << " next to background, width " << outlines[i]->GetLastWidth(renderer) << " px\n";
+      all &= toontest::Check(coverage >= 0.95,
+        std::string("the hull covers at least 95% of the ") + names[i] + "'s contour " + when);
+      all &= toontest::Check(gaps == 0,
+        std::string("no background pixel between the ") + names[i] + " and its hull " + when);
+    }
+    return all;
+  };
+
+  lSource->Update();
+  ok &= toontest::Check(
+    lSource->GetOutput()->GetNumberOfStrips() > 0, "the L-shape's sides are triangle strips");
+  ok &= checkContour("(front view)");
+  const toontest::Image before = toontest::Capture(window);
+
+  camera->Elevation(90.0);
+  camera->OrthogonalizeViewUp();
+  renderer->ResetCameraClippingRange();
+  const toontest::Image after = toontest::Capture(window);
+  const toonoutline::Mask maskBefore = toonoutline::MaskOf(before, toonoutline::IsColour(red));
+  const toonoutline::Mask maskAfter = toonoutline::MaskOf(after, toonoutline::IsColour(red));
+  const int changed = toonoutline::CountDifferent(maskBefore, maskAfter);
+  std::cout << "  outline pixels " << maskBefore.Count() << " before, " << maskAfter.Count()
+            << " after, " << changed << " changed\n";
+  ok &= toontest::Check(changed > maskBefore.Count() / 2,
+    "after a 90 degree turn, more than half as many outline pixels changed as there were");
+  ok &= checkContour("(after the turn)");
+  camera->SetPosition(0.0, 2.0, 9.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  renderer->ResetCameraClippingRange();
+
+  for (auto& outline : outlines)
+  {
+    outline->SetOutlineColor(0.0, 0.0, 0.0);
+  }
+  window->Render();
+  ok &= toontest::Check(toontest::CompareWithBaseline(argc, argv, window),
+    "the picture matches the baseline TestToonOutlineHull.png");
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}

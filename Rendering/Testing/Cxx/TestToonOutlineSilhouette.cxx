@@ -1,0 +1,272 @@
+// Silhouette-edge outlines on three shapes: a capped cylinder and a cube, whose sources split
+// their points (and normals) at the sharp edges, and a sphere with a slice cut away, which
+// has open borders. The checks, in words:
+// - the outline covers at least 95% of each object's contour (every contour pixel of the
+//   object drawn alone has an outline pixel within 2 pixels);
+// - the cylinder and the cube show no border edges, because the outline merges their split
+//   points (the same surfaces unmerged would have borders at every split); the cut sphere
+//   has borders, the cube and the cylinder creases;
+// - after the camera turns by 90 degrees the outline pixels and the silhouette edges change,
+//   and the outline still covers the contour;
+// - a cylinder given as triangle strips gives the same edges as the one given as polygons;
+// - the picture matches the baseline TestToonOutlineSilhouette.png.
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkCubeSource.h"
+#include "vtkCylinderSource.h"
+#include "vtkDistanceBinnedToonPainter.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSphereSource.h"
+#include "vtkStripper.h"
+#include "vtkToonEdgeExtractor.h"
+#include "vtkToonOutline.h"
+#include "vtkToonPolyDataSilhouetteExtractor.h"
+#include "vtkToonSilhouetteActor.h"
+#include "vtkTriangleFilter.h"
+#include "vtkUnsignedCharArray.h"
+
+#include "vtkToonOutlineTestUtilities.h"
+
+#include <array>
+#include <set>
+#include <sstream>
+
+namespace
+{
+std::array<int, 4> CountKinds(vtkPolyData* lines)
+{
+  std::array<int, 4> counts = { 0, 0, 0, 0 };
+  auto* kinds = vtkUnsignedCharArray::SafeDownCast(
+    lines->GetCellData()->GetArray(vtkToonEdgeExtractor::GetEdgeKindArrayName()));
+  for (vtkIdType i = 0; kinds && i < kinds->GetNumberOfTuples(); ++i)
+  {
+    ++counts[kinds->GetValue(i) & 3];
+  }
+  return counts;
+}
+
+std::set<std::pair<vtkIdType, vtkIdType>> SilhouetteEdges(vtkPolyData* lines)
+{
+  std::set<std::pair<vtkIdType, vtkIdType>> edges;
+  auto* kinds = vtkUnsignedCharArray::SafeDownCast(
+    lines->GetCellData()->GetArray(vtkToonEdgeExtractor::GetEdgeKindArrayName()));
+  for (vtkIdType i = 0; kinds && i < lines->GetNumberOfCells(); ++i)
+  {
+    if (kinds->GetValue(i) == vtkToonEdgeExtractor::SilhouetteEdge)
+    {
+      vtkIdType npts;
+      const vtkIdType* pts;
+      lines->GetCellPoints(i, npts, pts);
+      edges.emplace(pts[0], pts[1]);
+    }
+  }
+  return edges;
+}
+
+std::string Describe(const std::array<int, 4>& counts)
+{
+  std::ostringstream s;
+  s << counts[0] << " silhouette, " << counts[1] << " crease, " << counts[2] << " border, "
+    << counts[3] << " non-manifold";
+  return s.str();
+}
+
+vtkSmartPointer<vtkActor> MakeActor(vtkAlgorithmOutput* port, double r, double g, double b)
+{
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(port);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(r, g, b);
+  actor->GetProperty()->SetAmbient(0.1);
+  actor->GetProperty()->SetDiffuse(0.9);
+  return actor;
+}
+}
+
+int TestToonOutlineSilhouette(int argc, char* argv[])
+{
+  if (toontest::SkipWithoutDisplay())
+  {
+    return toontest::SkipReturnCode;
+  }
+
+  vtkNew<vtkCylinderSource> cylinderSource;
+  cylinderSource->SetRadius(0.8);
+  cylinderSource->SetHeight(1.5);
+  cylinderSource->SetResolution(24);
+  cylinderSource->CappingOn();
+  vtkNew<vtkSphereSource> sphereSource;
+  sphereSource->SetRadius(0.9);
+  sphereSource->SetThetaResolution(32);
+  sphereSource->SetPhiResolution(24);
+  sphereSource->SetStartTheta(40.0);
+  sphereSource->SetEndTheta(320.0);
+  vtkNew<vtkCubeSource> cubeSource;
+  cubeSource->SetXLength(1.3);
+  cubeSource->SetYLength(1.3);
+  cubeSource->SetZLength(1.3);
+
+  auto cylinder = MakeActor(cylinderSource->GetOutputPort(), 0.3, 0.6, 0.9);
+  cylinder->SetPosition(-2.3, 0.0, 0.0);
+  cylinder->RotateX(25.0);
+  auto sphere = MakeActor(sphereSource->GetOutputPort(), 0.3, 0.8, 0.4);
+  sphere->RotateY(-60.0);
+  auto cube = MakeActor(cubeSource->GetOutputPort(), 0.9, 0.75, 0.2);
+  cube->SetPosition(2.3, 0.0, 0.0);
+  cube->RotateX(25.0);
+  cube->RotateY(35.0);
+
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1.0, 1.0, 1.0);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(600, 300);
+  window->AddRenderer(renderer);
+
+  vtkNew<vtkDistanceBinnedToonPainter> painter;
+  std::vector<vtkActor*> shaded = { cylinder, sphere, cube };
+  std::vector<vtkSmartPointer<vtkToonSilhouetteActor>> outlines;
+  bool ok = true;
+  for (vtkActor* actor : shaded)
+  {
+    renderer->AddActor(actor);
+    ok &= painter->Attach(actor);
+    auto outline = vtkToonSilhouetteActor::SafeDownCast(
+      vtkToonOutline::AddOutline(renderer, actor, vtkToonOutline::Silhouette));
+    ok &= toontest::Check(outline != nullptr, "AddOutline(silhouette) makes a silhouette actor");
+    if (!outline)
+    {
+      return EXIT_FAILURE;
+    }
+    outline->GetWidthMapping()->SetK(30.0);
+    outline->SetMaximumWidth(5.0);
+    outline->SetOutlineColor(1.0, 0.0, 0.0);
+    outlines.push_back(outline);
+  }
+
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(0.0, 2.0, 9.0);
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  camera->SetViewAngle(30.0);
+  renderer->ResetCameraClippingRange();
+
+  const toontest::RGB red = { 255, 0, 0 };
+  const char* names[] = { "cylinder", "cut sphere", "cube" };
+  auto checkCoverage = [&](const char* when)
+  {
+    const toontest::Image image = toontest::Capture(window);
+    const toonoutline::Mask outlinePixels = toonoutline::MaskOf(image, toonoutline::IsColour(red));
+    bool all = true;
+    for (size_t i = 0; i < shaded.size(); ++i)
+    {
+      const toonoutline::Mask object = toonoutline::ObjectMask(window, renderer, { shaded[i] });
+      const auto boundary = toonoutline::Boundary(object);
+      const double coverage = toonoutline::Coverage(boundary, outlinePixels, 2);
+      std::cout << "  " << names[i] << " " << when << ": " << boundary.size() << " contour pixels, "
+                << 100.0 * coverage << "% within 2 px of the outline, width "
+                << outlines[i]->GetLastWidth(renderer) << " px\n";
+      all &= toontest::Check(coverage >= 0.95,
+        std::string("the outline covers at least 95% of the ") + names[i] + "'s contour " + when);
+    }
+    return all;
+  };
+
+  ok &= checkCoverage("(front view)");
+  const toontest::Image before = toontest::Capture(window);
+
+  const auto cylinderKinds = CountKinds(outlines[0]->GetLines());
+  const auto sphereKinds = CountKinds(outlines[1]->GetLines());
+  const auto cubeKinds = CountKinds(outlines[2]->GetLines());
+  std::cout << "  cylinder: " << Describe(cylinderKinds)
+            << "\n  cut sphere: " << Describe(sphereKinds) << "\n  cube: " << Describe(cubeKinds)
+            << "\n";
+  ok &= toontest::Check(cylinderKinds[vtkToonEdgeExtractor::BorderEdge] == 0,
+    "the capped cylinder (split points at the caps) has no border edges");
+  ok &= toontest::Check(cubeKinds[vtkToonEdgeExtractor::BorderEdge] == 0,
+    "the cube (24 split points) has no border edges");
+  ok &= toontest::Check(sphereKinds[vtkToonEdgeExtractor::BorderEdge] > 0,
+    "the cut sphere has border edges along the cut");
+  ok &= toontest::Check(
+    cubeKinds[vtkToonEdgeExtractor::SilhouetteEdge] + cubeKinds[vtkToonEdgeExtractor::CreaseEdge] ==
+      12,
+    "the cube gives its 12 edges, silhouette or crease");
+  ok &= toontest::Check(cylinderKinds[vtkToonEdgeExtractor::CreaseEdge] +
+        cylinderKinds[vtkToonEdgeExtractor::SilhouetteEdge] >=
+      48,
+    "the cylinder gives at least its 48 cap-rim edges");
+
+  // The same cylinder without merging: every split is a border.
+  {
+    vtkNew<vtkTriangleFilter> triangles;
+    triangles->SetInputConnection(cylinderSource->GetOutputPort());
+    vtkNew<vtkToonPolyDataSilhouetteExtractor> unmerged;
+    unmerged->SetInputConnection(triangles->GetOutputPort());
+    unmerged->Update();
+    const auto kinds = CountKinds(unmerged->GetOutput());
+    std::cout << "  cylinder unmerged, no camera: " << Describe(kinds) << "\n";
+    ok &= toontest::Check(kinds[vtkToonEdgeExtractor::BorderEdge] >= 48,
+      "unmerged, the cylinder's split cap rims would be borders (the merge is what removes "
+      "them)");
+  }
+
+  // Turn the camera by 90 degrees, up over the objects (a turn about the vertical would
+  // line them up behind each other): the outline follows.
+  const auto sphereEdgesBefore = SilhouetteEdges(outlines[1]->GetLines());
+  camera->Elevation(90.0);
+  camera->OrthogonalizeViewUp();
+  renderer->ResetCameraClippingRange();
+  const toontest::Image after = toontest::Capture(window);
+  const auto sphereEdgesAfter = SilhouetteEdges(outlines[1]->GetLines());
+  const toonoutline::Mask maskBefore = toonoutline::MaskOf(before, toonoutline::IsColour(red));
+  const toonoutline::Mask maskAfter = toonoutline::MaskOf(after, toonoutline::IsColour(red));
+  const int changed = toonoutline::CountDifferent(maskBefore, maskAfter);
+  std::cout << "  outline pixels " << maskBefore.Count() << " before, " << maskAfter.Count()
+            << " after, " << changed << " changed; sphere silhouette edges "
+            << sphereEdgesBefore.size() << " before, " << sphereEdgesAfter.size() << " after\n";
+  ok &= toontest::Check(changed > maskBefore.Count() / 2,
+    "after a 90 degree turn, more than half as many outline pixels changed as there were");
+  ok &= toontest::Check(sphereEdgesBefore != sphereEdgesAfter && !sphereEdgesAfter.empty(),
+    "after a 90 degree turn, the sphere's silhouette edges are different ones");
+  ok &= checkCoverage("(after the turn)");
+  camera->SetPosition(0.0, 2.0, 9.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  renderer->ResetCameraClippingRange();
+
+  // Triangle strips: the same cylinder, stripped, gives the same edges.
+  {
+    toontest::Capture(window);
+    const auto asPolygons = CountKinds(outlines[0]->GetLines());
+    vtkNew<vtkTriangleFilter> triangles;
+    triangles->SetInputConnection(cylinderSource->GetOutputPort());
+    vtkNew<vtkStripper> stripper;
+    stripper->SetInputConnection(triangles->GetOutputPort());
+    stripper->Update();
+    const vtkIdType strips = stripper->GetOutput()->GetNumberOfStrips();
+    cylinder->GetMapper()->SetInputConnection(stripper->GetOutputPort());
+    toontest::Capture(window);
+    const auto asStrips = CountKinds(outlines[0]->GetLines());
+    std::cout << "  cylinder as " << strips << " strips: " << Describe(asStrips) << "\n";
+    ok &= toontest::Check(strips > 0 && asStrips == asPolygons,
+      "the cylinder as triangle strips gives the same edges as polygons");
+    cylinder->GetMapper()->SetInputConnection(cylinderSource->GetOutputPort());
+  }
+
+  // The baseline, with the default black outlines.
+  for (auto& outline : outlines)
+  {
+    outline->SetOutlineColor(0.0, 0.0, 0.0);
+  }
+  window->Render();
+  ok &= toontest::Check(toontest::CompareWithBaseline(argc, argv, window),
+    "the picture matches the baseline TestToonOutlineSilhouette.png");
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}

@@ -1,0 +1,98 @@
+#include "vtkToonEdgeExtractor.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkCamera.h"
+#include "vtkInformation.h"
+#include "vtkMatrix4x4.h"
+#include "vtkPolyData.h"
+#include "vtkProp3D.h"
+
+#include <algorithm>
+
+namespace
+{
+constexpr const char* EdgeKindNames[] = { "Silhouette", "Crease", "Border", "NonManifold" };
+}
+
+//------------------------------------------------------------------------------
+const char* vtkToonEdgeExtractor::GetEdgeKindArrayName()
+{
+  return "ToonEdgeKind";
+}
+
+//------------------------------------------------------------------------------
+const char* vtkToonEdgeExtractor::GetEdgeKindAsString(int kind)
+{
+  return kind >= SilhouetteEdge && kind <= NonManifoldEdge ? EdgeKindNames[kind] : nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkToonEdgeExtractor::SetCamera(vtkCamera* camera)
+{
+  if (this->Camera != camera)
+  {
+    this->Camera = camera;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkCamera* vtkToonEdgeExtractor::GetCamera()
+{
+  return this->Camera;
+}
+
+//------------------------------------------------------------------------------
+void vtkToonEdgeExtractor::SetProp3D(vtkProp3D* prop)
+{
+  if (this->Prop3D != prop)
+  {
+    this->Prop3D = prop;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkProp3D* vtkToonEdgeExtractor::GetProp3D()
+{
+  return this->Prop3D;
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkToonEdgeExtractor::GetMTime()
+{
+  vtkMTimeType time = this->Superclass::GetMTime();
+  if (!this->Silhouettes)
+  {
+    return time;
+  }
+  if (vtkCamera* camera = this->Camera)
+  {
+    time = std::max(time, camera->GetMTime());
+  }
+  if (vtkProp3D* prop = this->Prop3D)
+  {
+    // The matrix, not the whole prop: an actor's MTime also follows its property.
+    time = std::max(time, prop->GetMatrix()->GetMTime());
+  }
+  return time;
+}
+
+//------------------------------------------------------------------------------
+int vtkToonEdgeExtractor::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkToonEdgeExtractor::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Camera: " << static_cast<vtkCamera*>(this->Camera) << "\n";
+  os << indent << "Prop3D: " << static_cast<vtkProp3D*>(this->Prop3D) << "\n";
+  os << indent << "Silhouettes: " << this->Silhouettes << "\n";
+  os << indent << "Creases: " << this->Creases << "\n";
+  os << indent << "Borders: " << this->Borders << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+}

@@ -1,0 +1,142 @@
+/**
+ * @class   vtkToonEdgeExtractor
+ * @brief   Abstract stage that turns a surface and a view into the line segments of its outline.
+ *
+ * vtkToonSilhouetteActor draws whatever its edge extractor produces. The extractor is
+ * a stage of its own so that a faster CPU or GPU extraction can replace the default one
+ * (vtkToonPolyDataSilhouetteExtractor) without anything else changing. Every
+ * implementation follows the contract below.
+ *
+ * Input (port 0): a vtkPolyData whose polygons share their points: an edge used by two
+ * polygons is one pair of point ids, not two pairs of coincident points. (A surface whose
+ * points were split for shading must be merged first; vtkToonSilhouetteActor does that, or
+ * reads vtkToonSurfaceFilter's topology surface.) Only polygons are read; vertices, lines
+ * and triangle strips are ignored, so strips must be triangulated first. Polygons may be
+ * degenerate (zero area) or meet three or more at an edge.
+ *
+ * View: GetCamera() in world coordinates and GetProp3D(), whose matrix maps the input's
+ * coordinates to world coordinates (no prop: the identity). Neither is reference counted;
+ * the extractor forgets one that is deleted. Perspective cameras look from their position,
+ * parallel ones along their direction of projection. GetMTime() includes the camera's and
+ * the prop matrix's modification times while silhouettes are on, so a pipeline update after
+ * a camera move runs the extraction again, and one without a camera move does not.
+ *
+ * Output: a vtkPolyData holding only line cells of two points, one per edge, never the same
+ * edge twice. Its points are in the input's coordinates (an implementation may share the
+ * input's vtkPoints). The cell array named GetEdgeKindArrayName() (vtkUnsignedCharArray,
+ * one component) tells each line's EdgeKinds value; an edge that is both a silhouette and a
+ * crease is a SilhouetteEdge. Which edges:
+ * - SilhouetteEdge (when Silhouettes is on and a camera is set): an edge between two
+ *   non-degenerate polygons of which one faces the viewer and the other faces away;
+ * - CreaseEdge (when Creases is on): an edge between exactly two non-degenerate polygons
+ *   whose normals differ by more than FeatureAngle;
+ * - BorderEdge (when Borders is on): an edge used by exactly one polygon;
+ * - NonManifoldEdge (when Creases is on): an edge used by three or more polygons.
+ * Without a camera, only the view-independent kinds are produced, with no error. Empty
+ * input, or input without polygons, gives an empty output, with no error.
+ */
+#ifndef vtkToonEdgeExtractor_h
+#define vtkToonEdgeExtractor_h
+
+#include "ToonVTKRenderingToonModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+#include "vtkWeakPointer.h" // For vtkWeakPointer
+
+class vtkCamera;
+class vtkProp3D;
+
+class TOONVTKRENDERINGTOON_EXPORT vtkToonEdgeExtractor : public vtkPolyDataAlgorithm
+{
+public:
+  vtkTypeMacro(vtkToonEdgeExtractor, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// What a line of the output is; stored per line in the GetEdgeKindArrayName() array.
+  enum EdgeKinds
+  {
+    SilhouetteEdge = 0,
+    CreaseEdge = 1,
+    BorderEdge = 2,
+    NonManifoldEdge = 3
+  };
+
+  /// "ToonEdgeKind": the output's cell array of EdgeKinds values.
+  static const char* GetEdgeKindArrayName();
+
+  /// "Silhouette", "Crease", "Border", "NonManifold"; nullptr for any other value.
+  static const char* GetEdgeKindAsString(int kind);
+
+  /// The range of FeatureAngle, in degrees.
+  static constexpr double MinimumFeatureAngle = 0.0;
+  static constexpr double MaximumFeatureAngle = 180.0;
+
+  ///@{
+  /**
+   * The camera whose view the silhouette is computed for. Default none. Not reference
+   * counted. vtkToonSilhouetteActor sets it to the active camera of the renderer it is
+   * drawn in, before each draw.
+   */
+  void SetCamera(vtkCamera* camera);
+  vtkCamera* GetCamera();
+  ///@}
+
+  ///@{
+  /**
+   * The prop whose matrix places the input in the world. Default none (identity). Not
+   * reference counted. vtkToonSilhouetteActor sets it to its shaded actor.
+   */
+  void SetProp3D(vtkProp3D* prop);
+  vtkProp3D* GetProp3D();
+  ///@}
+
+  ///@{
+  /**
+   * Which edges are extracted; see the class description. All on by default.
+   */
+  vtkSetMacro(Silhouettes, bool);
+  vtkGetMacro(Silhouettes, bool);
+  vtkBooleanMacro(Silhouettes, bool);
+  vtkSetMacro(Creases, bool);
+  vtkGetMacro(Creases, bool);
+  vtkBooleanMacro(Creases, bool);
+  vtkSetMacro(Borders, bool);
+  vtkGetMacro(Borders, bool);
+  vtkBooleanMacro(Borders, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The angle in degrees between two polygons' normals above which their shared edge is a
+   * crease. Default 30, the angle at which vtkToonSurfaceFilter splits shading normals, so
+   * that every edge shaded hard gets a line. Clamped to [MinimumFeatureAngle,
+   * MaximumFeatureAngle].
+   */
+  vtkSetClampMacro(FeatureAngle, double, MinimumFeatureAngle, MaximumFeatureAngle);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
+  /**
+   * The extractor's own modification time, and while Silhouettes is on also its camera's
+   * and its prop matrix's.
+   */
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkToonEdgeExtractor() = default;
+  ~vtkToonEdgeExtractor() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  vtkWeakPointer<vtkCamera> Camera;
+  vtkWeakPointer<vtkProp3D> Prop3D;
+  bool Silhouettes = true;
+  bool Creases = true;
+  bool Borders = true;
+  double FeatureAngle = 30.0;
+
+private:
+  vtkToonEdgeExtractor(const vtkToonEdgeExtractor&) = delete;
+  void operator=(const vtkToonEdgeExtractor&) = delete;
+};
+
+#endif

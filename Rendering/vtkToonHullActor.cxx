@@ -1,0 +1,124 @@
+#include "vtkToonHullActor.h"
+
+#include "vtkAlgorithmOutput.h"
+#include "vtkDataObject.h"
+#include "vtkInformation.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkPolyDataNormals.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkToonHullPass.h"
+
+vtkStandardNewMacro(vtkToonHullActor);
+
+namespace
+{
+// The point array vtkPolyDataNormals writes.
+constexpr const char* NormalsArrayName = "Normals";
+}
+
+struct vtkToonHullActor::Internals
+{
+  vtkNew<vtkPolyDataNormals> Normals;
+  vtkNew<vtkPolyDataMapper> HullMapper;
+  vtkNew<vtkToonHullPass> Pass;
+};
+
+//------------------------------------------------------------------------------
+const char* vtkToonHullActor::GetNormalAttributeName()
+{
+  return "toonHullNormalMC";
+}
+
+//------------------------------------------------------------------------------
+vtkToonHullActor::vtkToonHullActor()
+  : Internal(new Internals)
+{
+  Internals& internal = *this->Internal;
+  internal.Normals->SplittingOff();
+  internal.Normals->ComputePointNormalsOn();
+  internal.Normals->ComputeCellNormalsOff();
+  internal.Normals->ConsistencyOn();
+  internal.Normals->AutoOrientNormalsOff();
+  internal.HullMapper->SetInputConnection(internal.Normals->GetOutputPort());
+  internal.HullMapper->ScalarVisibilityOff();
+  internal.HullMapper->MapDataArrayToVertexAttribute(
+    GetNormalAttributeName(), NormalsArrayName, vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+  this->SetMapper(internal.HullMapper);
+
+  this->InitializeOutlineProperty();
+  this->GetProperty()->BackfaceCullingOff();
+  this->GetProperty()->FrontfaceCullingOn();
+
+  vtkNew<vtkInformation> keys;
+  keys->Append(vtkOpenGLRenderPass::RenderPasses(), internal.Pass);
+  this->SetPropertyKeys(keys);
+}
+
+//------------------------------------------------------------------------------
+vtkToonHullActor::~vtkToonHullActor() = default;
+
+//------------------------------------------------------------------------------
+void vtkToonHullActor::SetAutoOrientNormals(bool orient)
+{
+  if (this->Internal->Normals->GetAutoOrientNormals() != (orient ? 1 : 0))
+  {
+    this->Internal->Normals->SetAutoOrientNormals(orient ? 1 : 0);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkToonHullActor::GetAutoOrientNormals()
+{
+  return this->Internal->Normals->GetAutoOrientNormals() != 0;
+}
+
+//------------------------------------------------------------------------------
+vtkPolyData* vtkToonHullActor::GetHullSurface()
+{
+  if (!this->Synchronize())
+  {
+    return nullptr;
+  }
+  this->Internal->Normals->SetInputConnection(this->GetTopologyPort());
+  this->Internal->Normals->Update();
+  return this->Internal->Normals->GetOutput();
+}
+
+//------------------------------------------------------------------------------
+int vtkToonHullActor::GetShaderBuildCount() const
+{
+  return this->Internal->Pass->ShaderBuildCount;
+}
+
+//------------------------------------------------------------------------------
+bool vtkToonHullActor::PrepareDraw(vtkRenderer* renderer, vtkCamera*, double width)
+{
+  Internals& internal = *this->Internal;
+  internal.Normals->SetInputConnection(this->GetTopologyPort());
+  int size[2], origin[2];
+  renderer->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
+  if (size[0] <= 0 || size[1] <= 0)
+  {
+    return false;
+  }
+  internal.Pass->Thickness = static_cast<float>(width);
+  internal.Pass->Viewport[0] = static_cast<float>(size[0]);
+  internal.Pass->Viewport[1] = static_cast<float>(size[1]);
+  internal.Pass->DepthOffset = static_cast<float>(this->DepthOffset);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkToonHullActor::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "AutoOrientNormals: " << this->Internal->Normals->GetAutoOrientNormals() << "\n";
+  os << indent << "DepthOffset: " << this->DepthOffset << "\n";
+  os << indent << "ShaderBuildCount: " << this->GetShaderBuildCount() << "\n";
+}

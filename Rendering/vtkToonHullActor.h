@@ -1,0 +1,108 @@
+/**
+ * @class   vtkToonHullActor
+ * @brief   Outline actor that draws an inverted hull: its shaded actor's surface extruded on
+ *          screen along averaged normals, front faces culled.
+ *
+ * The classic two-pass outline, done so that it leaves neither gaps nor cracks:
+ * - The hull is extruded in the vertex shader, in screen space: each vertex moves by the
+ *   outline width, in pixels, along its normal as projected on screen. A model scaled by a
+ *   few percent instead grows with the model's size and leaves a gap between outline and
+ *   object at concave parts (a teapot's spout); extruding along the normal does not.
+ * - The normals are averaged over all triangles at a point of the topology surface
+ *   (vtkPolyDataNormals, splitting off, on the merged surface), so a hard edge or corner
+ *   has one normal and the hull stays closed there: no crack where two faces meet, the
+ *   problem three.js's OutlineEffect has with hard normals. They reach the shader as the
+ *   vertex attribute toonHullNormalMC (vtkOpenGLPolyDataMapper::MapDataArrayToVertexAttribute),
+ *   so the hull is drawn unlit.
+ * - Front faces are culled, so only the extruded back faces show, around the object where
+ *   nothing of the object is in front of them. A small depth offset (DepthOffset) keeps the
+ *   object in front of its own hull where the inside of an open surface shows.
+ *
+ * The width, the thickness of the hull beyond the silhouette, comes from the distance
+ * mapping (see vtkToonOutlineActor). It reaches the shader as a uniform set before each
+ * draw, with the viewport size, through a per-actor vtkOpenGLRenderPass: moving the camera,
+ * a new width, a new mapping or a new DepthOffset never rebuilds a shader
+ * (GetShaderBuildCount()). Changing the property (the colour) does, as for any VTK actor.
+ *
+ * Caveats: the winding of the surface decides what is culled, so the surface must be
+ * consistently oriented with its normals pointing out (AutoOrientNormals can orient a
+ * closed surface). An open surface has no back faces beyond its border, so borders get no
+ * outline; use vtkToonSilhouetteActor for open surfaces. Along a straight hard edge the
+ * averaged normal points diagonally, so the outline there is narrower than the width
+ * (about 0.7 times it beside a cube's edge) and full width at the corner.
+ */
+#ifndef vtkToonHullActor_h
+#define vtkToonHullActor_h
+
+#include "ToonVTKRenderingToonModule.h" // For export macro
+#include "vtkToonOutlineActor.h"
+
+#include <memory> // For std::unique_ptr
+
+class vtkPolyData;
+
+class TOONVTKRENDERINGTOON_EXPORT vtkToonHullActor : public vtkToonOutlineActor
+{
+public:
+  static vtkToonHullActor* New();
+  vtkTypeMacro(vtkToonHullActor, vtkToonOutlineActor);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The range of DepthOffset.
+  static constexpr double MinimumDepthOffset = 0.0;
+  static constexpr double MaximumDepthOffset = 0.1;
+
+  /// The name of the vertex attribute that carries the averaged normals.
+  static const char* GetNormalAttributeName();
+
+  ///@{
+  /**
+   * Orient the averaged normals to point out of the surface
+   * (vtkPolyDataNormals::AutoOrientNormals), reordering triangles to match. Only meaningful
+   * for closed manifold surfaces. Default off: the surface's own winding, made consistent,
+   * decides.
+   */
+  void SetAutoOrientNormals(bool orient);
+  bool GetAutoOrientNormals();
+  vtkBooleanMacro(AutoOrientNormals, bool);
+  ///@}
+
+  ///@{
+  /**
+   * How far the hull is pushed back, in normalized device depth (the depth range is 2).
+   * Default 0.0002. Clamped to [MinimumDepthOffset, MaximumDepthOffset].
+   */
+  vtkSetClampMacro(DepthOffset, double, MinimumDepthOffset, MaximumDepthOffset);
+  vtkGetMacro(DepthOffset, double);
+  ///@}
+
+  /**
+   * The surface the hull is drawn from: the topology surface with its averaged normals
+   * (point array "Normals"), brought up to date. nullptr without usable input.
+   */
+  vtkPolyData* GetHullSurface();
+
+  /**
+   * How many times the mapper built shader source with the hull code: at the first draw
+   * and when the property or the data layout changes, never for a camera move or a new
+   * width.
+   */
+  int GetShaderBuildCount() const;
+
+protected:
+  vtkToonHullActor();
+  ~vtkToonHullActor() override;
+
+  bool PrepareDraw(vtkRenderer* renderer, vtkCamera* camera, double width) override;
+
+  double DepthOffset = 0.0002;
+
+private:
+  vtkToonHullActor(const vtkToonHullActor&) = delete;
+  void operator=(const vtkToonHullActor&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif

@@ -1,0 +1,101 @@
+#include "vtkToonOutline.h"
+
+#include "vtkActor.h"
+#include "vtkObjectFactory.h"
+#include "vtkRenderer.h"
+#include "vtkToonHullActor.h"
+#include "vtkToonSilhouetteActor.h"
+
+#include <cctype>
+#include <string>
+
+vtkStandardNewMacro(vtkToonOutline);
+
+namespace
+{
+constexpr const char* KindNames[] = { "none", "silhouette", "hull" };
+}
+
+//------------------------------------------------------------------------------
+const char* vtkToonOutline::GetKindAsString(int kind)
+{
+  return kind >= None && kind <= Hull ? KindNames[kind] : nullptr;
+}
+
+//------------------------------------------------------------------------------
+int vtkToonOutline::GetKindFromString(const char* name)
+{
+  if (!name)
+  {
+    return -1;
+  }
+  std::string lower(name);
+  for (char& c : lower)
+  {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  for (int kind = None; kind <= Hull; ++kind)
+  {
+    if (lower == KindNames[kind])
+    {
+      return kind;
+    }
+  }
+  return -1;
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkToonOutlineActor> vtkToonOutline::MakeOutline(int kind)
+{
+  switch (kind)
+  {
+    case Silhouette:
+      return vtkSmartPointer<vtkToonSilhouetteActor>::New();
+    case Hull:
+      return vtkSmartPointer<vtkToonHullActor>::New();
+    default:
+      return nullptr;
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkToonOutlineActor> vtkToonOutline::AddOutline(vtkRenderer* renderer,
+  vtkActor* shaded,
+  int kind)
+{
+  vtkObject* reporter = renderer ? static_cast<vtkObject*>(renderer) : shaded;
+  if (kind != None && kind != Silhouette && kind != Hull)
+  {
+    if (reporter)
+    {
+      vtkErrorWithObjectMacro(reporter,
+        "vtkToonOutline::AddOutline: unknown outline kind " << kind
+                                                            << " (none 0, silhouette 1, hull 2).");
+    }
+    return nullptr;
+  }
+  if (kind == None)
+  {
+    return nullptr;
+  }
+  if (!renderer || !shaded)
+  {
+    if (reporter)
+    {
+      vtkErrorWithObjectMacro(reporter,
+        "vtkToonOutline::AddOutline: " << (renderer ? "no shaded actor" : "no renderer")
+                                       << " given; no outline added.");
+    }
+    return nullptr;
+  }
+  vtkSmartPointer<vtkToonOutlineActor> outline = MakeOutline(kind);
+  outline->SetShadedActor(shaded);
+  renderer->AddActor(outline);
+  return outline;
+}
+
+//------------------------------------------------------------------------------
+void vtkToonOutline::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+}

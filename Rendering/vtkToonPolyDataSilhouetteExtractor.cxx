@@ -1,0 +1,331 @@
+#include "vtkToonPolyDataSilhouetteExtractor.h"
+
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataSilhouette.h"
+#include "vtkProp3D.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
+#include <utility>
+#include <vector>
+
+vtkStandardNewMacro(vtkToonPolyDataSilhouetteExtractor);
+
+namespace
+{
+// A polygon whose area vector is shorter than this fraction of its longest edge squared
+// has no usable normal.
+constexpr double DegenerateAreaRatio = 1e-10;
+
+using Edge = std::pair<vtkIdType, vtkIdType>; // smaller id first
+
+Edge MakeEdge(vtkIdType a, vtkIdType b)
+{
+  return a < b ? Edge(a, b) : Edge(b, a);
+}
+
+// Unit normal of a polygon (Newell's method); false when the polygon is degenerate.
+bool PolygonNormal(vtkPoints* points, vtkIdType npts, const vtkIdType* pts, double normal[3])
+{
+  double area[3] = { 0.0, 0.0, 0.0 };
+  double longest = 0.0;
+  for (vtkIdType i = 0; i < npts; ++i)
+  {
+    double p[3], q[3];
+    points->GetPoint(pts[i], p);
+    points->GetPoint(pts[(i + 1) % npts], q);
+    area[0] += (p[1] - q[1]) * (p[2] + q[2]);
+    area[1] += (p[2] - q[2]) * (p[0] + q[0]);
+    area[2] += (p[0] - q[0]) * (p[1] + q[1]);
+    longest = std::max(longest, vtkMath::Distance2BetweenPoints(p, q));
+  }
+  const double length = vtkMath::Norm(area);
+  if (!(length > DegenerateAreaRatio * longest) || !std::isfinite(length))
+  {
+    return false;
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    normal[c] = area[c] / length;
+  }
+  return true;
+}
+}
+
+struct vtkToonPolyDataSilhouetteExtractor::Internals
+{
+  struct StaticEdge
+  {
+    Edge Points;
+    unsigned char Kind;
+  };
+  struct View
+  {
+    vtkWeakPointer<vtkCamera> Camera;
+    vtkNew<vtkPolyDataSilhouette> Filter;
+  };
+
+  // The view-independent edges, sorted by point ids, and what they were built from.
+  std::vector<StaticEdge> StaticEdges;
+  vtkPolyData* TableInput = nullptr;
+  double TableAngle = -1.0;
+  vtkTimeStamp TableTime;
+
+  // The input as vtkPolyDataSilhouette sees it: a shallow copy refreshed only when the
+  // input changes, so that its edge connectivity is computed once per surface.
+  vtkNew<vtkPolyData> Surface;
+  vtkPolyData* SurfaceInput = nullptr;
+  vtkTimeStamp SurfaceTime;
+
+  std::vector<std::unique_ptr<View>> Views;
+
+  vtkPolyDataSilhouette* FilterFor(vtkCamera* camera)
+  {
+    this->Views.erase(std::remove_if(this->Views.begin(),
+                        this->Views.end(),
+                        [](const std::unique_ptr<View>& view) { return !view->Camera; }),
+      this->Views.end());
+    for (auto& view : this->Views)
+    {
+      if (view->Camera == camera)
+      {
+        return view->Filter;
+      }
+    }
+    this->Views.emplace_back(new View);
+    View& view = *this->Views.back();
+    view.Camera = camera;
+    view.Filter->SetEnableFeatureAngle(0);
+    view.Filter->BorderEdgesOff();
+    view.Filter->SetInputData(this->Surface);
+    return view.Filter;
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkToonPolyDataSilhouetteExtractor::vtkToonPolyDataSilhouetteExtractor()
+  : Internal(new Internals)
+{
+}
+
+//------------------------------------------------------------------------------
+vtkToonPolyDataSilhouetteExtractor::~vtkToonPolyDataSilhouetteExtractor() = default;
+
+//------------------------------------------------------------------------------
+int vtkToonPolyDataSilhouetteExtractor::GetNumberOfCachedViews() const
+{
+  int n = 0;
+  for (const auto& view : this->Internal->Views)
+  {
+    n += view->Camera ? 1 : 0;
+  }
+  return n;
+}
+
+//------------------------------------------------------------------------------
+void vtkToonPolyDataSilhouetteExtractor::BuildEdgeTable(vtkPolyData* input)
+{
+  ++this->EdgeTableBuildCount;
+  Internals& internal = *this->Internal;
+  internal.StaticEdges.clear();
+  vtkPoints* points = input->GetPoints();
+  vtkCellArray* polys = input->GetPolys();
+  if (!points || !polys || polys->GetNumberOfCells() == 0)
+  {
+    return;
+  }
+
+  // Each polygon's normal (or none), and every polygon edge with the polygon using it.
+  struct UsedEdge
+  {
+    Edge Points;
+    vtkIdType Polygon;
+  };
+  std::vector<std::array<double, 3>> normals;
+  std::vector<bool> hasNormal;
+  std::vector<UsedEdge> used;
+  normals.reserve(polys->GetNumberOfCells());
+  used.reserve(3 * polys->GetNumberOfCells());
+  auto cells = vtk::TakeSmartPointer(polys->NewIterator());
+  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
+  {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    cells->GetCurrentCell(npts, pts);
+    const vtkIdType polygon = static_cast<vtkIdType>(normals.size());
+    std::array<double, 3> normal = { 0.0, 0.0, 0.0 };
+    hasNormal.push_back(npts >= 3 && PolygonNormal(points, npts, pts, normal.data()));
+    normals.push_back(normal);
+    for (vtkIdType i = 0; i < npts; ++i)
+    {
+      const vtkIdType a = pts[i];
+      const vtkIdType b = pts[(i + 1) % npts];
+      if (a != b)
+      {
+        used.push_back(UsedEdge{ MakeEdge(a, b), polygon });
+      }
+    }
+  }
+  std::sort(used.begin(),
+    used.end(),
+    [](const UsedEdge& x, const UsedEdge& y) { return x.Points < y.Points; });
+
+  const double creaseCos = std::cos(vtkMath::RadiansFromDegrees(this->FeatureAngle));
+  for (size_t first = 0; first < used.size();)
+  {
+    size_t last = first + 1;
+    while (last < used.size() && used[last].Points == used[first].Points)
+    {
+      ++last;
+    }
+    const size_t count = last - first;
+    if (count == 1)
+    {
+      internal.StaticEdges.push_back(Internals::StaticEdge{ used[first].Points, BorderEdge });
+    }
+    else if (count >= 3)
+    {
+      internal.StaticEdges.push_back(Internals::StaticEdge{ used[first].Points, NonManifoldEdge });
+    }
+    else
+    {
+      const vtkIdType p = used[first].Polygon;
+      const vtkIdType q = used[first + 1].Polygon;
+      if (hasNormal[p] && hasNormal[q] &&
+        vtkMath::Dot(normals[p].data(), normals[q].data()) < creaseCos)
+      {
+        internal.StaticEdges.push_back(Internals::StaticEdge{ used[first].Points, CreaseEdge });
+      }
+    }
+    first = last;
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkToonPolyDataSilhouetteExtractor::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  if (!input || !output)
+  {
+    vtkErrorMacro("RequestData: the input and output must be vtkPolyData.");
+    return 0;
+  }
+  Internals& internal = *this->Internal;
+  output->Initialize();
+
+  vtkPoints* points = input->GetPoints();
+  const bool hasPolys = points && input->GetNumberOfPolys() > 0;
+
+  // View-independent edges: rebuilt only for a new surface or a new angle.
+  if (input != internal.TableInput || input->GetMTime() > internal.TableTime.GetMTime() ||
+    this->FeatureAngle != internal.TableAngle)
+  {
+    this->BuildEdgeTable(input);
+    internal.TableInput = input;
+    internal.TableAngle = this->FeatureAngle;
+    internal.TableTime.Modified();
+  }
+
+  // Silhouette edges for this view.
+  std::vector<Edge> silhouettes;
+  vtkCamera* camera = this->Camera;
+  if (this->Silhouettes && camera && hasPolys)
+  {
+    if (input != internal.SurfaceInput || input->GetMTime() > internal.SurfaceTime.GetMTime())
+    {
+      internal.Surface->Initialize();
+      internal.Surface->SetPoints(points);
+      internal.Surface->SetPolys(input->GetPolys());
+      internal.SurfaceInput = input;
+      internal.SurfaceTime.Modified();
+    }
+    vtkPolyDataSilhouette* filter = internal.FilterFor(camera);
+    if (camera->GetParallelProjection())
+    {
+      filter->SetDirectionToCameraVector();
+    }
+    else
+    {
+      filter->SetDirectionToCameraOrigin();
+    }
+    filter->SetCamera(camera);
+    filter->SetProp3D(this->Prop3D);
+    filter->Update();
+    vtkCellArray* lines = filter->GetOutput()->GetLines();
+    silhouettes.reserve(lines->GetNumberOfCells());
+    auto cells = vtk::TakeSmartPointer(lines->NewIterator());
+    for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
+    {
+      vtkIdType npts;
+      const vtkIdType* pts;
+      cells->GetCurrentCell(npts, pts);
+      if (npts == 2 && pts[0] != pts[1])
+      {
+        silhouettes.push_back(MakeEdge(pts[0], pts[1]));
+      }
+    }
+    // Hold neither: the camera may be deleted, and vtkPolyDataSilhouette does not count
+    // its reference to the prop.
+    filter->SetCamera(nullptr);
+    filter->SetProp3D(nullptr);
+    std::sort(silhouettes.begin(), silhouettes.end());
+    silhouettes.erase(std::unique(silhouettes.begin(), silhouettes.end()), silhouettes.end());
+  }
+
+  if (!points)
+  {
+    return 1;
+  }
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkUnsignedCharArray> kinds;
+  kinds->SetName(GetEdgeKindArrayName());
+  lines->AllocateEstimate(
+    static_cast<vtkIdType>(silhouettes.size() + internal.StaticEdges.size()), 2);
+  auto addLine = [&](const Edge& edge, unsigned char kind)
+  {
+    const vtkIdType ids[2] = { edge.first, edge.second };
+    lines->InsertNextCell(2, ids);
+    kinds->InsertNextValue(kind);
+  };
+  for (const Edge& edge : silhouettes)
+  {
+    addLine(edge, SilhouetteEdge);
+  }
+  for (const auto& edge : internal.StaticEdges)
+  {
+    const bool wanted = edge.Kind == BorderEdge ? this->Borders : this->Creases;
+    if (wanted && !std::binary_search(silhouettes.begin(), silhouettes.end(), edge.Points))
+    {
+      addLine(edge.Points, edge.Kind);
+    }
+  }
+  output->SetPoints(points);
+  output->SetLines(lines);
+  output->GetCellData()->AddArray(kinds);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkToonPolyDataSilhouetteExtractor::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "EdgeTableBuildCount: " << this->EdgeTableBuildCount << "\n";
+  os << indent << "CachedViews: " << this->GetNumberOfCachedViews() << "\n";
+}
