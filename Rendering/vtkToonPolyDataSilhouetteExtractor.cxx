@@ -182,17 +182,20 @@ void vtkToonPolyDataSilhouetteExtractor::BuildEdgeTable(vtkPolyData* input)
   }
   std::sort(used.begin(),
     used.end(),
-    [](const UsedEdge& x, const UsedEdge& y) { return x.Points < y.Points; });
+    [](const UsedEdge& x, const UsedEdge& y)
+    { return x.Points < y.Points || (x.Points == y.Points && x.Polygon < y.Polygon); });
 
   const double creaseCos = std::cos(vtkMath::RadiansFromDegrees(this->FeatureAngle));
   for (size_t first = 0; first < used.size();)
   {
+    // The polygons on this edge; a polygon that repeats a point may use it twice.
     size_t last = first + 1;
+    size_t count = 1;
     while (last < used.size() && used[last].Points == used[first].Points)
     {
+      count += used[last].Polygon != used[last - 1].Polygon ? 1 : 0;
       ++last;
     }
-    const size_t count = last - first;
     if (count == 1)
     {
       internal.StaticEdges.push_back(Internals::StaticEdge{ used[first].Points, BorderEdge });
@@ -204,7 +207,7 @@ void vtkToonPolyDataSilhouetteExtractor::BuildEdgeTable(vtkPolyData* input)
     else
     {
       const vtkIdType p = used[first].Polygon;
-      const vtkIdType q = used[first + 1].Polygon;
+      const vtkIdType q = used[last - 1].Polygon;
       if (hasNormal[p] && hasNormal[q] &&
         vtkMath::Dot(normals[p].data(), normals[q].data()) < creaseCos)
       {

@@ -11,6 +11,9 @@ vtk_add_test_cxx(ToonVTKRenderingCxxTests tests
   TestToonOutlineSilhouette.cxx,NO_DATA
   TestToonOutlineHull.cxx,NO_DATA
   TestToonOutlineWidth.cxx,NO_VALID,NO_DATA,NO_OUTPUT
+  TestToonOutlineHiddenEdges.cxx,NO_VALID,NO_DATA,NO_OUTPUT
+  TestToonOutlineNoRebuild.cxx,NO_VALID,NO_DATA,NO_OUTPUT
+  TestToonOutlineBadInput.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   )
 vtk_test_cxx_executable(ToonVTKRenderingCxxTests tests RENDERING_FACTORY)
 target_include_directories(ToonVTKRenderingCxxTests

@@ -1,0 +1,250 @@
+// Moving the camera and changing widths neither rebuilds shaders nor re-runs the
+// view-independent pipeline stages.
+//
+// How shader builds are counted: vtkOpenGLPolyDataMapper calls every render pass on the
+// actor's vtkOpenGLRenderPass::RenderPasses() key each time it builds shader source, which
+// it does exactly when GetNeedToRebuildShaders() is true, and never otherwise. The test puts
+// its own small pass (BuildCounter) on each outline actor's key and counts those calls; the
+// hull actor's own pass counts the same way (GetShaderBuildCount()). The mapper's
+// UpdateShaderEvent, sent at every draw with the program in use, shows the program object
+// never changes either.
+//
+// The checks, in words, for a silhouette actor and a hull actor over 40 frames in which the
+// camera turns and dollies and the width mapping changes:
+// - the widths of the frames differ (so the test does change them);
+// - no shader source is built after the first frame, and each mapper draws with one program;
+// - the topology surface and the hull's normals are not recomputed (their modification
+//   times stay), the silhouette extractor's edge table is built once, while the extraction
+//   itself runs once per frame in which the camera moved and not in a frame where it did not;
+// - changing the value of a vtkShaderProperty custom uniform does not rebuild either (the
+//   approach the hull's uniforms could also take).
+#include "vtkActor.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCommand.h"
+#include "vtkInformation.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderPass.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkShaderProperty.h"
+#include "vtkSphereSource.h"
+#include "vtkToonHullActor.h"
+#include "vtkToonPolyDataSilhouetteExtractor.h"
+#include "vtkToonSilhouetteActor.h"
+#include "vtkUniforms.h"
+
+#include "vtkToonOutlineTestUtilities.h"
+
+#include <set>
+
+namespace
+{
+// Counts the shader-source builds of the actors it is attached to.
+class BuildCounter : public vtkOpenGLRenderPass
+{
+public:
+  static BuildCounter* New();
+  vtkTypeMacro(BuildCounter, vtkOpenGLRenderPass);
+  void Render(const vtkRenderState*) override {}
+  bool PostReplaceShaderValues(std::string&,
+    std::string&,
+    std::string&,
+    vtkAbstractMapper*,
+    vtkProp*) override
+  {
+    ++this->Builds;
+    return true;
+  }
+  int Builds = 0;
+};
+vtkStandardNewMacro(BuildCounter);
+
+void Attach(vtkActor* actor, BuildCounter* counter)
+{
+  vtkInformation* keys = actor->GetPropertyKeys();
+  if (!keys)
+  {
+    vtkNew<vtkInformation> newKeys;
+    actor->SetPropertyKeys(newKeys);
+    keys = newKeys;
+  }
+  keys->Append(vtkOpenGLRenderPass::RenderPasses(), counter);
+}
+
+struct ProgramLog
+{
+  std::set<void*> Programs;
+  int Draws = 0;
+};
+
+void LogProgram(vtkObject*, unsigned long, void* clientData, void* callData)
+{
+  auto* log = static_cast<ProgramLog*>(clientData);
+  log->Programs.insert(callData);
+  ++log->Draws;
+}
+
+struct ExecutionCount
+{
+  int Runs = 0;
+};
+
+void CountRun(vtkObject*, unsigned long, void* clientData, void*)
+{
+  ++static_cast<ExecutionCount*>(clientData)->Runs;
+}
+}
+
+int TestToonOutlineNoRebuild(int, char*[])
+{
+  if (toontest::SkipWithoutDisplay())
+  {
+    return toontest::SkipReturnCode;
+  }
+  vtkNew<vtkSphereSource> source;
+  source->SetThetaResolution(48);
+  source->SetPhiResolution(32);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(source->GetOutputPort());
+  vtkNew<vtkActor> shaded;
+  shaded->SetMapper(mapper);
+  vtkNew<vtkActor> shadedRight;
+  shadedRight->SetMapper(mapper);
+  shadedRight->SetPosition(1.5, 0.0, 0.0);
+
+  vtkNew<vtkToonSilhouetteActor> silhouette;
+  silhouette->SetShadedActor(shaded);
+  vtkNew<vtkToonHullActor> hull;
+  hull->SetShadedActor(shadedRight);
+  hull->SetWidthMapping(silhouette->GetWidthMapping());
+  silhouette->SetMaximumWidth(12.0);
+
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddActor(shaded);
+  renderer->AddActor(shadedRight);
+  renderer->AddActor(silhouette);
+  renderer->AddActor(hull);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(300, 300);
+  window->AddRenderer(renderer);
+  renderer->ResetCamera();
+
+  vtkNew<BuildCounter> silhouetteBuilds;
+  vtkNew<BuildCounter> hullBuilds;
+  Attach(silhouette, silhouetteBuilds);
+  Attach(hull, hullBuilds);
+
+  ProgramLog silhouettePrograms, hullPrograms;
+  vtkNew<vtkCallbackCommand> logSilhouette;
+  logSilhouette->SetCallback(LogProgram);
+  logSilhouette->SetClientData(&silhouettePrograms);
+  silhouette->GetMapper()->AddObserver(vtkCommand::UpdateShaderEvent, logSilhouette);
+  vtkNew<vtkCallbackCommand> logHull;
+  logHull->SetCallback(LogProgram);
+  logHull->SetClientData(&hullPrograms);
+  hull->GetMapper()->AddObserver(vtkCommand::UpdateShaderEvent, logHull);
+
+  ExecutionCount extractions;
+  vtkNew<vtkCallbackCommand> countExtraction;
+  countExtraction->SetCallback(CountRun);
+  countExtraction->SetClientData(&extractions);
+  silhouette->GetEdgeExtractor()->AddObserver(vtkCommand::StartEvent, countExtraction);
+
+  window->Render();
+  const int silhouetteFirst = silhouetteBuilds->Builds;
+  const int hullFirst = hullBuilds->Builds;
+  const int hullOwnFirst = hull->GetShaderBuildCount();
+  const vtkMTimeType topologyTime = silhouette->GetTopologySurface()->GetMTime();
+  const vtkMTimeType hullTopologyTime = hull->GetTopologySurface()->GetMTime();
+  const vtkMTimeType hullSurfaceTime = hull->GetHullSurface()->GetMTime();
+  auto* extractor =
+    vtkToonPolyDataSilhouetteExtractor::SafeDownCast(silhouette->GetEdgeExtractor());
+  const int tablesFirst = extractor ? extractor->GetEdgeTableBuildCount() : -1;
+  const int extractionsFirst = extractions.Runs;
+  silhouettePrograms = ProgramLog();
+  hullPrograms = ProgramLog();
+
+  constexpr int Frames = 40;
+  std::set<double> widths;
+  vtkCamera* camera = renderer->GetActiveCamera();
+  for (int frame = 0; frame < Frames; ++frame)
+  {
+    camera->Azimuth(4.0);
+    camera->Dolly(frame % 2 ? 1.03 : 0.99);
+    silhouette->GetWidthMapping()->SetK(6.0 + 0.2 * frame);
+    hull->SetDepthOffset(0.0001 + 0.00001 * frame);
+    renderer->ResetCameraClippingRange();
+    window->Render();
+    widths.insert(silhouette->GetLastWidth(renderer));
+    widths.insert(hull->GetLastWidth(renderer));
+  }
+  // One more frame without any change: no extraction.
+  const int extractionsBeforeStill = extractions.Runs;
+  window->Render();
+  const int stillExtractions = extractions.Runs - extractionsBeforeStill;
+
+  std::cout << "  " << widths.size() << " different widths over " << Frames << " frames\n"
+            << "  shader builds, first frame / after: silhouette " << silhouetteFirst << " / "
+            << silhouetteBuilds->Builds - silhouetteFirst << ", hull " << hullFirst << " / "
+            << hullBuilds->Builds - hullFirst << " (hull's own count " << hullOwnFirst << " / "
+            << hull->GetShaderBuildCount() - hullOwnFirst << ")\n"
+            << "  programs used after the first frame: silhouette "
+            << silhouettePrograms.Programs.size() << " in " << silhouettePrograms.Draws
+            << " draws, hull " << hullPrograms.Programs.size() << " in " << hullPrograms.Draws
+            << " draws\n"
+            << "  extractions: " << extractionsFirst << " in the first frame, "
+            << extractionsBeforeStill - extractionsFirst << " in " << Frames << " moving frames, "
+            << stillExtractions << " in a still frame; edge tables built: "
+            << (extractor ? extractor->GetEdgeTableBuildCount() : -1) << "\n";
+
+  bool ok = true;
+  ok &= toontest::Check(widths.size() > 20, "the widths change from frame to frame");
+  ok &= toontest::Check(silhouetteFirst >= 1 && hullFirst >= 1 && hullOwnFirst >= 1,
+    "the first frame builds the outlines' shaders");
+  ok &= toontest::Check(silhouetteBuilds->Builds == silhouetteFirst,
+    "turning, dollying and new widths never rebuild the silhouette actor's shaders");
+  ok &=
+    toontest::Check(hullBuilds->Builds == hullFirst && hull->GetShaderBuildCount() == hullOwnFirst,
+      "turning, dollying, new widths and depth offsets never rebuild the hull actor's shaders");
+  ok &=
+    toontest::Check(silhouettePrograms.Programs.size() == 1 && hullPrograms.Programs.size() == 1,
+      "each outline draws with one and the same shader program in every frame");
+  ok &= toontest::Check(silhouette->GetTopologySurface()->GetMTime() == topologyTime &&
+      hull->GetTopologySurface()->GetMTime() == hullTopologyTime,
+    "the topology surfaces (triangulate, merge) are not recomputed when the camera moves");
+  ok &= toontest::Check(hull->GetHullSurface()->GetMTime() == hullSurfaceTime,
+    "the hull's averaged normals are not recomputed when the camera moves");
+  ok &= toontest::Check(
+    extractor && extractor->GetEdgeTableBuildCount() == tablesFirst && tablesFirst == 1,
+    "the extractor's view-independent edge table is built once");
+  ok &= toontest::Check(extractions.Runs - extractionsFirst == Frames && stillExtractions == 0,
+    "the silhouette extraction runs once per camera move and not when nothing moved");
+
+  // The same property of vtkShaderProperty custom uniforms: a value change is no rebuild.
+  hull->GetShaderProperty()->AddVertexShaderReplacement("//VTK::CustomEnd::Impl",
+    true,
+    "//VTK::CustomEnd::Impl\n  if (toonTestValue < -1.0e30) { gl_Position.x += 1.0; }\n",
+    false);
+  hull->GetShaderProperty()->GetVertexCustomUniforms()->SetUniformf("toonTestValue", 0.0f);
+  window->Render();
+  const int withUniform = hullBuilds->Builds;
+  for (int frame = 0; frame < 10; ++frame)
+  {
+    hull->GetShaderProperty()->GetVertexCustomUniforms()->SetUniformf(
+      "toonTestValue", static_cast<float>(frame));
+    window->Render();
+  }
+  std::cout << "  hull builds with a custom uniform: " << withUniform - hullFirst << " to add it, "
+            << hullBuilds->Builds - withUniform << " for 10 new values\n";
+  ok &= toontest::Check(withUniform > hullFirst && hullBuilds->Builds == withUniform,
+    "adding a vtkShaderProperty custom uniform rebuilds once; new values never do");
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
