@@ -14,6 +14,7 @@ vtk_add_test_cxx(ToonVTKRenderingCxxTests tests
   TestToonOutlineHiddenEdges.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineNoRebuild.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineBadInput.cxx,NO_VALID,NO_DATA,NO_OUTPUT
+  TestToonOutlineTwoRenderers.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   )
 vtk_test_cxx_executable(ToonVTKRenderingCxxTests tests RENDERING_FACTORY)
 target_include_directories(ToonVTKRenderingCxxTests

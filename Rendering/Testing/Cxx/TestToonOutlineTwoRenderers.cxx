@@ -1,0 +1,159 @@
+// One outline actor shown in two renderers follows each renderer's camera, with no wiring:
+// the same torus with the same silhouette actor and the same cube with the same hull actor
+// are in a left and a right renderer, seen from the front and near on the left and from
+// above and farther on the right. The checks, in words:
+// - in each renderer, each outline's width is the mapping's value for that renderer's
+//   camera distance, and the two differ;
+// - in each viewport, the outline covers at least 95% of each object's contour there, so
+//   each renderer drew the silhouette of its own view;
+// - the silhouette extractor keeps one view per camera (2).
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCubeSource.h"
+#include "vtkNew.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSuperquadricSource.h"
+#include "vtkToonHullActor.h"
+#include "vtkToonPolyDataSilhouetteExtractor.h"
+#include "vtkToonSilhouetteActor.h"
+
+#include "vtkToonOutlineTestUtilities.h"
+
+#include <cmath>
+
+namespace
+{
+vtkSmartPointer<vtkActor> MakeActor(vtkAlgorithmOutput* port, double r, double g, double b)
+{
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(port);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(r, g, b);
+  return actor;
+}
+
+// Contour coverage of `shaded` inside one viewport.
+double ViewportCoverage(vtkRenderWindow* window,
+  vtkRenderer* renderer,
+  vtkActor* shaded,
+  const toonoutline::Mask& outline)
+{
+  const toonoutline::Mask object = toonoutline::ObjectMask(window, renderer, { shaded });
+  double viewport[4];
+  renderer->GetViewport(viewport);
+  const int x0 = static_cast<int>(viewport[0] * object.Width) + 2;
+  const int x1 = static_cast<int>(viewport[2] * object.Width) - 2;
+  std::vector<std::pair<int, int>> boundary;
+  for (const auto& p : toonoutline::Boundary(object))
+  {
+    if (p.first >= x0 && p.first < x1)
+    {
+      boundary.push_back(p);
+    }
+  }
+  return toonoutline::Coverage(boundary, outline, 2);
+}
+}
+
+int TestToonOutlineTwoRenderers(int, char*[])
+{
+  if (toontest::SkipWithoutDisplay())
+  {
+    return toontest::SkipReturnCode;
+  }
+  vtkNew<vtkCubeSource> cubeSource;
+  vtkNew<vtkSuperquadricSource> torusSource;
+  torusSource->ToroidalOn();
+  torusSource->SetThickness(0.4);
+  torusSource->SetThetaResolution(48);
+  torusSource->SetPhiResolution(24);
+  auto cube = MakeActor(cubeSource->GetOutputPort(), 0.9, 0.75, 0.2);
+  cube->SetPosition(-0.9, 0.0, 0.0);
+  cube->RotateY(30.0);
+  auto torus = MakeActor(torusSource->GetOutputPort(), 0.3, 0.8, 0.4);
+  torus->SetPosition(0.9, 0.0, 0.0);
+  torus->SetScale(0.7);
+  torus->RotateX(30.0);
+
+  // The silhouette actor on the smooth torus, whose lines all depend on the view (a cube's
+  // silhouette and crease lines together are all its edges from any side).
+  vtkNew<vtkToonHullActor> cubeOutline;
+  cubeOutline->SetShadedActor(cube);
+  vtkNew<vtkToonSilhouetteActor> torusOutline;
+  torusOutline->SetShadedActor(torus);
+  torusOutline->SetWidthMapping(cubeOutline->GetWidthMapping());
+  cubeOutline->GetWidthMapping()->SetK(20.0);
+  cubeOutline->SetMaximumWidth(8.0);
+  cubeOutline->SetOutlineColor(1.0, 0.0, 0.0);
+  torusOutline->SetOutlineColor(1.0, 0.0, 0.0);
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(600, 300);
+  vtkNew<vtkRenderer> left;
+  vtkNew<vtkRenderer> right;
+  left->SetViewport(0.0, 0.0, 0.5, 1.0);
+  right->SetViewport(0.5, 0.0, 1.0, 1.0);
+  for (vtkRenderer* renderer : { left.Get(), right.Get() })
+  {
+    renderer->SetBackground(1.0, 1.0, 1.0);
+    renderer->AddActor(cube);
+    renderer->AddActor(torus);
+    renderer->AddActor(cubeOutline);
+    renderer->AddActor(torusOutline);
+    window->AddRenderer(renderer);
+  }
+  left->GetActiveCamera()->SetPosition(0.0, 1.0, 5.0);
+  right->GetActiveCamera()->SetPosition(0.0, 7.5, 3.0);
+  for (vtkRenderer* renderer : { left.Get(), right.Get() })
+  {
+    renderer->GetActiveCamera()->SetFocalPoint(0.0, 0.0, 0.0);
+    renderer->GetActiveCamera()->SetViewUp(0.0, 1.0, 0.0);
+    renderer->GetActiveCamera()->OrthogonalizeViewUp();
+    renderer->ResetCameraClippingRange();
+  }
+
+  const toontest::Image image = toontest::Capture(window);
+  const toontest::RGB red = { 255, 0, 0 };
+  const toonoutline::Mask outline = toonoutline::MaskOf(image, toonoutline::IsColour(red));
+
+  bool ok = true;
+  const char* sides[] = { "left", "right" };
+  double cubeWidths[2], torusWidths[2];
+  int side = 0;
+  for (vtkRenderer* renderer : { left.Get(), right.Get() })
+  {
+    vtkCamera* camera = renderer->GetActiveCamera();
+    cubeWidths[side] = cubeOutline->GetLastWidth(renderer);
+    torusWidths[side] = torusOutline->GetLastWidth(renderer);
+    const double cubeExpected = cubeOutline->ComputeWidth(
+      vtkToonDistanceMapping::ComputeDistance(cube, camera, vtkToonDistanceMapping::BoundsCenter));
+    const double torusExpected = torusOutline->ComputeWidth(
+      vtkToonDistanceMapping::ComputeDistance(torus, camera, vtkToonDistanceMapping::BoundsCenter));
+    const double cubeCoverage = ViewportCoverage(window, renderer, cube, outline);
+    const double torusCoverage = ViewportCoverage(window, renderer, torus, outline);
+    std::cout << "  " << sides[side] << ": cube width " << cubeWidths[side] << " px, torus width "
+              << torusWidths[side] << " px; contour covered: cube " << 100.0 * cubeCoverage
+              << "%, torus " << 100.0 * torusCoverage << "%\n";
+    ok &= toontest::Check(std::abs(cubeWidths[side] - cubeExpected) < 1e-9 &&
+        std::abs(torusWidths[side] - torusExpected) < 1e-9,
+      std::string("in the ") + sides[side] + " renderer the widths follow its own camera");
+    ok &= toontest::Check(cubeCoverage >= 0.95 && torusCoverage >= 0.95,
+      std::string("in the ") + sides[side] +
+        " viewport both outlines cover at least 95% of their object's contour");
+    ++side;
+  }
+  ok &= toontest::Check(std::abs(cubeWidths[0] - cubeWidths[1]) > 1.0 &&
+      std::abs(torusWidths[0] - torusWidths[1]) > 1.0,
+    "the near (left) and far (right) views give different widths");
+  auto* extractor =
+    vtkToonPolyDataSilhouetteExtractor::SafeDownCast(torusOutline->GetEdgeExtractor());
+  ok &= toontest::Check(extractor && extractor->GetNumberOfCachedViews() == 2,
+    "the silhouette extractor keeps one view per camera");
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
