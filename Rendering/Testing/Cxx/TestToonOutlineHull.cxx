@@ -7,6 +7,8 @@
 // - there is no gap: next to every contour pixel, on the outside, there is outline, never
 //   background; this is checked on the concave torus and L-shape too, and at the cube's hard
 //   corners, where hulls extruded along split normals crack open;
+// - the same cube's hull made from its unmerged surface (split normals) does crack open at
+//   the corners, so the check above can see cracks;
 // - after the camera turns by 90 degrees the outline pixels change, and both checks above
 //   still hold;
 // - the picture matches the baseline TestToonOutlineHull.png.
@@ -171,6 +173,30 @@ int TestToonOutlineHull(int argc, char* argv[])
     lSource->GetOutput()->GetNumberOfStrips() > 0, "the L-shape's sides are triangle strips");
   ok &= checkContour("(front view)");
   const toontest::Image before = toontest::Capture(window);
+
+  // The control: the cube's hull from the cube source's own surface, whose 24 points carry
+  // split normals, cracks open at the corners.
+  {
+    vtkNew<vtkToonHullActor> split;
+    split->SetShadedActor(cube);
+    split->SetTopologyInputConnection(cubeSource->GetOutputPort());
+    split->SetWidthMapping(outlines[0]->GetWidthMapping());
+    split->SetOutlineColor(1.0, 0.0, 0.0);
+    outlines[0]->VisibilityOff();
+    renderer->AddActor(split);
+    const toontest::Image cracked = toontest::Capture(window);
+    renderer->RemoveActor(split);
+    outlines[0]->VisibilityOn();
+    const toonoutline::Mask object = toonoutline::ObjectMask(window, renderer, { cube });
+    const auto boundary = toonoutline::Boundary(object);
+    const int gaps =
+      toonoutline::CountGaps(boundary, object, cracked, toonoutline::IsColour(white, 0));
+    std::cout << "  cube hull along split normals: " << gaps
+              << " contour pixels next to background\n";
+    ok &= toontest::Check(gaps > 0,
+      "control: a hull extruded along the split normals of the unmerged cube has gaps, which "
+      "the averaged normals close");
+  }
 
   camera->Elevation(90.0);
   camera->OrthogonalizeViewUp();

@@ -8,6 +8,7 @@
 //   has borders, the cube and the cylinder creases;
 // - after the camera turns by 90 degrees the outline pixels and the silhouette edges change,
 //   and the outline still covers the contour;
+// - a topology surface given with SetTopologyInputData is used as given;
 // - a cylinder given as triangle strips gives the same edges as the one given as polygons;
 // - the picture matches the baseline TestToonOutlineSilhouette.png.
 #include "vtkActor.h"
@@ -216,6 +217,26 @@ int TestToonOutlineSilhouette(int argc, char* argv[])
     ok &= toontest::Check(kinds[vtkToonEdgeExtractor::BorderEdge] >= 48,
       "unmerged, the cylinder's split cap rims would be borders (the merge is what removes "
       "them)");
+  }
+
+  // A topology input is used as given, not merged again: the cylinder source's own surface
+  // (split at the caps) as topology data brings the borders back; nullptr removes it.
+  {
+    vtkNew<vtkTriangleFilter> triangles;
+    triangles->SetInputConnection(cylinderSource->GetOutputPort());
+    triangles->Update();
+    outlines[0]->SetTopologyInputData(triangles->GetOutput());
+    toontest::Capture(window);
+    const auto given = CountKinds(outlines[0]->GetLines());
+    outlines[0]->SetTopologyInputData(nullptr);
+    toontest::Capture(window);
+    const auto back = CountKinds(outlines[0]->GetLines());
+    std::cout << "  cylinder with its unmerged surface as topology data: " << Describe(given)
+              << "; without: " << Describe(back) << "\n";
+    ok &= toontest::Check(
+      given[vtkToonEdgeExtractor::BorderEdge] >= 48 && back[vtkToonEdgeExtractor::BorderEdge] == 0,
+      "SetTopologyInputData uses the surface as given; nullptr goes back to merging the "
+      "shaded actor's input");
   }
 
   // Turn the camera by 90 degrees, up over the objects (a turn about the vertical would
