@@ -9,6 +9,7 @@
 //   corners, where hulls extruded along split normals crack open;
 // - the same cube's hull made from its unmerged surface (split normals) does crack open at
 //   the corners, so the check above can see cracks;
+// - an inside-out copy of the L-shape has no hull until AutoOrientNormals is on;
 // - after the camera turns by 90 degrees the outline pixels change, and both checks above
 //   still hold;
 // - the picture matches the baseline TestToonOutlineHull.png.
@@ -25,6 +26,7 @@
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkReverseSense.h"
 #include "vtkSuperquadricSource.h"
 #include "vtkToonHullActor.h"
 #include "vtkToonOutline.h"
@@ -196,6 +198,42 @@ int TestToonOutlineHull(int argc, char* argv[])
     ok &= toontest::Check(gaps > 0,
       "control: a hull extruded along the split normals of the unmerged cube has gaps, which "
       "the averaged normals close");
+  }
+
+  // An inside-out L-shape (winding and normals reversed): front-face culling then keeps the
+  // wrong side, until the hull orients its normals (AutoOrientNormals).
+  {
+    vtkNew<vtkReverseSense> reverse;
+    reverse->SetInputConnection(lSource->GetOutputPort());
+    reverse->ReverseCellsOn();
+    reverse->ReverseNormalsOn();
+    auto insideOut = MakeActor(reverse->GetOutputPort(), 0.3, 0.6, 0.9);
+    insideOut->SetUserMatrix(lShape->GetMatrix());
+    vtkNew<vtkToonHullActor> insideOutHull;
+    insideOutHull->SetShadedActor(insideOut);
+    insideOutHull->SetWidthMapping(outlines[2]->GetWidthMapping());
+    insideOutHull->SetOutlineColor(1.0, 0.0, 0.0);
+    lShape->VisibilityOff();
+    renderer->AddActor(insideOut);
+    renderer->AddActor(insideOutHull);
+    const toonoutline::Mask object = toonoutline::ObjectMask(window, renderer, { insideOut });
+    const auto boundary = toonoutline::Boundary(object);
+    auto coverage = [&]()
+    {
+      const toontest::Image image = toontest::Capture(window);
+      return toonoutline::Coverage(
+        boundary, toonoutline::MaskOf(image, toonoutline::IsColour(red)), 2);
+    };
+    const double wrong = coverage();
+    insideOutHull->AutoOrientNormalsOn();
+    const double oriented = coverage();
+    std::cout << "  inside-out L-shape: " << 100.0 * wrong << "% covered as given, "
+              << 100.0 * oriented << "% with AutoOrientNormals\n";
+    ok &= toontest::Check(wrong < 0.5 && oriented >= 0.95,
+      "an inside-out closed surface gets its hull back with AutoOrientNormals");
+    renderer->RemoveActor(insideOut);
+    renderer->RemoveActor(insideOutHull);
+    lShape->VisibilityOn();
   }
 
   camera->Elevation(90.0);
