@@ -249,6 +249,7 @@ bool vtkToonOutlineActor::Synchronize()
     }
     return false;
   }
+  internal.WarnedNotPolyData = false;
   internal.DropArrays->SetInputConnection(source);
 
   vtkMatrix4x4* matrix = shaded->GetMatrix();
@@ -360,7 +361,7 @@ double vtkToonOutlineActor::GetLastDistance(vtkRenderer* renderer) const
 }
 
 //------------------------------------------------------------------------------
-int vtkToonOutlineActor::RenderOpaqueGeometry(vtkViewport* viewport)
+bool vtkToonOutlineActor::BeginDraw(vtkViewport* viewport)
 {
   vtkRenderer* renderer = vtkRenderer::SafeDownCast(viewport);
   vtkActor* shaded = this->Internal->Shaded;
@@ -368,18 +369,35 @@ int vtkToonOutlineActor::RenderOpaqueGeometry(vtkViewport* viewport)
   if (!renderer || !shaded || !shaded->GetVisibility() || !renderer->IsActiveCameraCreated() ||
     !this->Synchronize())
   {
-    return 0;
+    return false;
   }
   vtkCamera* camera = renderer->GetActiveCamera();
   const double distance =
     vtkToonDistanceMapping::ComputeDistance(shaded, camera, this->ReferencePoint);
   const double width = this->ComputeWidth(distance);
   this->Internal->Record(renderer, std::isfinite(distance) ? distance : -1.0, width);
-  if (!this->PrepareDraw(renderer, camera, width))
+  return this->PrepareDraw(renderer, camera, width);
+}
+
+//------------------------------------------------------------------------------
+int vtkToonOutlineActor::RenderOpaqueGeometry(vtkViewport* viewport)
+{
+  // vtkActor draws in this pass only when the outline is opaque.
+  if (!this->GetIsOpaque() || !this->BeginDraw(viewport))
   {
     return 0;
   }
   return this->Superclass::RenderOpaqueGeometry(viewport);
+}
+
+//------------------------------------------------------------------------------
+int vtkToonOutlineActor::RenderTranslucentPolygonalGeometry(vtkViewport* viewport)
+{
+  if (this->GetIsOpaque() || !this->BeginDraw(viewport))
+  {
+    return 0;
+  }
+  return this->Superclass::RenderTranslucentPolygonalGeometry(viewport);
 }
 
 //------------------------------------------------------------------------------

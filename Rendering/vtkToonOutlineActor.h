@@ -135,11 +135,15 @@ public:
   double GetLastDistance(vtkRenderer* renderer = nullptr) const;
   ///@}
 
+  ///@{
   /**
-   * Draws the outline for this renderer's camera; draws nothing, and returns 0, without a
-   * shaded actor, while it is hidden, before the renderer has a camera, or without input.
+   * Draw the outline for this renderer's camera, in the opaque pass or, when the outline's
+   * opacity is below 1, in the translucent one. Nothing is drawn, and 0 returned, without
+   * a shaded actor, while it is hidden, before the renderer has a camera, or without input.
    */
   int RenderOpaqueGeometry(vtkViewport* viewport) override;
+  int RenderTranslucentPolygonalGeometry(vtkViewport* viewport) override;
+  ///@}
 
   /**
    * The shaded actor's world bounds as the topology surface gives them; uninitialized when
@@ -156,6 +160,12 @@ protected:
    * renderer's camera and the width for it. Returns false to skip the draw.
    */
   virtual bool PrepareDraw(vtkRenderer* renderer, vtkCamera* camera, double width) = 0;
+
+  /**
+   * Everything before a draw: the checks, Synchronize(), the width for this renderer's
+   * camera, its record, PrepareDraw(). Returns false when nothing is to be drawn.
+   */
+  bool BeginDraw(vtkViewport* viewport);
 
   /**
    * The output port of the topology surface, for the subclass's own stages. It changes

@@ -9,6 +9,7 @@
 //   and does not create a camera; no shaded actor, a null one, a deleted one, an actor
 //   without mapper or input: nothing is drawn, no error;
 // - a composite input is refused with one warning, not one per frame;
+// - a translucent outline is drawn (in the translucent pass) and follows the camera;
 // - vtkToonOutline: kinds to and from strings, AddOutline with None, a null renderer or
 //   actor, or an unknown kind;
 // - null mappings and extractors are refused; widths outside [1, 64] are clamped, with a
@@ -23,6 +24,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSphereSource.h"
@@ -281,6 +283,39 @@ int TestToonOutlineBadInput(int, char*[])
       "an actor without mapper, or a mapper without input, gives no surface");
     ok &= quiet("no camera, no actor, deleted or incomplete actors: no error or warning");
     renderer->RemoveAllViewProps();
+  }
+
+  // A translucent outline is drawn in the translucent pass, prepared the same way.
+  {
+    vtkNew<vtkSphereSource> sphere;
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(sphere->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    vtkNew<vtkToonHullActor> outline;
+    outline->SetShadedActor(actor);
+    outline->SetOutlineColor(1.0, 0.0, 0.0);
+    outline->GetProperty()->SetOpacity(0.5);
+    renderer->AddActor(actor);
+    renderer->AddActor(outline);
+    renderer->SetBackground(1.0, 1.0, 1.0);
+    renderer->ResetCamera();
+    window->Render();
+    const double first = outline->GetLastWidth(renderer);
+    renderer->GetActiveCamera()->Dolly(1.5);
+    renderer->ResetCameraClippingRange();
+    const toontest::Image image = toontest::Capture(window);
+    const double second = outline->GetLastWidth(renderer);
+    const int reddish = toontest::CountPixels(image,
+      toontest::Region{ 0, 0, 200, 200 },
+      [](const toontest::RGB& p) { return p[0] > 200 && p[1] > 100 && p[1] < 160 && p[2] < 160; });
+    std::cout << "  translucent hull: widths " << first << " then " << second << " px, " << reddish
+              << " half-red pixels\n";
+    ok &= toontest::Check(first > 0.0 && second > first && reddish > 50,
+      "a translucent outline is drawn, blended, and follows the camera");
+    ok &= quiet("translucent outline: no error or warning");
+    renderer->RemoveAllViewProps();
+    renderer->SetBackground(0.0, 0.0, 0.0);
   }
 
   // Composite input: refused once, with a warning.
