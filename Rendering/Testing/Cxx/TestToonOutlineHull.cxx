@@ -11,7 +11,7 @@
 //   the corners, so the check above can see cracks;
 // - an inside-out copy of the L-shape has no hull until AutoOrientNormals is on;
 // - after the camera turns by 90 degrees the outline pixels change, and both checks above
-//   still hold;
+//   still hold, and so they do with a parallel projection;
 // - the picture matches the baseline TestToonOutlineHull.png.
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -250,6 +250,11 @@ int TestToonOutlineHull(int argc, char* argv[])
   ok &= checkContour("(after the turn)");
   camera->SetPosition(0.0, 2.0, 9.0);
   camera->SetViewUp(0.0, 1.0, 0.0);
+  camera->ParallelProjectionOn();
+  camera->SetParallelScale(2.5);
+  renderer->ResetCameraClippingRange();
+  ok &= checkContour("(parallel projection)");
+  camera->ParallelProjectionOff();
   renderer->ResetCameraClippingRange();
 
   for (auto& outline : outlines)

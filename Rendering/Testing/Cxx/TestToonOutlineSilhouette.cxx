@@ -7,7 +7,7 @@
 //   points (the same surfaces unmerged would have borders at every split); the cut sphere
 //   has borders, the cube and the cylinder creases;
 // - after the camera turns by 90 degrees the outline pixels and the silhouette edges change,
-//   and the outline still covers the contour;
+//   and the outline still covers the contour, as it does with a parallel projection;
 // - a topology surface given with SetTopologyInputData is used as given;
 // - a cylinder given as triangle strips gives the same edges as the one given as polygons;
 // - the picture matches the baseline TestToonOutlineSilhouette.png.
@@ -260,6 +260,11 @@ int TestToonOutlineSilhouette(int argc, char* argv[])
   ok &= checkCoverage("(after the turn)");
   camera->SetPosition(0.0, 2.0, 9.0);
   camera->SetViewUp(0.0, 1.0, 0.0);
+  camera->ParallelProjectionOn();
+  camera->SetParallelScale(2.5);
+  renderer->ResetCameraClippingRange();
+  ok &= checkCoverage("(parallel projection)");
+  camera->ParallelProjectionOff();
   renderer->ResetCameraClippingRange();
 
   // Triangle strips: the same cylinder, stripped, gives the same edges.
