@@ -27,9 +27,10 @@
  * Caveats: the winding of the surface decides what is culled, so the surface must be
  * consistently oriented with its normals pointing out (AutoOrientNormals can orient a
  * closed surface). An open surface has no back faces beyond its border, so borders get no
- * outline; use vtkToonSilhouetteActor for open surfaces. Along a straight hard edge the
- * averaged normal points diagonally, so the outline there is narrower than the width
- * (about 0.7 times it beside a cube's edge) and full width at the corner.
+ * outline; use vtkToonSilhouetteActor for open surfaces. At the ends of a straight hard edge
+ * the averaged normal points diagonally, so the outline beside such an edge can be narrower
+ * than the width (the extrusion is not square to the edge), while it is the full width at
+ * the corner.
  */
 #ifndef vtkToonHullActor_h
 #define vtkToonHullActor_h

@@ -24,9 +24,11 @@
  * 255) and by VTK's wide-line geometry shader otherwise. A new width does not rebuild a
  * shader unless it crosses one of those limits (one pixel, the hardware's widest line).
  *
- * Caveat: on a smooth, finely tessellated surface the part of a wide line on the inside of
- * the silhouette can be hidden where the surface turns towards the viewer, so silhouettes
- * look about half as wide as borders and creases of the same width.
+ * Caveat: the inner half of a wide silhouette line lies over the surface next to the
+ * silhouette, which turns towards the viewer there and so is nearer than the line and hides
+ * it. Silhouettes show about their outer half; borders and creases on faces seen from the
+ * front show their whole width. vtkToonHullActor draws silhouettes at full width outside
+ * the object.
  */
 #ifndef vtkToonSilhouetteActor_h
 #define vtkToonSilhouetteActor_h
