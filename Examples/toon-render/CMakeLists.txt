@@ -5,13 +5,15 @@ add_executable(toon-render
   toon-render.cxx
   ToonRenderColorMaps.cxx
   ToonRenderColorMaps.h
+  ToonRenderCrashGuard.cxx
+  ToonRenderCrashGuard.h
   ToonRenderError.h
+  ToonRenderFileChecks.cxx
+  ToonRenderFileChecks.h
   ToonRenderLoader.cxx
   ToonRenderLoader.h
   ToonRenderOptions.cxx
   ToonRenderOptions.h
-  ToonRenderOutline.cxx
-  ToonRenderOutline.h
   ToonRenderOutput.cxx
   ToonRenderOutput.h
   ToonRenderProgress.cxx
@@ -44,7 +46,8 @@ target_link_libraries(toon-render
     ToonVTK::FiltersToon
     ToonVTK::RenderingToon
     ${toon_render_vtk_modules}
-    Threads::Threads)
+    Threads::Threads
+    ${CMAKE_DL_LIBS})
 
 # The object factories of the rendering modules (the OpenGL render window, the X
 # interactor) register only in executables that ask for them.

@@ -1,6 +1,7 @@
 #include "ToonRenderLoader.h"
 
 #include "ToonRenderError.h"
+#include "ToonRenderFileChecks.h"
 #include "ToonRenderProgress.h"
 #include "vtkToonRenderOutputWindow.h"
 
@@ -41,10 +42,14 @@ constexpr int BuiltInTeapotResolution = 16;
 /// Makes a reader for a file, or returns nullptr and says why it cannot read it.
 using ReaderMaker = std::function<vtkSmartPointer<vtkAlgorithm>(const std::string&, std::string&)>;
 
+/// Finds what a reader would not survive in a file (ToonRenderFileChecks.h): "" when fine.
+using FileCheck = std::string (*)(const std::string&);
+
 struct Format
 {
   FileFormat Info;
   ReaderMaker Make;
+  FileCheck Check = nullptr;
 };
 
 template<class Reader>
@@ -104,9 +109,8 @@ const std::vector<Format>& Formats()
     { { ".vtm", "VTK XML multiblock data set" },
       XMLReader<vtkXMLMultiBlockDataReader>("MultiBlockDataSet") },
     { { ".vtk", "VTK legacy file, any data set" }, PlainReader<vtkGenericDataObjectReader>() },
-    { { ".stl", "STL, ASCII or binary" }, PlainReader<vtkSTLReader>() },
-    { { ".ply", "PLY, ASCII or binary" },
-      CheckedReader<vtkPLYReader>("not a PLY file (no 'ply' header)") },
+    { { ".stl", "STL, ASCII or binary" }, PlainReader<vtkSTLReader>(), CheckSTLFile },
+    { { ".ply", "PLY, ASCII or binary" }, PlainReader<vtkPLYReader>(), CheckPLYFile },
     { { ".obj", "Wavefront OBJ" }, PlainReader<vtkOBJReader>() },
     { { ".off", "Object File Format" },
       CheckedReader<vtkOFFReader>("not an OFF file (no OFF, COFF, NOFF or CNOFF header)") },
@@ -131,6 +135,29 @@ std::string KnownExtensions()
     list += (list.empty() ? "" : " ") + std::string(format.Info.Extension);
   }
   return list;
+}
+
+/**
+ * Warnings that mean a reader did not get the data its file declares. VTK's legacy reader,
+ * for one, only warns when a file ends before its arrays do, and hands back what it got.
+ */
+bool IsReadFailure(const std::string& warning)
+{
+  static const char* const failures[] = { "Error reading",
+    "Premature EOF",
+    "mismatch of datasize",
+    "Unrecognized",
+    "Cannot read",
+    "Unable to read",
+    "Unexpected end" };
+  for (const char* failure : failures)
+  {
+    if (warning.find(failure) != std::string::npos)
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 /// Runs the algorithm's pipeline; false when an algorithm in it failed.
@@ -204,6 +231,15 @@ Input Loader::Load(const std::string& path)
     throw Error("cannot read " + name + ": the file is empty (0 bytes)");
   }
 
+  if (format->Check)
+  {
+    const std::string problem = format->Check(path);
+    if (!problem.empty())
+    {
+      throw Error("cannot read " + name + ": " + problem);
+    }
+  }
+
   this->Messages->Clear();
   std::string whyNot;
   vtkSmartPointer<vtkAlgorithm> reader = format->Make(path, whyNot);
@@ -221,6 +257,13 @@ Input Loader::Load(const std::string& path)
     step.Watch(reader);
     this->Messages->Watch(reader);
     const bool ok = Run(reader);
+    for (const auto& warning : this->Messages->GetWarnings())
+    {
+      if (IsReadFailure(warning))
+      {
+        throw Error("cannot read " + name + ": " + warning);
+      }
+    }
     this->ThrowIfErrors("cannot read " + name);
     if (!ok)
     {

@@ -8,6 +8,7 @@
 #include "vtkNamedColors.h"
 #include "vtkNew.h"
 #include "vtkToonDistanceMapping.h"
+#include "vtkToonOutlineActor.h"
 
 #include <algorithm>
 #include <cctype>
@@ -202,6 +203,9 @@ const std::vector<Spec>& Specs()
   static const std::string bandLimits =
     std::to_string(vtkDistanceBinnedToonPainter::MinimumBandCount) + " to " +
     std::to_string(vtkDistanceBinnedToonPainter::MaximumBandCount);
+  static const double lowestWidth = vtkToonOutlineActor::LowestWidth;
+  static const double highestWidth = vtkToonOutlineActor::HighestWidth;
+  static const std::string widthLimits = Show(lowestWidth) + " to " + Show(highestWidth);
   static const std::vector<Spec> specs = {
     // Output
     { "--output",
@@ -321,6 +325,13 @@ const std::vector<Spec>& Specs()
       "... and F scene sizes further right",
       [](O& o, S v) { o.SideStep = ParseNumber("--side-step", v); },
       [](const O& o) { return Show(o.SideStep); } },
+    { "--keep-sizes",
+      nullptr,
+      nullptr,
+      "Several inputs",
+      "keep each input at its own size, instead of scaling each to the size of the largest",
+      [](O& o, S) { o.KeepSizes = true; },
+      [](const O& o) { return o.KeepSizes ? "on" : "off"; } },
     // Look
     { "--background",
       nullptr,
@@ -487,16 +498,29 @@ const std::vector<Spec>& Specs()
       nullptr,
       "PX",
       "Outline",
-      "the thinnest line, in pixels",
-      [](O& o, S v) { o.MinWidth = ParsePositive("--min-width", v); },
+      "the thinnest line, in pixels, " + widthLimits,
+      [](O& o, S v)
+      { o.MinWidth = ParseNumber("--min-width", v, lowestWidth, highestWidth, widthLimits); },
       [](const O& o) { return Show(o.MinWidth); } },
     { "--max-width",
       nullptr,
       "PX",
       "Outline",
-      "the thickest line, in pixels",
-      [](O& o, S v) { o.MaxWidth = ParsePositive("--max-width", v); },
+      "the thickest line, in pixels, " + widthLimits,
+      [](O& o, S v)
+      { o.MaxWidth = ParseNumber("--max-width", v, lowestWidth, highestWidth, widthLimits); },
       [](const O& o) { return Show(o.MaxWidth); } },
+    { "--outline-color",
+      nullptr,
+      "COLOR",
+      "Outline",
+      "the colour of the outline",
+      [](O& o, S v)
+      {
+        ParseColor("--outline-color", v);
+        o.OutlineColor = v;
+      },
+      [](const O& o) { return o.OutlineColor; } },
   };
   return specs;
 }

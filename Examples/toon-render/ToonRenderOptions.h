@@ -50,6 +50,7 @@ struct Options
   // just touching.
   double DepthStep = 3.0;
   double SideStep = 1.0;
+  bool KeepSizes = false; // else each input is scaled to the size of the largest
 
   // Look
   std::string Background = "white";
@@ -75,6 +76,7 @@ struct Options
   double WidthK = 5.0;
   double MinWidth = 1.0;
   double MaxWidth = 4.0;
+  std::string OutlineColor = "black";
 };
 
 /**

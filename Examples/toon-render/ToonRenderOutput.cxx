@@ -1,5 +1,6 @@
 #include "ToonRenderOutput.h"
 
+#include "ToonRenderCrashGuard.h"
 #include "ToonRenderError.h"
 #include "ToonRenderOptions.h"
 #include "ToonRenderProgress.h"
@@ -21,6 +22,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <dlfcn.h>
 #include <string>
 #include <unistd.h>
 
@@ -28,6 +30,28 @@ namespace toonrender
 {
 namespace
 {
+/**
+ * Opens a connection to the X display that stays open until the process ends. Xvfb (and
+ * any X server started without -noreset) resets itself when its last client disconnects,
+ * and refuses connections while it does; vtkToonRenderEnvironment's probe connects and
+ * disconnects, and VTK's render window, connecting right after, then fails and aborts the
+ * process. Holding a connection from before the probe until the window exists avoids that.
+ * Returns false when the display cannot be opened.
+ */
+bool HoldXDisplay()
+{
+  static void* connection = nullptr;
+  if (connection)
+  {
+    return true;
+  }
+  void* x11 = dlopen("libX11.so.6", RTLD_LAZY | RTLD_LOCAL);
+  using OpenDisplay = void* (*)(const char*);
+  auto openDisplay = x11 ? reinterpret_cast<OpenDisplay>(dlsym(x11, "XOpenDisplay")) : nullptr;
+  connection = openDisplay ? openDisplay(nullptr) : nullptr;
+  return connection != nullptr; // libX11 stays loaded while the connection is open
+}
+
 std::string FolderOf(const std::string& path)
 {
   const std::string folder = vtksys::SystemTools::GetFilenamePath(path);
@@ -76,6 +100,7 @@ void WritePicture(vtkRenderWindow* window,
   const std::string& output = options.Output;
   const std::string temporary = FolderOf(output) + "/." +
     vtksys::SystemTools::GetFilenameName(output) + "." + std::to_string(getpid()) + ".tmp";
+  crashguard::SetTemporaryFile(temporary);
   vtkNew<vtkPNGWriter> writer;
   writer->SetInputConnection(grab->GetOutputPort());
   writer->SetFileName(temporary.c_str());
@@ -83,14 +108,20 @@ void WritePicture(vtkRenderWindow* window,
   if (messages->HasErrors() || writer->GetErrorCode() != 0)
   {
     std::remove(temporary.c_str());
+    crashguard::SetTemporaryFile("");
     throw Error("cannot write " + Quote(output) + ": " +
       (messages->HasErrors() ? messages->GetErrors().front()
                              : std::string("the PNG writer failed")));
   }
-  if (std::rename(temporary.c_str(), output.c_str()) != 0)
+  const bool renamed = std::rename(temporary.c_str(), output.c_str()) == 0;
+  const std::string why = renamed ? "" : std::strerror(errno);
+  if (!renamed)
   {
-    const std::string why = std::strerror(errno);
     std::remove(temporary.c_str());
+  }
+  crashguard::SetTemporaryFile("");
+  if (!renamed)
+  {
     throw Error("cannot write " + Quote(output) + ": " + why);
   }
 }
@@ -125,9 +156,14 @@ void CheckCanRender(const Options& options)
                 "only (" +
       backend + ")");
   }
-  if (!vtkToonRenderEnvironment::CanRender())
+  const bool haveDisplay = backend != "X" || HoldXDisplay();
+  if (!haveDisplay || !vtkToonRenderEnvironment::CanRender())
   {
-    const std::string why = vtkToonRenderEnvironment::GetCannotRenderReason();
+    std::string why = vtkToonRenderEnvironment::GetCannotRenderReason();
+    if (why.empty())
+    {
+      why = "cannot connect to the X display";
+    }
     throw Error(
       (options.Interactive ? "--interactive needs a display: " : "cannot render: ") + why);
   }

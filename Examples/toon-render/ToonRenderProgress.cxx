@@ -1,5 +1,7 @@
 #include "ToonRenderProgress.h"
 
+#include "ToonRenderCrashGuard.h"
+
 #include "vtkAlgorithm.h"
 #include "vtkCommand.h"
 
@@ -37,6 +39,7 @@ Progress::Step::Step(Progress& progress, std::string what)
   , What(std::move(what))
   , Start(Clock::now())
 {
+  crashguard::SetStep(this->What);
   this->Watchdog = std::thread(
     [this]()
     {
@@ -65,6 +68,7 @@ Progress::Step::~Step()
   }
   this->Finished.notify_all();
   this->Watchdog.join();
+  crashguard::SetStep("");
   if (this->Announced)
   {
     std::ostringstream line;

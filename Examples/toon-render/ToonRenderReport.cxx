@@ -113,8 +113,10 @@ void WriteJsonReport(std::ostream& out,
     const ActorState& s = states[i];
     out << (i ? ",\n" : "\n") << "    { \"name\": " << String(s.Name)
         << ", \"file\": " << (s.File.empty() ? "null" : String(s.File))
-        << ", \"dataType\": " << String(s.DataType) << ", \"points\": " << s.Points
-        << ", \"triangles\": " << s.Triangles << ", \"distance\": " << Number(s.Distance)
+        << ", \"dataType\": " << String(s.DataType)
+        << ", \"colorArray\": " << (s.ColorArray.empty() ? "null" : String(s.ColorArray))
+        << ", \"points\": " << s.Points << ", \"triangles\": " << s.Triangles
+        << ", \"scale\": " << Number(s.Scale) << ", \"distance\": " << Number(s.Distance)
         << ", \"relativeDistance\": " << Number(s.Distance / scene.GetDistanceUnit())
         << ", \"bands\": " << (s.Bands >= 0.0 ? Number(s.Bands) : "null")
         << ", \"lineWidth\": " << (s.LineWidth >= 0.0 ? Number(s.LineWidth) : "null")

@@ -2,7 +2,6 @@
 
 #include "ToonRenderColorMaps.h"
 #include "ToonRenderError.h"
-#include "ToonRenderOutline.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -12,6 +11,7 @@
 #include "vtkLight.h"
 #include "vtkLookupTable.h"
 #include "vtkMath.h"
+#include "vtkMatrix4x4.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -19,6 +19,8 @@
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkToonDistanceMapping.h"
+#include "vtkToonOutline.h"
+#include "vtkToonOutlineActor.h"
 #include "vtkToonSurfaceFilter.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -68,7 +70,9 @@ struct Scene::Item
   Input Source;
   vtkNew<vtkPolyDataMapper> Mapper;
   vtkNew<vtkActor> Actor;
-  std::unique_ptr<Outline> Lines;
+  vtkSmartPointer<vtkToonOutlineActor> Outline;
+  /// The array it is coloured by, "point:NAME" or "cell:NAME"; empty for the solid colour.
+  std::string ColorArray;
   /// Half the extent of the surface across the view, up the view and along it.
   double HalfExtent[3] = { 0.0, 0.0, 0.0 };
 };
@@ -198,6 +202,7 @@ void Scene::ColorByArray()
       mapper->SetScalarModeToUsePointFieldData();
     }
     mapper->SelectColorArray(name.c_str());
+    item->ColorArray = (cells ? "cell:" : "point:") + name;
     const int components = array->GetNumberOfComponents();
     if (vtkUnsignedCharArray::SafeDownCast(array) && (components == 3 || components == 4))
     {
@@ -306,11 +311,13 @@ void Scene::MeasureExtents(const double right[3], const double up[3], const doub
     {
       item->HalfExtent[a] = 0.0;
     }
+    const double scale = item->Actor->GetScale()[0];
     for (vtkIdType i = 0; i < n; i += stride)
     {
       double p[3];
       points->GetPoint(i, p);
       vtkMath::Subtract(p, center, p);
+      vtkMath::MultiplyScalar(p, scale);
       for (int a = 0; a < 3; ++a)
       {
         item->HalfExtent[a] = std::max(item->HalfExtent[a], std::abs(vtkMath::Dot(p, axes[a])));
@@ -338,6 +345,15 @@ void Scene::LayOut()
   vtkMath::Cross(forward, up, right);
   vtkMath::Normalize(right);
   vtkMath::Cross(right, forward, up);
+  // Unless told to keep them, every input is scaled about its centre to the size of the
+  // largest, so that near and far show the same object size at different depths.
+  for (auto& item : this->Items)
+  {
+    vtkPolyData* surface = item->Source.Surface->GetShadingSurface();
+    const double size = surface->GetLength();
+    item->Actor->SetOrigin(surface->GetCenter());
+    item->Actor->SetScale(o.KeepSizes || !(size > 0.0) ? 1.0 : this->SceneSize / size);
+  }
   const double* firstCenter = this->Items.front()->Actor->GetCenter();
   this->MeasureExtents(right, up, forward);
 
@@ -438,17 +454,15 @@ void Scene::FrameScene()
   for (const auto& item : this->Items)
   {
     vtkPoints* points = item->Source.Surface->GetShadingSurface()->GetPoints();
-    const double* shift = item->Actor->GetPosition();
+    vtkMatrix4x4* matrix = item->Actor->GetMatrix(); // its position and scale
     const vtkIdType n = points ? points->GetNumberOfPoints() : 0;
     const vtkIdType stride = std::max<vtkIdType>(1, n / FramePointsPerActor);
     for (vtkIdType i = 0; i < n; i += stride)
     {
-      double p[3];
-      points->GetPoint(i, p);
-      for (int c = 0; c < 3; ++c)
-      {
-        p[c] += shift[c];
-      }
+      double q[4] = { 0.0, 0.0, 0.0, 1.0 };
+      points->GetPoint(i, q);
+      double p[4];
+      matrix->MultiplyPoint(q, p);
       const double depth = vtkMath::Dot(p, forward);
       nearest = std::min(nearest, depth);
       farthest = std::max(farthest, depth);
@@ -540,10 +554,20 @@ void Scene::SetUpBands()
 //------------------------------------------------------------------------------
 void Scene::SetUpOutlines()
 {
+  const int kind = vtkToonOutline::GetKindFromString(this->Opts.Outline.c_str());
+  Options::Vector color = ParseColor("--outline-color", this->Opts.OutlineColor);
   for (auto& item : this->Items)
   {
-    item->Lines = Outline::Make(
-      this->Opts.Outline, this->Renderer, item->Actor, item->Source.Surface, this->WidthMapping);
+    item->Outline = vtkToonOutline::AddOutline(this->Renderer, item->Actor, kind);
+    if (item->Outline)
+    {
+      // The surface filter's topology surface: merged points, averaged normals, so no false
+      // borders where the shading surface split its normals.
+      item->Outline->SetTopologyInputConnection(
+        item->Source.Surface->GetOutputPort(vtkToonSurfaceFilter::TopologySurfacePort));
+      item->Outline->SetWidthMapping(this->WidthMapping);
+      item->Outline->SetOutlineColor(color.data());
+    }
   }
 }
 
@@ -558,17 +582,19 @@ std::vector<ActorState> Scene::GetActorStates() const
     state.Name = item->Source.Name;
     state.File = item->Source.File;
     state.DataType = item->Source.DataType;
+    state.ColorArray = item->ColorArray;
     state.Points = item->Source.Points;
     state.Triangles = item->Source.Surface->GetShadingSurface()->GetNumberOfPolys();
+    state.Scale = item->Actor->GetScale()[0];
     state.Distance = vtkToonDistanceMapping::ComputeDistance(
       item->Actor, camera, vtkToonDistanceMapping::BoundsCenter);
     if (this->Painter->IsAttached(item->Actor))
     {
       state.Bands = this->Painter->GetLastBandCount(item->Actor, this->Renderer);
     }
-    if (item->Lines)
+    if (item->Outline)
     {
-      state.LineWidth = item->Lines->GetLastWidth();
+      state.LineWidth = item->Outline->GetLastWidth(this->Renderer);
     }
     // The screen rectangle of the actor's bounds.
     double bounds[6];

@@ -3,7 +3,8 @@
  * colours, place, band count (vtkDistanceBinnedToonPainter) and outline, one light, and the
  * camera.
  *
- * Several inputs are laid out along the view direction: the first stays where its data is,
+ * Several inputs are scaled, each about its centre, to the size of the largest (unless
+ * KeepSizes), and laid out along the view direction: the first stays where its data is,
  * each later one is moved (by its actor's position, the data is not touched) so that the
  * centre of its bounds lies DepthStep scene sizes further from the camera than the one
  * before, and to its right on the picture: SideStep 1 puts them side by side, just touching
@@ -40,16 +41,17 @@ class vtkToonDistanceMapping;
 
 namespace toonrender
 {
-class Outline;
-
 /// What one actor showed in the last render.
 struct ActorState
 {
   std::string Name;
   std::string File; // empty for a built-in model
   std::string DataType;
-  vtkIdType Points = 0;                 // as read
-  vtkIdType Triangles = 0;              // of the shading surface
+  std::string ColorArray; // "point:NAME", "cell:NAME", or empty for the solid colour
+  vtkIdType Points = 0;   // as read
+  vtkIdType Triangles = 0;
+  double Scale = 1.0; // the actor's scale (several inputs are sized alike)              // of the
+                      // shading surface
   double Distance = 0.0;                // camera to the centre of the actor's bounds, world units
   double Bands = -1.0;                  // -1 with --plain
   double LineWidth = -1.0;              // pixels; -1 without an outline

@@ -4,6 +4,7 @@
 // and making their surfaces (ToonRenderLoader), the actors, bands, outlines and camera
 // (ToonRenderScene, ToonRenderOutline), the picture or the window (ToonRenderOutput), and the
 // --report json output (ToonRenderReport). Every problem ends here as one line on stderr.
+#include "ToonRenderCrashGuard.h"
 #include "ToonRenderError.h"
 #include "ToonRenderLoader.h"
 #include "ToonRenderOptions.h"
@@ -84,6 +85,7 @@ int Run(int argc, char* argv[], vtkToonRenderOutputWindow* messages)
 
 int main(int argc, char* argv[])
 {
+  toonrender::crashguard::Install();
   vtkToonRenderOutputWindow* messages = vtkToonRenderOutputWindow::Install();
   try
   {

@@ -1,5 +1,7 @@
 #include "vtkToonRenderOutputWindow.h"
 
+#include "ToonRenderCrashGuard.h"
+
 #include "vtkCommand.h"
 #include "vtkLogger.h"
 #include "vtkNew.h"
@@ -35,6 +37,7 @@ void vtkToonRenderOutputWindow::DisplayText(const char* text)
 void vtkToonRenderOutputWindow::DisplayErrorText(const char* text)
 {
   this->Errors.push_back(OneLine(text ? text : ""));
+  toonrender::crashguard::SetLastError(this->Errors.back());
 }
 
 //------------------------------------------------------------------------------
