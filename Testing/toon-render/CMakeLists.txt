@@ -1,0 +1,120 @@
+# Tests of toon-render: every input format, the options, the report and the bad inputs.
+#
+# ToonRenderMakeTestData writes the input files (a fixture every test needs);
+# ToonRenderTestDriver runs toon-render once and checks its exit code, its stderr, its
+# --report json values and measurements of its picture, and compares the picture with a
+# baseline in Testing/Data/Baseline (vtkTesting). Tests that render report themselves
+# skipped (exit code 125) when no OpenGL context can be had.
+
+add_executable(ToonRenderMakeTestData ToonRenderMakeTestData.cxx)
+target_link_libraries(ToonRenderMakeTestData
+  PRIVATE
+    ToonVTK::FiltersToon
+    VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::FiltersCore
+    VTK::FiltersGeneral
+    VTK::FiltersSources
+    VTK::IOGeometry
+    VTK::IOLegacy
+    VTK::IOPLY
+    VTK::IOXML
+    VTK::vtksys)
+
+add_executable(ToonRenderTestDriver ToonRenderTestDriver.cxx)
+target_link_libraries(ToonRenderTestDriver
+  PRIVATE
+    ToonVTK::RenderingToon
+    VTK::CommonCore
+    VTK::IOImage
+    VTK::RenderingCore
+    VTK::TestingRendering
+    VTK::jsoncpp
+    VTK::vtksys)
+target_include_directories(ToonRenderTestDriver
+  PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Support")
+
+set(toon_render_data "${CMAKE_CURRENT_BINARY_DIR}/data")
+set(toon_render_out "${CMAKE_CURRENT_BINARY_DIR}/out")
+set(toon_render_baselines "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
+file(MAKE_DIRECTORY "${toon_render_out}")
+
+add_test(NAME toon-render-make-data
+  COMMAND ToonRenderMakeTestData "${toon_render_data}")
+set_tests_properties(toon-render-make-data PROPERTIES FIXTURES_SETUP toon-render-data)
+
+#[==[
+toon_render_test(<name>
+  [RENDER] [BASELINE]
+  [ERROR <text>] [EXIT <code>]
+  [ARGS <toon-render arguments>...]
+  [CHECKS <expression> <words> ...]
+  [STDOUT <text>...] [STDERR <text>...]
+  [ENVIRONMENT <VAR=value>...])
+
+Adds the test toon-render-<name>. In every argument @OUT@ stands for its picture,
+out/<name>.png, and @DATA@ for the folder of the generated input files. When ARGS
+name @OUT@, the picture is checked: written on success, absent on an error.
+RENDER: the test renders and is skipped without OpenGL. BASELINE: compare with
+Testing/Data/Baseline/toon-render-<name>.png. ERROR: the run must fail with one
+error line containing <text>. EXIT: the exit code it must end with.
+#]==]
+function (toon_render_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "RENDER;BASELINE" "ERROR;EXIT"
+    "ARGS;CHECKS;STDOUT;STDERR;ENVIRONMENT")
+  set(output "${toon_render_out}/${name}.png")
+  # @OUT@ and @DATA@ stand for the picture and the data folder in every argument.
+  foreach (list IN ITEMS ERROR ARGS CHECKS STDOUT STDERR)
+    if (DEFINED arg_${list})
+      string(REPLACE "@OUT@" "${output}" arg_${list} "${arg_${list}}")
+      string(REPLACE "@DATA@" "${toon_render_data}" arg_${list} "${arg_${list}}")
+    endif ()
+  endforeach ()
+  set(driver_args --toon-render "$<TARGET_FILE:toon-render>" --temp "${toon_render_out}")
+  if (arg_ARGS MATCHES "${output}")
+    list(APPEND driver_args --output "${output}")
+  endif ()
+  if (arg_RENDER)
+    list(APPEND driver_args --render)
+  endif ()
+  if (arg_BASELINE)
+    list(APPEND driver_args --baseline "${toon_render_baselines}/toon-render-${name}.png")
+  endif ()
+  if (DEFINED arg_ERROR)
+    list(APPEND driver_args --expect-error "${arg_ERROR}")
+  endif ()
+  if (DEFINED arg_EXIT)
+    list(APPEND driver_args --expect-exit "${arg_EXIT}")
+  endif ()
+  list(LENGTH arg_CHECKS count)
+  math(EXPR odd "${count} % 2")
+  if (odd)
+    message(FATAL_ERROR "toon_render_test(${name}): CHECKS come in pairs: expression, words")
+  endif ()
+  if (count GREATER 0)
+    math(EXPR last "${count} - 1")
+    foreach (i RANGE 0 ${last} 2)
+      math(EXPR j "${i} + 1")
+      list(GET arg_CHECKS ${i} expression)
+      list(GET arg_CHECKS ${j} words)
+      list(APPEND driver_args --check "${expression}" "${words}")
+    endforeach ()
+  endif ()
+  foreach (text IN LISTS arg_STDOUT)
+    list(APPEND driver_args --stdout-has "${text}")
+  endforeach ()
+  foreach (text IN LISTS arg_STDERR)
+    list(APPEND driver_args --stderr-has "${text}")
+  endforeach ()
+  add_test(NAME toon-render-${name}
+    COMMAND ToonRenderTestDriver ${driver_args} -- ${arg_ARGS})
+  set_tests_properties(toon-render-${name} PROPERTIES
+    FIXTURES_REQUIRED toon-render-data
+    SKIP_RETURN_CODE 125
+    LABELS toon-render)
+  if (arg_ENVIRONMENT)
+    set_tests_properties(toon-render-${name} PROPERTIES ENVIRONMENT "${arg_ENVIRONMENT}")
+  endif ()
+endfunction ()
+
+include(ToonRenderTests.cmake)

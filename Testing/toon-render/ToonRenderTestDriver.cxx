@@ -1,0 +1,573 @@
+// Runs toon-render once and checks what it did, each check printed in words.
+//
+//   ToonRenderTestDriver --toon-render EXE [checks] -- [toon-render arguments]
+//
+//   --render             the run renders: report the test skipped (exit code 125, "Skipped:
+//                        <reason>") when this process cannot open an OpenGL context
+//   --output PNG         the picture the run writes; removed before the run, checked after it
+//   --baseline PNG       compare the picture with this baseline (vtkTesting::RegressionTest);
+//                        a missing baseline fails and leaves the picture in --temp
+//   --threshold T        vtkTesting's threshold (default 0.15)
+//   --max-differing F    and the share of pixels allowed to differ (default 0.005): a pixel
+//                        differs when each channel of it is more than 16 levels away from
+//                        every baseline pixel within one pixel of it. vtkTesting's own metric
+//                        (VTK 9.1, 9.2) ignores per-pixel differences below 105, which is
+//                        more than the step between two bands, so this one is what sees a
+//                        wrong band count; the neighbourhood forgives edges moved by a pixel.
+//   --temp FOLDER        where vtkTesting writes the test and difference images
+//   --expect-error TEXT  the run must fail: an exit code other than 0, no crash, exactly one
+//                        line on stderr, starting "toon-render: error:" and containing TEXT,
+//                        and no picture (nor a temporary file) left in the output folder
+//   --expect-exit N      the exit code must be N
+//   --check "A OP B" WORDS  a check on the --report json output: A and B are paths into it
+//                        (actors.0.bands; # is an array's size: actors.#), numbers, 'strings',
+//                        null, or a path plus or times a number (actors.1.bands+2,
+//                        distanceUnit*1.5); OP one of == != < <= > >=
+//   --stdout-has TEXT, --stderr-has TEXT   the run's output must contain TEXT
+//
+// Before the checks run, measurements of the picture join the report: image.coverage (the
+// share of pixels that are not the background), image.width and image.height, image.corner
+// (the bottom-left pixel, which the framing leaves to the background), and for each actor, inside
+// its screenBox, actors.N.levels (distinct colours covering at least 12 pixels: its bands, its
+// specular spot, any colour-map shades; outline and background pixels left out) and
+// actors.N.outlinePixels (near-black pixels: the outline).
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPNGReader.h"
+#include "vtkPointData.h"
+#include "vtkTesting.h"
+#include "vtkToonRenderEnvironment.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtk_jsoncpp.h"
+
+#include "vtkToonTestUtilities.h"
+
+#include <vtksys/Directory.hxx>
+#include <vtksys/Process.h>
+#include <vtksys/SystemTools.hxx>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+constexpr double TimeoutSeconds = 300.0;
+constexpr int OutlineDarkness = 40; // r + g + b at most this: an outline pixel
+
+struct Settings
+{
+  std::string ToonRender;
+  bool Render = false;
+  std::string Output;
+  std::string Baseline;
+  std::string Temp = ".";
+  double Threshold = 0.15;
+  double MaxDiffering = 0.005;
+  bool ExpectError = false;
+  std::string ErrorText;
+  bool HasExpectedExit = false;
+  int ExpectedExit = 0;
+  std::vector<std::pair<std::string, std::string>> Checks;
+  std::vector<std::string> StdoutHas, StderrHas;
+  std::vector<std::string> Arguments;
+};
+
+struct Run
+{
+  bool Exited = false;
+  int ExitCode = -1;
+  std::string How; // why it did not exit normally
+  std::string Out, Err;
+};
+
+bool Check(bool ok, const std::string& what)
+{
+  return toontest::Check(ok, what);
+}
+
+Run Execute(const Settings& s)
+{
+  std::vector<const char*> command = { s.ToonRender.c_str() };
+  for (const auto& argument : s.Arguments)
+  {
+    command.push_back(argument.c_str());
+  }
+  command.push_back(nullptr);
+  vtksysProcess* process = vtksysProcess_New();
+  vtksysProcess_SetCommand(process, command.data());
+  vtksysProcess_SetTimeout(process, TimeoutSeconds);
+  vtksysProcess_Execute(process);
+  Run run;
+  char* data = nullptr;
+  int length = 0;
+  int pipe;
+  while ((pipe = vtksysProcess_WaitForData(process, &data, &length, nullptr)) != 0)
+  {
+    (pipe == vtksysProcess_Pipe_STDOUT ? run.Out : run.Err).append(data, length);
+  }
+  vtksysProcess_WaitForExit(process, nullptr);
+  const int state = vtksysProcess_GetState(process);
+  run.Exited = state == vtksysProcess_State_Exited;
+  if (run.Exited)
+  {
+    run.ExitCode = vtksysProcess_GetExitValue(process);
+  }
+  else if (state == vtksysProcess_State_Exception)
+  {
+    run.How = std::string("crashed: ") + vtksysProcess_GetExceptionString(process);
+  }
+  else if (state == vtksysProcess_State_Expired)
+  {
+    run.How = "ran out of time";
+  }
+  else
+  {
+    run.How = "could not be run";
+  }
+  vtksysProcess_Delete(process);
+  return run;
+}
+
+std::vector<std::string> Lines(const std::string& text)
+{
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line))
+  {
+    if (!line.empty())
+    {
+      lines.push_back(line);
+    }
+  }
+  return lines;
+}
+
+std::string Lower(std::string text)
+{
+  std::transform(text.begin(),
+    text.end(),
+    text.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
+/// Files in the output's folder named like toon-render's temporary ".<name>.<pid>.tmp".
+std::vector<std::string> LeftoverTemporaries(const std::string& output)
+{
+  std::vector<std::string> found;
+  std::string folder = vtksys::SystemTools::GetFilenamePath(output);
+  folder = folder.empty() ? "." : folder;
+  const std::string prefix = "." + vtksys::SystemTools::GetFilenameName(output) + ".";
+  vtksys::Directory directory;
+  if (directory.Load(folder))
+  {
+    for (unsigned long i = 0; i < directory.GetNumberOfFiles(); ++i)
+    {
+      const std::string name = directory.GetFile(i);
+      if (name.compare(0, prefix.size(), prefix) == 0)
+      {
+        found.push_back(name);
+      }
+    }
+  }
+  return found;
+}
+
+toontest::Image ReadPicture(const std::string& path)
+{
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  toontest::Image image;
+  int dims[3];
+  reader->GetOutput()->GetDimensions(dims);
+  auto* scalars =
+    vtkUnsignedCharArray::SafeDownCast(reader->GetOutput()->GetPointData()->GetScalars());
+  if (!scalars)
+  {
+    return image;
+  }
+  image.Width = dims[0];
+  image.Height = dims[1];
+  image.Pixels.resize(static_cast<std::size_t>(dims[0]) * dims[1]);
+  const int comps = scalars->GetNumberOfComponents();
+  for (std::size_t i = 0; i < image.Pixels.size(); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      image.Pixels[i][c] =
+        scalars->GetValue(static_cast<vtkIdType>(i) * comps + std::min(c, comps - 1));
+    }
+  }
+  return image;
+}
+
+/// Adds the picture's measurements to the report (see the top of this file).
+void Measure(const toontest::Image& image, Json::Value& report)
+{
+  if (image.Pixels.empty())
+  {
+    return;
+  }
+  const toontest::RGB background = image.At(0, 0);
+  const auto isOutline = [](const toontest::RGB& p)
+  { return p[0] + p[1] + p[2] <= OutlineDarkness; };
+  const toontest::Region all{ 0, 0, image.Width, image.Height };
+  const int covered = toontest::CountPixels(image, all, toontest::NotBackground(background));
+  report["image"]["coverage"] = static_cast<double>(covered) / (image.Width * image.Height);
+  report["image"]["width"] = image.Width;
+  report["image"]["height"] = image.Height;
+  for (int c = 0; c < 3; ++c)
+  {
+    report["image"]["corner"][c] = background[c];
+  }
+  for (auto& actor : report["actors"])
+  {
+    const Json::Value& box = actor["screenBox"];
+    const toontest::Region region{ static_cast<int>(std::floor(box[0].asDouble())),
+      static_cast<int>(std::floor(box[1].asDouble())),
+      static_cast<int>(std::ceil(box[2].asDouble())) + 1,
+      static_cast<int>(std::ceil(box[3].asDouble())) + 1 };
+    const auto levels = toontest::Levels(
+      image, region, [&](const toontest::RGB& p) { return p != background && !isOutline(p); });
+    actor["levels"] = static_cast<int>(levels.size());
+    actor["outlinePixels"] = toontest::CountPixels(image, region, isOutline);
+    std::cout << "measured " << actor["name"].asString() << ": " << levels.size() << " levels, "
+              << actor["outlinePixels"].asInt() << " outline pixels" << std::endl;
+  }
+  std::cout << "measured the picture: coverage " << report["image"]["coverage"].asDouble()
+            << std::endl;
+}
+
+/// The share of the picture's pixels that match no baseline pixel within one pixel of them.
+double DifferingShare(const toontest::Image& picture, const toontest::Image& baseline)
+{
+  constexpr int Tolerance = 16;
+  if (picture.Width != baseline.Width || picture.Height != baseline.Height ||
+    picture.Pixels.empty())
+  {
+    return 1.0;
+  }
+  long differing = 0;
+  for (int y = 0; y < picture.Height; ++y)
+  {
+    for (int x = 0; x < picture.Width; ++x)
+    {
+      const toontest::RGB& p = picture.At(x, y);
+      bool matched = false;
+      for (int dy = -1; dy <= 1 && !matched; ++dy)
+      {
+        for (int dx = -1; dx <= 1 && !matched; ++dx)
+        {
+          const int bx = x + dx, by = y + dy;
+          if (bx < 0 || by < 0 || bx >= baseline.Width || by >= baseline.Height)
+          {
+            continue;
+          }
+          const toontest::RGB& b = baseline.At(bx, by);
+          matched = std::abs(p[0] - b[0]) <= Tolerance && std::abs(p[1] - b[1]) <= Tolerance &&
+            std::abs(p[2] - b[2]) <= Tolerance;
+        }
+      }
+      differing += matched ? 0 : 1;
+    }
+  }
+  return static_cast<double>(differing) / (static_cast<double>(picture.Width) * picture.Height);
+}
+
+/// A value from the report by path, or a literal; sets `found` false for a missing path.
+Json::Value Evaluate(const Json::Value& report, const std::string& term, bool& found)
+{
+  found = true;
+  if (term == "null")
+  {
+    return Json::Value();
+  }
+  if (term.size() >= 2 && term.front() == '\'' && term.back() == '\'')
+  {
+    return Json::Value(term.substr(1, term.size() - 2));
+  }
+  char* end = nullptr;
+  const double number = std::strtod(term.c_str(), &end);
+  if (!term.empty() && end == term.c_str() + term.size())
+  {
+    return Json::Value(number);
+  }
+  // PATH+NUMBER and PATH*NUMBER
+  const auto op = term.find_first_of("+*", 1);
+  if (op != std::string::npos)
+  {
+    const Json::Value base = Evaluate(report, term.substr(0, op), found);
+    bool foundMore = false;
+    const Json::Value more = Evaluate(report, term.substr(op + 1), foundMore);
+    found = found && foundMore;
+    if (!found || !base.isNumeric() || !more.isNumeric())
+    {
+      return Json::Value();
+    }
+    return Json::Value(
+      term[op] == '+' ? base.asDouble() + more.asDouble() : base.asDouble() * more.asDouble());
+  }
+  const Json::Value* value = &report;
+  std::istringstream parts(term);
+  std::string part;
+  while (std::getline(parts, part, '.'))
+  {
+    if (part == "#" && value->isArray())
+    {
+      return Json::Value(static_cast<int>(value->size()));
+    }
+    if (value->isArray() && !part.empty() && std::isdigit(static_cast<unsigned char>(part[0])))
+    {
+      const auto index = static_cast<Json::ArrayIndex>(std::stoul(part));
+      if (index >= value->size())
+      {
+        found = false;
+        return Json::Value();
+      }
+      value = &(*value)[index];
+    }
+    else if (value->isObject() && value->isMember(part))
+    {
+      value = &(*value)[part];
+    }
+    else
+    {
+      found = false;
+      return Json::Value();
+    }
+  }
+  return *value;
+}
+
+std::string Show(const Json::Value& value)
+{
+  Json::StreamWriterBuilder builder;
+  builder["indentation"] = "";
+  return Json::writeString(builder, value);
+}
+
+bool CheckReport(const Json::Value& report, const std::string& expression, const std::string& words)
+{
+  std::istringstream in(expression);
+  std::string left, op, right;
+  in >> left >> op >> right;
+  bool foundLeft = false, foundRight = false;
+  const Json::Value a = Evaluate(report, left, foundLeft);
+  const Json::Value b = Evaluate(report, right, foundRight);
+  if (!foundLeft || !foundRight)
+  {
+    return Check(false,
+      words + " [" + expression + ": " + (foundLeft ? right : left) + " is not in the report]");
+  }
+  bool ok = false;
+  if (a.isNumeric() && b.isNumeric())
+  {
+    const double x = a.asDouble(), y = b.asDouble();
+    const double tolerance = 1e-6 * std::max({ 1.0, std::abs(x), std::abs(y) });
+    ok = op == "==" ? std::abs(x - y) <= tolerance
+      : op == "!="  ? std::abs(x - y) > tolerance
+      : op == "<"   ? x < y
+      : op == "<="  ? x <= y + tolerance
+      : op == ">"   ? x > y
+      : op == ">="  ? x + tolerance >= y
+                    : false;
+  }
+  else if (op == "==" || op == "!=")
+  {
+    ok = (a == b) == (op == "==");
+  }
+  return Check(ok, words + " [" + expression + ": " + Show(a) + " " + op + " " + Show(b) + "]");
+}
+
+bool ParseArguments(int argc, char* argv[], Settings& s)
+{
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    const auto value = [&]() -> std::string
+    {
+      if (i + 1 >= argc)
+      {
+        std::cerr << arg << " needs a value" << std::endl;
+        std::exit(EXIT_FAILURE);
+      }
+      return argv[++i];
+    };
+    if (arg == "--")
+    {
+      s.Arguments.assign(argv + i + 1, argv + argc);
+      break;
+    }
+    else if (arg == "--toon-render")
+      s.ToonRender = value();
+    else if (arg == "--render")
+      s.Render = true;
+    else if (arg == "--output")
+      s.Output = value();
+    else if (arg == "--baseline")
+      s.Baseline = value();
+    else if (arg == "--threshold")
+      s.Threshold = std::stod(value());
+    else if (arg == "--max-differing")
+      s.MaxDiffering = std::stod(value());
+    else if (arg == "--temp")
+      s.Temp = value();
+    else if (arg == "--expect-error")
+    {
+      s.ExpectError = true;
+      s.ErrorText = value();
+    }
+    else if (arg == "--expect-exit")
+    {
+      s.HasExpectedExit = true;
+      s.ExpectedExit = std::stoi(value());
+    }
+    else if (arg == "--check")
+    {
+      const std::string expression = value();
+      s.Checks.emplace_back(expression, value());
+    }
+    else if (arg == "--stdout-has")
+      s.StdoutHas.push_back(value());
+    else if (arg == "--stderr-has")
+      s.StderrHas.push_back(value());
+    else
+    {
+      std::cerr << "unknown driver option " << arg << std::endl;
+      return false;
+    }
+  }
+  return !s.ToonRender.empty();
+}
+}
+
+int main(int argc, char* argv[])
+{
+  Settings s;
+  if (!ParseArguments(argc, argv, s))
+  {
+    std::cerr << "usage: ToonRenderTestDriver --toon-render EXE [checks] -- [arguments]"
+              << std::endl;
+    return EXIT_FAILURE;
+  }
+  if (s.Render && toontest::SkipWithoutDisplay())
+  {
+    return toontest::SkipReturnCode;
+  }
+  if (!s.Output.empty())
+  {
+    vtksys::SystemTools::RemoveFile(s.Output);
+  }
+
+  std::cout << "toon-render";
+  for (const auto& argument : s.Arguments)
+  {
+    std::cout << " " << argument;
+  }
+  std::cout << std::endl;
+  const Run run = Execute(s);
+  std::cout << "exit code " << run.ExitCode << "\n--- stdout ---\n"
+            << run.Out << "--- stderr ---\n"
+            << run.Err << "---" << std::endl;
+
+  bool ok = Check(run.Exited,
+    "toon-render ends by itself, without a crash" +
+      (run.How.empty() ? std::string() : " (it " + run.How + ")"));
+  if (s.HasExpectedExit)
+  {
+    ok &=
+      Check(run.ExitCode == s.ExpectedExit, "the exit code is " + std::to_string(s.ExpectedExit));
+  }
+  const auto errLines = Lines(run.Err);
+  if (s.ExpectError)
+  {
+    ok &= Check(run.ExitCode != 0, "the exit code is not 0");
+    ok &= Check(errLines.size() == 1, "stderr holds exactly one line");
+    const std::string first = errLines.empty() ? "" : errLines.front();
+    ok &= Check(
+      first.rfind("toon-render: error: ", 0) == 0, "the line starts with 'toon-render: error: '");
+    ok &= Check(Lower(first).find(Lower(s.ErrorText)) != std::string::npos,
+      "the line names the problem: '" + s.ErrorText + "'");
+    if (!s.Output.empty())
+    {
+      ok &= Check(!vtksys::SystemTools::FileExists(s.Output), "no picture is left behind");
+      ok &= Check(LeftoverTemporaries(s.Output).empty(), "no temporary file is left behind");
+    }
+  }
+  else
+  {
+    ok &= Check(run.ExitCode == 0, "the exit code is 0");
+    const bool quiet = std::none_of(errLines.begin(),
+      errLines.end(),
+      [](const std::string& line) { return line.find("error") != std::string::npos; });
+    ok &= Check(quiet, "stderr reports no error");
+    if (!s.Output.empty())
+    {
+      ok &=
+        Check(vtksys::SystemTools::FileExists(s.Output), "the picture " + s.Output + " is written");
+      ok &= Check(LeftoverTemporaries(s.Output).empty(), "no temporary file is left behind");
+    }
+  }
+  for (const auto& text : s.StdoutHas)
+  {
+    ok &= Check(run.Out.find(text) != std::string::npos, "stdout contains '" + text + "'");
+  }
+  for (const auto& text : s.StderrHas)
+  {
+    ok &= Check(run.Err.find(text) != std::string::npos, "stderr contains '" + text + "'");
+  }
+
+  if (!s.Checks.empty())
+  {
+    Json::Value report;
+    Json::CharReaderBuilder builder;
+    std::string why;
+    std::istringstream in(run.Out);
+    const bool parsed = Json::parseFromStream(builder, in, &report, &why);
+    ok &= Check(parsed, "stdout is one JSON report" + (parsed ? std::string() : " (" + why + ")"));
+    if (parsed && !s.Output.empty() && vtksys::SystemTools::FileExists(s.Output))
+    {
+      Measure(ReadPicture(s.Output), report);
+    }
+    for (const auto& check : s.Checks)
+    {
+      ok &= parsed && CheckReport(report, check.first, check.second);
+    }
+  }
+
+  if (!s.Baseline.empty() && !s.ExpectError && vtksys::SystemTools::FileExists(s.Output))
+  {
+    if (!vtksys::SystemTools::FileExists(s.Baseline))
+    {
+      const std::string kept = s.Temp + "/" + vtksys::SystemTools::GetFilenameName(s.Baseline);
+      vtksys::SystemTools::CopyFileAlways(s.Output, kept);
+      ok &= Check(
+        false, "the baseline " + s.Baseline + " exists (the picture is kept as " + kept + ")");
+    }
+    else
+    {
+      vtkNew<vtkTesting> testing;
+      testing->AddArgument("-V");
+      testing->AddArgument(s.Baseline.c_str());
+      testing->AddArgument("-T");
+      testing->AddArgument(s.Temp.c_str());
+      const int result = testing->RegressionTest(s.Output, s.Threshold);
+      ok &= Check(result == vtkTesting::PASSED,
+        "vtkTesting finds the picture matches the baseline " +
+          vtksys::SystemTools::GetFilenameName(s.Baseline));
+      const double share = DifferingShare(ReadPicture(s.Output), ReadPicture(s.Baseline));
+      std::ostringstream words;
+      words << "at most " << 100.0 * s.MaxDiffering << "% of the pixels differ from the baseline ("
+            << 100.0 * share << "%)";
+      ok &= Check(share <= s.MaxDiffering, words.str());
+    }
+  }
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}

@@ -1,0 +1,303 @@
+# The toon-render tests; toon_render_test() is in CMakeLists.txt. Pictures are small
+# (320x240 unless a test needs more) to keep the baselines small.
+
+#------------------------------------------------------------------------------
+# Every input format: the file is read, its surface drawn cel shaded with an outline, and
+# the picture matches the baseline. Each also checks what was read and that the bands can be
+# counted in the picture.
+set(small --size 320x240 --report json)
+set(one_actor
+  "actors.# == 1" "one actor"
+  "actors.0.triangles > 0" "the surface has triangles"
+  "actors.0.outlinePixels > 100" "the silhouette outline is drawn"
+  "image.coverage > 0.1" "the model covers a good part of the picture")
+
+toon_render_test(vtp RENDER BASELINE
+  ARGS @DATA@/sphere.vtp -o @OUT@ ${small}
+  CHECKS ${one_actor}
+    "actors.0.dataType == 'vtkPolyData'" "the .vtp file holds poly data"
+    "actors.0.file == '@DATA@/sphere.vtp'" "the report names the file"
+    "actors.0.bands == 8" "the sphere, 1.2 scene sizes away, gets K / d = 10.5 / 1.2, clamped to 8 bands"
+    "actors.0.levels >= actors.0.bands" "each of the 8 bands shows as its own shade")
+toon_render_test(vtu RENDER BASELINE
+  ARGS @DATA@/ball.vtu -o @OUT@ ${small}
+  CHECKS ${one_actor}
+    "actors.0.dataType == 'vtkUnstructuredGrid'" "the .vtu file holds an unstructured grid"
+    "actors.0.points == 339" "all 339 points of the tetrahedra are read"
+    "actors.0.levels >= actors.0.bands" "the outer surface of the tetrahedra shows every band")
+toon_render_test(vts RENDER BASELINE
+  ARGS @DATA@/shell.vts -o @OUT@ ${small} --azimuth 25 --elevation 35
+  CHECKS ${one_actor}
+    "actors.0.dataType == 'vtkStructuredGrid'" "the .vts file holds a structured grid"
+    "actors.0.points == 891" "all 33 x 9 x 3 points are read"
+    "actors.0.levels >= 4" "the curved shell shows at least 4 shades")
+toon_render_test(vtr RENDER BASELINE
+  ARGS @DATA@/slab.vtr -o @OUT@ ${small} --azimuth 35 --elevation 30 --color-by Wave --colormap coolwarm
+  CHECKS ${one_actor}
+    "actors.0.dataType == 'vtkRectilinearGrid'" "the .vtr file holds a rectilinear grid"
+    "actors.0.colorArray == 'point:Wave'" "it is coloured by the point array Wave"
+    "actors.0.levels > 8" "the colour map adds shades to the flat faces")
+toon_render_test(vti RENDER BASELINE
+  ARGS @DATA@/block.vti -o @OUT@ ${small} --azimuth -35 --elevation 30 --color-by Density --colormap rainbow
+  CHECKS ${one_actor}
+    "actors.0.dataType == 'vtkImageData'" "the .vti file holds image data"
+    "actors.0.colorArray == 'point:Density'" "it is coloured by the point array Density"
+    "actors.0.levels > 8" "the colour map adds shades to the flat faces")
+toon_render_test(vtm RENDER BASELINE
+  ARGS @DATA@/parts.vtm -o @OUT@ ${small} --color-by cell:BlockId --colormap rainbow --elevation 25
+  CHECKS ${one_actor}
+    "actors.0.dataType == 'vtkMultiBlockDataSet'" "the .vtm file holds a multiblock data set"
+    "actors.0.points == 1009" "the points of all three blocks are read"
+    "actors.0.colorArray == 'cell:BlockId'" "the blocks are coloured by the BlockId the surface filter adds"
+    "actors.0.levels >= 9" "three colours in several bands each")
+toon_render_test(vtk-polydata RENDER BASELINE
+  ARGS @DATA@/torus.vtk -o @OUT@ ${small} --elevation 35
+  CHECKS ${one_actor}
+    "actors.0.dataType == 'vtkPolyData'" "the legacy ASCII file holds poly data"
+    "actors.0.levels >= actors.0.bands" "the torus shows every band")
+toon_render_test(vtk-grid RENDER BASELINE
+  ARGS @DATA@/ball.vtk -o @OUT@ ${small}
+  CHECKS ${one_actor}
+    "actors.0.dataType == 'vtkUnstructuredGrid'" "the legacy binary file holds an unstructured grid"
+    "actors.0.levels >= actors.0.bands" "the ball shows every band")
+toon_render_test(stl RENDER BASELINE
+  ARGS @DATA@/teapot.stl -o @OUT@ ${small}
+  CHECKS ${one_actor}
+    "actors.0.triangles == 4032" "all 4032 triangles of the binary STL teapot are drawn"
+    "actors.0.levels >= actors.0.bands" "the teapot shows every band (its normals are computed: STL has none)")
+toon_render_test(ply RENDER BASELINE
+  ARGS @DATA@/cylinder.ply -o @OUT@ ${small} --color-by RGB --elevation 30
+  CHECKS ${one_actor}
+    "actors.0.colorArray == 'point:RGB'" "the PLY vertex colours are used as they are"
+    "actors.0.levels >= 6" "two colours, each in bands")
+toon_render_test(obj RENDER BASELINE
+  ARGS @DATA@/sphere.obj -o @OUT@ ${small}
+  CHECKS ${one_actor}
+    "actors.0.triangles == 1152" "all 1152 triangles of the OBJ sphere are drawn"
+    "actors.0.levels >= actors.0.bands" "the sphere shows every band")
+toon_render_test(off RENDER BASELINE
+  ARGS @DATA@/icosahedron.off -o @OUT@ ${small} --azimuth 20
+  CHECKS ${one_actor}
+    "actors.0.triangles == 20" "the 20 faces of the OFF icosahedron are drawn"
+    "actors.0.levels >= 4" "its flat faces (normals split at the 30 degree feature angle) show several shades")
+
+#------------------------------------------------------------------------------
+# The built-in scene and the options.
+set(near_far
+  "actors.# == 2" "two teapots"
+  "actors.0.distance < actors.1.distance" "the first is the near one")
+
+toon_render_test(builtin RENDER BASELINE
+  ARGS -o @OUT@ --size 480x300 --report json
+  CHECKS ${near_far}
+    "actors.0.file == null" "the built-in scene reads no file"
+    "actors.0.bands == 8" "the near teapot gets 8 bands"
+    "actors.1.bands == 2" "the far teapot gets 2 bands"
+    "actors.0.levels >= 8" "8 shades can be counted on the near teapot"
+    "actors.1.levels >= 2" "2 shades can be counted on the far teapot"
+    "actors.0.levels > actors.1.levels" "the near teapot shows more shades than the far one"
+    "actors.0.lineWidth > actors.1.lineWidth*2" "the near outline is more than twice as wide as the far one"
+    "actors.1.outlinePixels > 50" "the far teapot has its outline too")
+toon_render_test(several-inputs RENDER BASELINE
+  ARGS @DATA@/teapot.stl @DATA@/sphere.obj @DATA@/torus.vtk -o @OUT@ --size 480x240 --report json
+    --depth-step 1.5 --elevation 25
+  CHECKS
+    "actors.# == 3" "one actor per input"
+    "actors.0.distance < actors.1.distance" "the second input is further away than the first"
+    "actors.1.distance < actors.2.distance" "the third input is further away than the second"
+    "actors.0.bands > actors.1.bands" "the first has more bands than the second"
+    "actors.1.bands > actors.2.bands" "the second has more bands than the third"
+    "actors.0.lineWidth > actors.2.lineWidth" "the first has a wider outline than the third"
+    "actors.0.screenBox.0 < actors.1.screenBox.0" "the second lies to the right of the first"
+    "actors.1.screenBox.0 < actors.2.screenBox.0" "the third lies to the right of the second"
+    "actors.0.scale == 1" "the largest input keeps its size"
+    "actors.1.scale > 4" "the small sphere is scaled up to the teapot's size"
+    "actors.1.levels >= 2" "the second shows its bands"
+    "actors.2.outlinePixels > 20" "the third has its outline")
+toon_render_test(keep-sizes RENDER
+  ARGS @DATA@/teapot.stl @DATA@/sphere.obj -o @OUT@ --size 480x240 --report json --keep-sizes
+  CHECKS
+    "actors.1.scale == 1" "--keep-sizes leaves the small sphere small"
+    "actors.1.distance > actors.0.distance" "and still further away")
+toon_render_test(fixed-bands RENDER BASELINE
+  ARGS -o @OUT@ --size 480x300 --report json --bands 3
+  CHECKS ${near_far}
+    "actors.0.bands == 3" "--bands 3 gives the near teapot 3 bands"
+    "actors.1.bands == 3" "--bands 3 gives the far teapot 3 bands"
+    "actors.0.levels >= 3" "3 shades on the near teapot"
+    "actors.0.levels <= 4" "and no more, but for the highlight"
+    "bandMapping.min == 3" "the mapping's range is 3 to 3"
+    "bandMapping.max == 3" "the mapping's range is 3 to 3")
+toon_render_test(plain RENDER BASELINE
+  ARGS -o @OUT@ --size 480x300 --report json --plain
+  CHECKS ${near_far}
+    "shading == 'plain'" "the report says plain shading"
+    "actors.0.bands == null" "no band count"
+    "actors.0.lineWidth == null" "no outline"
+    "actors.0.outlinePixels == 0" "no outline pixels"
+    "actors.0.levels > 20" "smooth shading has many more shades than 8 bands")
+toon_render_test(outline-hull RENDER BASELINE
+  ARGS -o @OUT@ --size 480x300 --report json --outline hull
+  CHECKS ${near_far}
+    "outline == 'hull'" "the report says hull"
+    "actors.0.outlinePixels > 300" "the near hull outline is drawn"
+    "actors.1.outlinePixels > 50" "the far hull outline is drawn"
+    "actors.0.lineWidth > actors.1.lineWidth" "the near outline is wider")
+toon_render_test(outline-none RENDER
+  ARGS -o @OUT@ --size 480x300 --report json --outline none
+  CHECKS ${near_far}
+    "outline == 'none'" "the report says none"
+    "actors.0.lineWidth == null" "no line width"
+    "actors.0.outlinePixels == 0" "no outline pixels on the near teapot"
+    "actors.1.outlinePixels == 0" "no outline pixels on the far teapot"
+    "actors.0.bands == 8" "the bands are as with an outline")
+toon_render_test(outline-width RENDER
+  ARGS -o @OUT@ --size 480x300 --report json --width-k 8 --min-width 2 --max-width 5
+    --outline-color navy
+  CHECKS ${near_far}
+    "actors.0.lineWidth == 5" "8 / 1.4 is more than --max-width 5: the near line is 5 pixels"
+    "actors.1.lineWidth == 2" "8 / 4.6 is less than --min-width 2: the far line is 2 pixels"
+    "widthMapping.min == 2" "the width mapping's range is 2 to 5"
+    "widthMapping.max == 5" "the width mapping's range is 2 to 5")
+toon_render_test(color-by-point RENDER BASELINE
+  ARGS @DATA@/sphere.vtp -o @OUT@ ${small} --color-by point:Elevation --colormap coolwarm
+  CHECKS ${one_actor}
+    "actors.0.colorArray == 'point:Elevation'" "coloured by the point array Elevation"
+    "actors.0.levels > actors.0.bands" "the colour map adds shades to the bands")
+toon_render_test(color-by-cell-by-name RENDER
+  ARGS @DATA@/sphere.vtp -o @OUT@ ${small} --color-by CellIndex --colormap grey
+  CHECKS
+    "actors.0.colorArray == 'cell:CellIndex'" "a name that is no point array is found among the cell arrays")
+toon_render_test(mapping-linear RENDER
+  ARGS -o @OUT@ --size 480x300 --report json --band-mapping linear --near 1.5 --far 4.5
+  CHECKS ${near_far}
+    "bandMapping.mode == 'linear'" "the report says linear"
+    "bandMapping.near == distanceUnit*1.5" "--near 1.5 is 1.5 scene sizes"
+    "bandMapping.far == distanceUnit*4.5" "--far 4.5 is 4.5 scene sizes"
+    "actors.0.bands == 8" "nearer than --near: --max-bands"
+    "actors.1.bands == 2" "farther than --far: --min-bands")
+toon_render_test(mapping-log RENDER
+  ARGS -o @OUT@ --size 480x300 --report json --band-mapping log --near 1 --far 10
+  CHECKS ${near_far}
+    "bandMapping.mode == 'log'" "the report says log"
+    "actors.0.relativeDistance > 1.3" "the near teapot is 1.3 to 1.5 scene sizes away"
+    "actors.0.relativeDistance < 1.5" "the near teapot is 1.3 to 1.5 scene sizes away"
+    "actors.1.relativeDistance > 4.4" "the far teapot is 4.4 to 4.7 scene sizes away"
+    "actors.1.relativeDistance < 4.7" "the far teapot is 4.4 to 4.7 scene sizes away"
+    "actors.0.bands == 7" "at 1.3 to 1.5: 2 + 6 (1 - log(d) / log 10) = 7.0 to 7.3, so 7 bands"
+    "actors.1.bands == 4" "at 4.4 to 4.7: 2 + 6 (1 - log(d) / log 10) = 4.0 to 4.1, so 4 bands")
+toon_render_test(world-units RENDER
+  ARGS @DATA@/sphere.vtp -o @OUT@ ${small} --world-units --k 6
+  CHECKS
+    "distanceUnit == 1" "distances in world units"
+    "bandMapping.k == 6" "K is 6 world units"
+    "actors.0.bands == 3" "the sphere, 2.05 world units away, gets 6 / 2.05 = 2.9, so 3 bands")
+toon_render_test(camera-explicit RENDER
+  ARGS @DATA@/sphere.vtp -o @OUT@ ${small} --position 0,0,6 --focal-point 0,0,0 --view-up 0,1,0 --elevation 0
+  CHECKS
+    "camera.position.2 == 6" "the camera is where --position puts it"
+    "camera.focalPoint.2 == 0" "it looks at --focal-point"
+    "camera.viewUp.1 == 1" "with --view-up up"
+    "actors.0.distance == 6" "the sphere is 6 away"
+    "actors.0.bands == 3" "and gets 10.5 / (6 / 1.73) = 3.0 bands")
+toon_render_test(camera-turned RENDER BASELINE
+  ARGS @DATA@/teapot.stl -o @OUT@ ${small} --azimuth 60 --elevation 40 --zoom 0.8
+  CHECKS
+    "camera.position.0 > camera.focalPoint.0" "--azimuth 60 looks from the +x side, the spout's"
+    "camera.position.1 > camera.focalPoint.1" "--elevation 40 looks down on it"
+    "camera.viewAngle == 37.5" "--zoom 0.8 widens the view angle from 30 to 37.5 degrees")
+toon_render_test(background RENDER
+  ARGS @DATA@/sphere.vtp -o @OUT@ ${small} --background "#203040"
+  CHECKS
+    "image.corner.0 == 32" "the background is #203040: red 0x20"
+    "image.corner.1 == 48" "green 0x30"
+    "image.corner.2 == 64" "blue 0x40")
+toon_render_test(size RENDER
+  ARGS @DATA@/sphere.vtp -o @OUT@ --size 200x120 --report json
+  CHECKS
+    "image.width == 200" "the picture is 200 wide"
+    "image.height == 120" "and 120 high"
+    "width == 200" "as the report says")
+toon_render_test(progress RENDER
+  ARGS @DATA@/sphere.vtp -o @OUT@ ${small}
+  ENVIRONMENT TOON_RENDER_PROGRESS_DELAY=0
+  STDERR "toon-render: reading @DATA@/sphere.vtp" "toon-render: rendering 320x240" "done in")
+toon_render_test(help
+  ARGS --help
+  STDOUT "Usage: toon-render" "--output" "--size" "--report" "--interactive" "--verbose"
+    "--azimuth" "--elevation" "--zoom" "--position" "--focal-point" "--view-up" "--depth-step"
+    "--side-step" "--keep-sizes" "--background" "--color " "--color-by" "--colormap" "--plain"
+    "--band-mapping" "--k " "--near" "--far" "--min-bands" "--max-bands" "--bands "
+    "--world-units" "--outline " "--width-k" "--min-width" "--max-width" "--outline-color"
+    "(default: 800x480)" "(default: silhouette)" ".vtp .vtu .vts .vtr .vti .vtm .vtk .stl .ply .obj .off")
+
+#------------------------------------------------------------------------------
+# Bad input: one line on stderr naming the problem, a non-zero exit code, no picture.
+toon_render_test(missing-file ERROR "'@DATA@/missing.vtp': no such file"
+  ARGS @DATA@/missing.vtp -o @OUT@)
+toon_render_test(unknown-extension ERROR "unknown file type '.xyz'"
+  ARGS @DATA@/model.xyz -o @OUT@)
+toon_render_test(empty-file ERROR "the file is empty (0 bytes)"
+  ARGS @DATA@/nothing.stl -o @OUT@)
+toon_render_test(truncated-vtp ERROR "Error parsing XML"
+  ARGS @DATA@/truncated.vtp -o @OUT@)
+toon_render_test(truncated-vtk ERROR "Error reading ascii data"
+  ARGS @DATA@/truncated.vtk -o @OUT@)
+toon_render_test(truncated-stl ERROR "header counts 1000 triangles"
+  ARGS @DATA@/truncated.stl -o @OUT@)
+toon_render_test(truncated-ply ERROR "the file ends early: element 'vertex' (100 declared)"
+  ARGS @DATA@/corrupt.ply -o @OUT@)
+toon_render_test(corrupt-off ERROR "face 1 refers to vertex 99"
+  ARGS @DATA@/corrupt.off -o @OUT@)
+toon_render_test(garbage-vtu ERROR "not a VTK XML UnstructuredGrid file"
+  ARGS @DATA@/garbage.vtu -o @OUT@)
+toon_render_test(wrong-type-vtp ERROR "not a VTK XML PolyData file"
+  ARGS @DATA@/wrongtype.vtp -o @OUT@)
+toon_render_test(empty-dataset-vtp ERROR "No Points element"
+  ARGS @DATA@/empty.vtp -o @OUT@)
+toon_render_test(empty-dataset-vtk ERROR "the data set is empty (no points)"
+  ARGS @DATA@/empty.vtk -o @OUT@)
+toon_render_test(points-only ERROR "it has points only (100 points"
+  ARGS @DATA@/points.vtp -o @OUT@)
+toon_render_test(lines-only ERROR "it has lines but no surface cells"
+  ARGS @DATA@/lines.vtp -o @OUT@)
+toon_render_test(missing-array ERROR "--color-by 'Pressure': '@DATA@/sphere.vtp' has no point or cell array"
+  ARGS @DATA@/sphere.vtp -o @OUT@ --color-by Pressure)
+toon_render_test(missing-cell-array ERROR "has no cell array of that name"
+  ARGS @DATA@/sphere.vtp -o @OUT@ --color-by cell:Elevation)
+toon_render_test(one-bad-input ERROR "'@DATA@/missing.vtp': no such file"
+  ARGS @DATA@/sphere.vtp @DATA@/missing.vtp -o @OUT@)
+toon_render_test(size-zero ERROR "--size '0x0': each side must be 1 to 16384" EXIT 2
+  ARGS -o @OUT@ --size 0x0)
+toon_render_test(size-huge ERROR "--size '100000x100000': each side must be 1 to 16384" EXIT 2
+  ARGS -o @OUT@ --size 100000x100000)
+toon_render_test(size-malformed ERROR "not WIDTHxHEIGHT" EXIT 2
+  ARGS -o @OUT@ --size large)
+toon_render_test(interactive-no-display ERROR "--interactive needs a"
+  ARGS -o @OUT@ --interactive
+  ENVIRONMENT DISPLAY=)
+if (TOONVTK_NEEDS_X_DISPLAY)
+  toon_render_test(render-no-display ERROR "cannot render: no X display"
+    ARGS -o @OUT@
+    ENVIRONMENT DISPLAY=)
+endif ()
+toon_render_test(unknown-option ERROR "unknown option '--frobnicate'" EXIT 2
+  ARGS -o @OUT@ --frobnicate)
+toon_render_test(bad-number ERROR "--bands 'many': not a whole number" EXIT 2
+  ARGS -o @OUT@ --bands many)
+toon_render_test(number-out-of-range ERROR "--bands '100': must be 1 to 64" EXIT 2
+  ARGS -o @OUT@ --bands 100)
+toon_render_test(missing-value ERROR "--k needs a value" EXIT 2
+  ARGS -o @OUT@ --k)
+toon_render_test(unknown-colormap ERROR "--colormap 'jet': must be one of viridis" EXIT 2
+  ARGS -o @OUT@ --colormap jet)
+toon_render_test(bad-color ERROR "--background 'purplish': not a colour" EXIT 2
+  ARGS -o @OUT@ --background purplish)
+toon_render_test(min-above-max ERROR "--min-bands 6 is more than --max-bands 3" EXIT 2
+  ARGS -o @OUT@ --min-bands 6 --max-bands 3)
+toon_render_test(position-alone ERROR "--position and --focal-point go together" EXIT 2
+  ARGS -o @OUT@ --position 0,0,5)
+toon_render_test(output-not-png ERROR "the name must end in .png" EXIT 2
+  ARGS -o ${toon_render_out}/picture.jpg)
+toon_render_test(output-folder-missing ERROR "no folder"
+  ARGS -o ${toon_render_out}/no-such-folder/picture.png)
