@@ -10,8 +10,14 @@ add_executable(toon-render
   ToonRenderError.h
   ToonRenderFileChecks.cxx
   ToonRenderFileChecks.h
+  ToonRenderLayout.cxx
+  ToonRenderLayout.h
   ToonRenderLoader.cxx
   ToonRenderLoader.h
+  ToonRenderOptionTable.cxx
+  ToonRenderOptionTable.h
+  ToonRenderOptionValues.cxx
+  ToonRenderOptionValues.h
   ToonRenderOptions.cxx
   ToonRenderOptions.h
   ToonRenderOutput.cxx

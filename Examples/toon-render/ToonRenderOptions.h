@@ -2,7 +2,7 @@
  * toonrender::Options: everything toon-render's command line can set, with its defaults, and
  * ParseOptions(), which fills it or throws a toonrender::Error (exit code Usage) naming the
  * option and the value it could not use. HelpText() is built from the same table as the
- * parser, so --help lists every option, each with its default.
+ * parser (ToonRenderOptionTable.h), so --help lists every option, each with its default.
  */
 #ifndef ToonRenderOptions_h
 #define ToonRenderOptions_h
@@ -88,10 +88,6 @@ Options ParseOptions(int argc, char* argv[]);
 
 /// The --help text: usage, every option with its value, meaning and default, the formats.
 std::string HelpText();
-
-/// Parses a colour: a name known to vtkNamedColors, #rrggbb, or r,g,b in [0, 1].
-/// Throws toonrender::Error naming `option` when it cannot.
-Options::Vector ParseColor(const std::string& option, const std::string& text);
 }
 
 #endif

@@ -1,25 +1,16 @@
 /**
  * toonrender::Scene: the renderer toon-render draws: one actor per input with its mapper,
- * colours, place, band count (vtkDistanceBinnedToonPainter) and outline, one light, and the
- * camera.
+ * colours, band count (vtkDistanceBinnedToonPainter) and outline (vtkToonOutline), one
+ * light, and the camera and the places of the actors (toonrender::Layout).
  *
- * Several inputs are scaled, each about its centre, to the size of the largest (unless
- * KeepSizes), and laid out along the view direction: the first stays where its data is,
- * each later one is moved (by its actor's position, the data is not touched) so that the
- * centre of its bounds lies DepthStep scene sizes further from the camera than the one
- * before, and to its right on the picture: SideStep 1 puts them side by side, just touching
- * (by their extents across the view, seen from the camera at their nearest depth). Without an
- * explicit camera, the row is laid out for the nearest eye from which it fits the view,
- * centred; then the
- * camera moves (keeping its direction) to the nearest place from which every point of every
- * actor is in view (FrameScene). The scene size is the
- * largest input's bounding-box diagonal; the band mapping's K, near and far distances and the line
- * width's K are given in scene sizes (unless WorldUnits) and turned into world units here, so the
- * same options give the same picture for a model in millimetres and one in kilometres.
+ * The scene size is the largest input's bounding-box diagonal. The band mapping's K, near
+ * and far distances and the line width's K are given in scene sizes (unless --world-units)
+ * and turned into world units here, so the same options give the same picture for a model in
+ * millimetres and one in kilometres.
  *
  * All actors share one painter and so one band mapping: the band count differs between them
- * only through their distances. The line width has its own mapping, with the same mode and
- * near and far distances as the bands.
+ * only through their distances. The line width has its own mapping, shared by all outlines,
+ * with the same mode and near and far distances as the bands.
  */
 #ifndef ToonRenderScene_h
 #define ToonRenderScene_h
@@ -90,11 +81,6 @@ private:
   struct Item;
   void AddActor(const Input& input);
   void ColorByArray();
-  void PlaceCamera();
-  void LayOut();
-  void MeasureExtents(const double right[3], const double up[3], const double forward[3]);
-  std::vector<double> LayoutAngles(double firstDepth, double& left, double& right) const;
-  void FrameScene();
   void SetUpLight();
   void SetUpBands();
   void SetUpOutlines();

@@ -1,9 +1,13 @@
 // toon-render: any dataset file to a cel-shaded picture.
 //
-// The steps, each in its own file: the command line (ToonRenderOptions), reading the files
-// and making their surfaces (ToonRenderLoader), the actors, bands, outlines and camera
-// (ToonRenderScene, ToonRenderOutline), the picture or the window (ToonRenderOutput), and the
-// --report json output (ToonRenderReport). Every problem ends here as one line on stderr.
+// The steps, each in its own files: the command line (ToonRenderOptions, with its table and
+// value parsers), reading the files and making their surfaces (ToonRenderLoader, with
+// ToonRenderFileChecks for files VTK's readers do not survive), the actors, bands and
+// outlines (ToonRenderScene), the camera and the places of the actors (ToonRenderLayout),
+// the picture or the window (ToonRenderOutput), and the --report json output
+// (ToonRenderReport). VTK's messages are collected by vtkToonRenderOutputWindow, progress is
+// ToonRenderProgress's. Every problem ends here as one line on stderr
+// (ToonRenderCrashGuard for the ones that would end the process).
 #include "ToonRenderCrashGuard.h"
 #include "ToonRenderError.h"
 #include "ToonRenderLoader.h"
