@@ -61,6 +61,13 @@ vtk_module_autoinit(
   TARGETS toon-render
   MODULES ${toon_render_vtk_modules})
 
+# Installed, it finds the ToonVTK libraries next to it, in ../lib (the VTK ones are found
+# as they were at build time: VTK's own install location).
+file(RELATIVE_PATH toon_render_rpath
+  "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_LIBDIR}")
+set_target_properties(toon-render PROPERTIES
+  INSTALL_RPATH "$ORIGIN/${toon_render_rpath}")
+
 install(TARGETS toon-render
   RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}"
   COMPONENT runtime)
