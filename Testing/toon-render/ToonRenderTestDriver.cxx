@@ -6,7 +6,9 @@
 //                        <reason>") when this process cannot open an OpenGL context
 //   --output PNG         the picture the run writes; removed before the run, checked after it
 //   --baseline PNG       compare the picture with this baseline (vtkTesting::RegressionTest);
-//                        a missing baseline fails and leaves the picture in --temp
+//                        a missing baseline fails and leaves the picture in --temp; to
+//                        update a baseline, delete it, run the test, look at the picture
+//                        left in --temp and copy it to Testing/Data/Baseline
 //   --threshold T        vtkTesting's threshold (default 0.15)
 //   --max-differing F    and the share of pixels allowed to differ (default 0.005): a pixel
 //                        differs when each channel of it is more than 16 levels away from
@@ -245,9 +247,16 @@ void Measure(const toontest::Image& image, Json::Value& report)
             << std::endl;
 }
 
-/// The share of the picture's pixels that match no baseline pixel within one pixel of them.
-double DifferingShare(const toontest::Image& picture, const toontest::Image& baseline)
+/**
+ * The share of the picture's pixels that match no baseline pixel within one pixel of them,
+ * and (in `outline`) the share of those that are outline pixels in the picture or in the
+ * baseline, which tells a changed outline from changed shading.
+ */
+double DifferingShare(const toontest::Image& picture,
+  const toontest::Image& baseline,
+  double& outline)
 {
+  outline = 0.0;
   constexpr int Tolerance = 16;
   if (picture.Width != baseline.Width || picture.Height != baseline.Height ||
     picture.Pixels.empty())
@@ -255,6 +264,7 @@ double DifferingShare(const toontest::Image& picture, const toontest::Image& bas
     return 1.0;
   }
   long differing = 0;
+  long inOutline = 0;
   for (int y = 0; y < picture.Height; ++y)
   {
     for (int x = 0; x < picture.Width; ++x)
@@ -275,10 +285,18 @@ double DifferingShare(const toontest::Image& picture, const toontest::Image& bas
             std::abs(p[2] - b[2]) <= Tolerance;
         }
       }
-      differing += matched ? 0 : 1;
+      if (!matched)
+      {
+        ++differing;
+        const toontest::RGB& b = baseline.At(x, y);
+        inOutline +=
+          (p[0] + p[1] + p[2] <= OutlineDarkness || b[0] + b[1] + b[2] <= OutlineDarkness) ? 1 : 0;
+      }
     }
   }
-  return static_cast<double>(differing) / (static_cast<double>(picture.Width) * picture.Height);
+  const double pixels = static_cast<double>(picture.Width) * picture.Height;
+  outline = inOutline / pixels;
+  return differing / pixels;
 }
 
 /// A value from the report by path, or a literal; sets `found` false for a missing path.
@@ -562,10 +580,11 @@ int main(int argc, char* argv[])
       ok &= Check(result == vtkTesting::PASSED,
         "vtkTesting finds the picture matches the baseline " +
           vtksys::SystemTools::GetFilenameName(s.Baseline));
-      const double share = DifferingShare(ReadPicture(s.Output), ReadPicture(s.Baseline));
+      double outline = 0.0;
+      const double share = DifferingShare(ReadPicture(s.Output), ReadPicture(s.Baseline), outline);
       std::ostringstream words;
       words << "at most " << 100.0 * s.MaxDiffering << "% of the pixels differ from the baseline ("
-            << 100.0 * share << "%)";
+            << 100.0 * share << "%, of which " << 100.0 * outline << "% at outline pixels)";
       ok &= Check(share <= s.MaxDiffering, words.str());
     }
   }
