@@ -1,6 +1,7 @@
 #include "ToonRenderLayout.h"
 
 #include "ToonRenderError.h"
+#include "ToonRenderOptionValues.h"
 #include "ToonRenderOptions.h"
 
 #include "vtkActor.h"
@@ -71,9 +72,8 @@ void Layout::Apply()
   vtkMath::Cross(direction, up, side);
   if (vtkMath::Norm(up) == 0.0 || vtkMath::Norm(side) < 1e-6 * vtkMath::Norm(up))
   {
-    throw Error("--view-up " + std::to_string(up[0]) + "," + std::to_string(up[1]) + "," +
-        std::to_string(up[2]) + " is zero or along the view direction",
-      Error::Usage);
+    throw Error(
+      "--view-up " + Show(o.ViewUp) + " is zero or along the view direction", Error::Usage);
   }
   camera->SetViewUp(up);
   camera->OrthogonalizeViewUp();

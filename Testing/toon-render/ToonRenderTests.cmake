@@ -301,3 +301,9 @@ toon_render_test(output-not-png ERROR "the name must end in .png" EXIT 2
   ARGS -o ${toon_render_out}/picture.jpg)
 toon_render_test(output-folder-missing ERROR "no folder"
   ARGS -o ${toon_render_out}/no-such-folder/picture.png)
+toon_render_test(view-up-along-view ERROR "--view-up 0,0,1 is zero or along the view direction" EXIT 2
+  ARGS -o @OUT@ --view-up 0,0,1)
+toon_render_test(camera-on-focal-point ERROR "--position and --focal-point are the same point" EXIT 2
+  ARGS -o @OUT@ --position 1,2,3 --focal-point 1,2,3)
+toon_render_test(elevation-out-of-range ERROR "--elevation '90': must be -89 to 89" EXIT 2
+  ARGS -o @OUT@ --elevation 90)
