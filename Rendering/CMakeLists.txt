@@ -12,14 +12,18 @@ set(classes
 set(private_classes
   vtkToonHullPass
   vtkToonLineWidthProperty
-  vtkToonPainterPass)
+  vtkToonPainterPass
+  vtkToonSilhouetteLineSplitter
+  vtkToonSilhouettePass)
 
 # GLSL snippets live in glsl/ and become C strings at build time.
 set(shader_files
   glsl/vtkToonBandsDec.glsl
   glsl/vtkToonBandsImpl.glsl
   glsl/vtkToonHullDec.glsl
-  glsl/vtkToonHullImpl.glsl)
+  glsl/vtkToonHullImpl.glsl
+  glsl/vtkToonSilhouetteDec.glsl
+  glsl/vtkToonSilhouetteImpl.glsl)
 
 set(shader_sources)
 set(shader_headers)

@@ -34,6 +34,10 @@
  * - NonManifoldEdge (when Creases is on): an edge used by three or more polygons.
  * Without a camera, only the view-independent kinds are produced, with no error. Empty
  * input, or input without polygons, gives an empty output, with no error.
+ *
+ * vtkToonSilhouetteActor reads the kind array: it draws SilhouetteEdge lines moved off the
+ * object, by half their width, and the others where they are. An extractor whose output
+ * lacks the array gets all its lines drawn where they are.
  */
 #ifndef vtkToonEdgeExtractor_h
 #define vtkToonEdgeExtractor_h

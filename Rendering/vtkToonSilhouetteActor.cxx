@@ -1,6 +1,8 @@
 #include "vtkToonSilhouetteActor.h"
 
 #include "vtkAlgorithmOutput.h"
+#include "vtkDataObject.h"
+#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -11,26 +13,62 @@
 #include "vtkSmartPointer.h"
 #include "vtkToonLineWidthProperty.h"
 #include "vtkToonPolyDataSilhouetteExtractor.h"
+#include "vtkToonSilhouetteLineSplitter.h"
+#include "vtkToonSilhouettePass.h"
+
+#include <utility>
 
 vtkStandardNewMacro(vtkToonSilhouetteActor);
 
 struct vtkToonSilhouetteActor::Internals
 {
   vtkSmartPointer<vtkToonEdgeExtractor> Extractor;
-  vtkNew<vtkPolyDataMapper> LineMapper;
+  vtkNew<vtkToonSilhouetteLineSplitter> Splitter;
+  // The actor's own mapper: the silhouette lines, moved off the object by the pass.
+  vtkNew<vtkPolyDataMapper> SilhouetteMapper;
+  // Every other line, where the extractor put it.
+  vtkNew<vtkPolyDataMapper> EdgeMapper;
+  vtkNew<vtkToonSilhouettePass> Pass;
 };
 
 //------------------------------------------------------------------------------
 vtkToonSilhouetteActor::vtkToonSilhouetteActor()
   : Internal(new Internals)
 {
-  this->Internal->Extractor = vtkSmartPointer<vtkToonPolyDataSilhouetteExtractor>::New();
-  vtkPolyDataMapper* mapper = this->Internal->LineMapper;
-  mapper->SetInputConnection(this->Internal->Extractor->GetOutputPort());
-  mapper->ScalarVisibilityOff();
-  this->SetMapper(mapper);
+  Internals& internal = *this->Internal;
+  internal.Extractor = vtkSmartPointer<vtkToonPolyDataSilhouetteExtractor>::New();
+  internal.Splitter->SetInputConnection(
+    vtkToonSilhouetteLineSplitter::LinesPort, internal.Extractor->GetOutputPort());
+  internal.SilhouetteMapper->SetInputConnection(
+    internal.Splitter->GetOutputPort(vtkToonSilhouetteLineSplitter::SilhouettePort));
+  // What the shift reads, as vertex attributes of the silhouette lines.
+  const std::pair<const char*, const char*> attributes[] = {
+    { vtkToonSilhouettePass::GetOtherEndAttributeName(),
+      vtkToonSilhouetteLineSplitter::GetOtherEndArrayName() },
+    { vtkToonSilhouettePass::GetBeyondAttributeName(),
+      vtkToonSilhouetteLineSplitter::GetBeyondArrayName() },
+    { vtkToonSilhouettePass::GetOutwardAttributeName(),
+      vtkToonSilhouetteLineSplitter::GetOutwardArrayName() },
+  };
+  for (const auto& attribute : attributes)
+  {
+    internal.SilhouetteMapper->MapDataArrayToVertexAttribute(
+      attribute.first, attribute.second, vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+  }
+  internal.EdgeMapper->SetInputConnection(
+    internal.Splitter->GetOutputPort(vtkToonSilhouetteLineSplitter::OtherPort));
+  for (vtkPolyDataMapper* mapper : { internal.SilhouetteMapper.Get(), internal.EdgeMapper.Get() })
+  {
+    mapper->ScalarVisibilityOff();
+  }
+  this->SetMapper(internal.SilhouetteMapper);
+  internal.Pass->Mapper = internal.SilhouetteMapper;
+  vtkNew<vtkInformation> keys;
+  keys->Append(vtkOpenGLRenderPass::RenderPasses(), internal.Pass);
+  this->SetPropertyKeys(keys);
+
   this->InitializeOutlineProperty();
-  // Makes VTK apply the line mapper's coincident-topology offset (see the class notes).
+  // Makes VTK apply the line mappers' coincident-topology offset (see the class notes).
   this->GetProperty()->SetRepresentationToSurface();
   this->GetProperty()->EdgeVisibilityOn();
 }
@@ -61,7 +99,8 @@ void vtkToonSilhouetteActor::SetEdgeExtractor(vtkToonEdgeExtractor* extractor)
   if (extractor != this->Internal->Extractor)
   {
     this->Internal->Extractor = extractor;
-    this->Internal->LineMapper->SetInputConnection(extractor->GetOutputPort());
+    this->Internal->Splitter->SetInputConnection(
+      vtkToonSilhouetteLineSplitter::LinesPort, extractor->GetOutputPort());
     this->Modified();
   }
 }
@@ -73,25 +112,68 @@ vtkPolyData* vtkToonSilhouetteActor::GetLines()
 }
 
 //------------------------------------------------------------------------------
+vtkPolyData* vtkToonSilhouetteActor::GetSilhouetteLines()
+{
+  return this->Internal->Splitter->GetOutput(vtkToonSilhouetteLineSplitter::SilhouettePort);
+}
+
+//------------------------------------------------------------------------------
+int vtkToonSilhouetteActor::GetShaderBuildCount() const
+{
+  return this->Internal->Pass->ShaderBuildCount;
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSilhouetteActor::Render(vtkRenderer* renderer, vtkMapper* mapper)
+{
+  this->Superclass::Render(renderer, mapper);
+  if (mapper == this->Internal->SilhouetteMapper)
+  {
+    this->Superclass::Render(renderer, this->Internal->EdgeMapper);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSilhouetteActor::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Superclass::ReleaseGraphicsResources(window);
+  this->Internal->EdgeMapper->ReleaseGraphicsResources(window);
+}
+
+//------------------------------------------------------------------------------
 bool vtkToonSilhouetteActor::PrepareDraw(vtkRenderer* renderer, vtkCamera* camera, double width)
 {
-  vtkToonEdgeExtractor* extractor = this->Internal->Extractor;
+  Internals& internal = *this->Internal;
+  int size[2], origin[2];
+  renderer->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
+  if (size[0] <= 0 || size[1] <= 0)
+  {
+    return false;
+  }
+  vtkToonEdgeExtractor* extractor = internal.Extractor;
   extractor->SetInputConnection(this->GetTopologyPort());
   extractor->SetCamera(camera);
   extractor->SetProp3D(this->GetShadedActor());
+  internal.Splitter->SetInputConnection(
+    vtkToonSilhouetteLineSplitter::SurfacePort, this->GetTopologyPort());
+  internal.Pass->Width = static_cast<float>(width);
+  internal.Pass->Viewport[0] = static_cast<float>(size[0]);
+  internal.Pass->Viewport[1] = static_cast<float>(size[1]);
 
   // Net offset: none from the slope, CoincidentLineOffset units towards the camera,
   // whatever the process-wide line offset is.
   double globalFactor, globalUnits;
   vtkMapper::GetResolveCoincidentTopologyLineOffsetParameters(globalFactor, globalUnits);
-  double factor, units;
-  vtkPolyDataMapper* mapper = this->Internal->LineMapper;
-  mapper->GetRelativeCoincidentTopologyLineOffsetParameters(factor, units);
   const double wantFactor = -globalFactor;
   const double wantUnits = -globalUnits - this->CoincidentLineOffset;
-  if (factor != wantFactor || units != wantUnits)
+  for (vtkPolyDataMapper* mapper : { internal.SilhouetteMapper.Get(), internal.EdgeMapper.Get() })
   {
-    mapper->SetRelativeCoincidentTopologyLineOffsetParameters(wantFactor, wantUnits);
+    double factor, units;
+    mapper->GetRelativeCoincidentTopologyLineOffsetParameters(factor, units);
+    if (factor != wantFactor || units != wantUnits)
+    {
+      mapper->SetRelativeCoincidentTopologyLineOffsetParameters(wantFactor, wantUnits);
+    }
   }
 
   vtkProperty* property = this->GetProperty();
@@ -115,4 +197,5 @@ void vtkToonSilhouetteActor::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "EdgeExtractor: " << this->Internal->Extractor->GetClassName() << "\n";
   os << indent << "CoincidentLineOffset: " << this->CoincidentLineOffset << "\n";
+  os << indent << "ShaderBuildCount: " << this->GetShaderBuildCount() << "\n";
 }

@@ -11,24 +11,47 @@
  * degrees) and borders are all on by default. Replacing the extractor (SetEdgeExtractor())
  * keeps everything else; the new extractor's own settings apply.
  *
- * Lines lie on the surface. Their fragments are pulled towards the camera by
- * CoincidentLineOffset units of VTK's coincident-topology offset (relative line offset
- * parameters of the line mapper; VTK applies a mapper's offsets only when the process-wide
- * vtkMapper::ResolveCoincidentTopology is PolygonOffset or the actor shows edges, so the
- * actor turns EdgeVisibility on in its own property, which does nothing else for lines).
- * The depth test is the usual one, so an edge behind the surface stays hidden while an edge
- * on it shows whole, without stippling.
+ * Silhouette lines are drawn beside the object, border and crease lines on it. The lines
+ * are split by kind (the extractor's EdgeKinds cell array) and drawn by two mappers:
+ * - Silhouette lines are moved on screen, in the vertex shader, away from the object by
+ *   half their thickness, so that their inner edge lies on the silhouette and their whole
+ *   width shows. (Drawn on the silhouette, the inner half of a wide line lies over the
+ *   surface beside it, which turns towards the viewer there and hides it; no fixed depth
+ *   offset covers that.) Each segment moves square to itself, to the side away from the
+ *   polygons on its edge, which is the outside whatever the winding of the surface, so a
+ *   surface wound inside out is outlined the same way. Where the silhouette turns, segments
+ *   are lengthened to meet (a mitre for turns up to a right angle). The lines reach a
+ *   quarter of a pixel into the object, so that no background shows between line and
+ *   object. The width and viewport reach the shader as uniforms set before each draw,
+ *   through a per-actor vtkOpenGLRenderPass: moving the camera or a new width never
+ *   rebuilds a shader (GetShaderBuildCount()). GetSilhouetteLines() gives the moved lines.
+ * - Border, crease and non-manifold lines stay where the extractor put them: centred on
+ *   their edges.
+ *
+ * Depth: the lines keep their edges' depth. Their fragments are pulled towards the camera
+ * by CoincidentLineOffset units of VTK's coincident-topology offset (relative line offset
+ * parameters of both line mappers; VTK applies a mapper's offsets only when the
+ * process-wide vtkMapper::ResolveCoincidentTopology is PolygonOffset or the actor shows
+ * edges, so the actor turns EdgeVisibility on in its own property, which does nothing else
+ * for lines). The depth test is the usual one, so an edge behind the surface stays hidden
+ * (a silhouette behind another object too, moved or not), while an edge on it shows whole,
+ * without stippling.
  *
  * Line width: set on the property before each draw. Widths above one pixel are drawn by
  * OpenGL where the context allows (Mesa's llvmpipe, whose core profile accepts widths up to
- * 255) and by VTK's wide-line geometry shader otherwise. A new width does not rebuild a
- * shader unless it crosses one of those limits (one pixel, the hardware's widest line).
+ * 255) and by VTK's wide-line geometry shader otherwise, and always for RenderLinesAsTubes.
+ * The two widen a line differently (OpenGL by the width rounded to whole pixels, along the
+ * screen axis closer to square to the line; VTK by the width along the line's normal), and
+ * the silhouette shift follows whichever draws it. A new width does not rebuild a shader
+ * unless it crosses one of those limits (one pixel, the hardware's widest line).
  *
- * Caveat: the inner half of a wide silhouette line lies over the surface next to the
- * silhouette, which turns towards the viewer there and so is nearer than the line and hides
- * it. Silhouettes show about their outer half; borders and creases on faces seen from the
- * front show their whole width. vtkToonHullActor draws silhouettes at full width outside
- * the object.
+ * Caveats: OpenGL's own wide lines are thinner across where they run diagonally (by up to
+ * a factor of 1.4 at 45 degrees), silhouettes and borders alike; VTK's geometry shader
+ * keeps the width in every direction. At a cusp, where the silhouette turns by more than a
+ * right angle, segments are not lengthened (a mitre there would be a spike), so a small
+ * notch can show on the outer edge. Silhouette segments are drawn on points of their own,
+ * so with an outline opacity below 1 the overlaps at joints are a little darker.
+ * vtkToonHullActor draws a band in one piece instead.
  */
 #ifndef vtkToonSilhouetteActor_h
 #define vtkToonSilhouetteActor_h
@@ -76,6 +99,28 @@ public:
    * the cell array that tells each line's kind). Empty before the first draw.
    */
   vtkPolyData* GetLines();
+
+  /**
+   * The silhouette lines of the last draw, the ones moved off the object: on points of
+   * their own, with the normals and outward vectors the shift reads as point arrays. Empty
+   * before the first draw and when no line is a silhouette.
+   */
+  vtkPolyData* GetSilhouetteLines();
+
+  /**
+   * How many times the silhouette lines' mapper built shader source with the shift: at the
+   * first draw with silhouettes and when the property changes (the colour, lines as tubes,
+   * a width across one of the limits above), never for a camera move or a new width.
+   */
+  int GetShaderBuildCount() const;
+
+  ///@{
+  /**
+   * Draws both line mappers (the silhouette one is the actor's mapper), and releases both.
+   */
+  void Render(vtkRenderer* renderer, vtkMapper* mapper) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+  ///@}
 
 protected:
   vtkToonSilhouetteActor();

@@ -11,6 +11,7 @@ vtk_add_test_cxx(ToonVTKRenderingCxxTests tests
   TestToonOutlineSilhouette.cxx,NO_DATA
   TestToonOutlineHull.cxx,NO_DATA
   TestToonOutlineWidth.cxx,NO_VALID,NO_DATA,NO_OUTPUT
+  TestToonOutlineSilhouetteWidth.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineHiddenEdges.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineNoRebuild.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineBadInput.cxx,NO_VALID,NO_DATA,NO_OUTPUT

@@ -5,9 +5,9 @@
 // actor's vtkOpenGLRenderPass::RenderPasses() key each time it builds shader source, which
 // it does exactly when GetNeedToRebuildShaders() is true, and never otherwise. The test puts
 // its own small pass (BuildCounter) on each outline actor's key and counts those calls; the
-// hull actor's own pass counts the same way (GetShaderBuildCount()). The mapper's
-// UpdateShaderEvent, sent at every draw with the program in use, shows the program object
-// never changes either.
+// hull actor's and the silhouette actor's own passes count the same way
+// (GetShaderBuildCount()). The mapper's UpdateShaderEvent, sent at every draw with the
+// program in use, shows the program object never changes either.
 //
 // The checks, in words, for a silhouette actor and a hull actor over 40 frames in which the
 // camera turns and dollies and the width mapping changes:
@@ -162,6 +162,7 @@ int TestToonOutlineNoRebuild(int, char*[])
   const int silhouetteFirst = silhouetteBuilds->Builds;
   const int hullFirst = hullBuilds->Builds;
   const int hullOwnFirst = hull->GetShaderBuildCount();
+  const int silhouetteOwnFirst = silhouette->GetShaderBuildCount();
   const vtkMTimeType topologyTime = silhouette->GetTopologySurface()->GetMTime();
   const vtkMTimeType hullTopologyTime = hull->GetTopologySurface()->GetMTime();
   const vtkMTimeType hullSurfaceTime = hull->GetHullSurface()->GetMTime();
@@ -193,8 +194,10 @@ int TestToonOutlineNoRebuild(int, char*[])
 
   std::cout << "  " << widths.size() << " different widths over " << Frames << " frames\n"
             << "  shader builds, first frame / after: silhouette " << silhouetteFirst << " / "
-            << silhouetteBuilds->Builds - silhouetteFirst << ", hull " << hullFirst << " / "
-            << hullBuilds->Builds - hullFirst << " (hull's own count " << hullOwnFirst << " / "
+            << silhouetteBuilds->Builds - silhouetteFirst << " (its own count "
+            << silhouetteOwnFirst << " / " << silhouette->GetShaderBuildCount() - silhouetteOwnFirst
+            << "), hull " << hullFirst << " / " << hullBuilds->Builds - hullFirst
+            << " (hull's own count " << hullOwnFirst << " / "
             << hull->GetShaderBuildCount() - hullOwnFirst << ")\n"
             << "  programs used after the first frame: silhouette "
             << silhouettePrograms.Programs.size() << " in " << silhouettePrograms.Draws
@@ -207,9 +210,11 @@ int TestToonOutlineNoRebuild(int, char*[])
 
   bool ok = true;
   ok &= toontest::Check(widths.size() > 20, "the widths change from frame to frame");
-  ok &= toontest::Check(silhouetteFirst >= 1 && hullFirst >= 1 && hullOwnFirst >= 1,
-    "the first frame builds the outlines' shaders");
-  ok &= toontest::Check(silhouetteBuilds->Builds == silhouetteFirst,
+  ok &= toontest::Check(
+    silhouetteFirst >= 1 && silhouetteOwnFirst >= 1 && hullFirst >= 1 && hullOwnFirst >= 1,
+    "the first frame builds the outlines' shaders, the silhouette shift and the hull included");
+  ok &= toontest::Check(silhouetteBuilds->Builds == silhouetteFirst &&
+      silhouette->GetShaderBuildCount() == silhouetteOwnFirst,
     "turning, dollying and new widths never rebuild the silhouette actor's shaders");
   ok &=
     toontest::Check(hullBuilds->Builds == hullFirst && hull->GetShaderBuildCount() == hullOwnFirst,

@@ -1,0 +1,44 @@
+// ToonVTK: silhouette-line shift declarations (vtkToonSilhouetteActor).
+// Inserted into the vertex shader of the mapper that draws the silhouette lines, which are
+// segments on points of their own (see vtkToonSilhouetteLineSplitter).
+
+// The segment's other end, in model coordinates.
+in vec3 toonSilhouetteOtherEndMC;
+// The next silhouette point past this end, in model coordinates; this point itself where
+// the silhouette does not go on in one line.
+in vec3 toonSilhouetteBeyondMC;
+// Points away from the object on screen, in model coordinates: which side is outside.
+in vec3 toonSilhouetteOutwardMC;
+// The line width in pixels for this draw.
+uniform float toonSilhouetteWidth;
+// The size of the viewport in pixels.
+uniform vec2 toonSilhouetteViewport;
+// Whether VTK's wide-line geometry shader widens the lines (true) or OpenGL does (false);
+// the pass puts the value in when it builds the shader.
+//TOON::SilhouetteWidener::Dec
+
+// How far, in pixels, the lines reach into the object: a line's inner edge and the object's
+// own edge are computed apart, and a pixel centre on both could otherwise fall between.
+const float toonSilhouetteOverlap = 0.25;
+// How far, in pixels, a segment is lengthened where the silhouette goes on, beyond what
+// the turn needs: rasterizers end a wide line's columns at slightly different places.
+const float toonSilhouetteJoinOverlap = 1.0;
+
+// A point in model coordinates on screen, in pixels from the viewport's centre.
+vec2 toonSilhouetteScreen(mat4 mcdc, vec3 pointMC)
+{
+  vec4 clip = mcdc * vec4(pointMC, 1.0);
+  return clip.xy / clip.w * 0.5 * toonSilhouetteViewport;
+}
+
+// The thickness of a line with this unit normal on screen, square to the line, in pixels.
+// VTK's geometry shader widens a line by the width along the line's normal in normalized
+// device coordinates, which is the screen normal scaled by the viewport. OpenGL widens it by
+// the width rounded to a whole number of pixels, along the screen axis closer to square to
+// the line.
+float toonSilhouetteThickness(vec2 normal)
+{
+  return toonSilhouetteGeometryShader
+    ? toonSilhouetteWidth * dot(normalize(normal * toonSilhouetteViewport), normal)
+    : max(1.0, floor(toonSilhouetteWidth + 0.5)) * max(abs(normal.x), abs(normal.y));
+}

@@ -1,0 +1,47 @@
+  // ToonVTK: silhouette lines off the object (vtkToonSilhouetteActor). gl_Position is the
+  // vertex in clip coordinates. Move the segment on screen, square to itself and away from
+  // the object, by half its thickness, so that the inner edge of the wide line lies on the
+  // silhouette: the whole width shows outside the object, where the surface beside the
+  // silhouette, which turns towards the viewer, cannot hide half of it.
+  {
+    vec2 toonHere = gl_Position.xy / gl_Position.w * 0.5 * toonSilhouetteViewport;
+    vec2 toonAlong = toonHere - toonSilhouetteScreen(MCDCMatrix, toonSilhouetteOtherEndMC);
+    // The outward vector's screen direction: the derivative of gl_Position.xy /
+    // gl_Position.w along it, times w * w, in pixels.
+    vec4 toonOutwardDC = MCDCMatrix * vec4(toonSilhouetteOutwardMC, 0.0);
+    vec2 toonOutward = (toonOutwardDC.xy * gl_Position.w - gl_Position.xy * toonOutwardDC.w) *
+      toonSilhouetteViewport;
+    float toonLength = length(toonAlong);
+    if (toonLength > 1.0e-3)
+    {
+      toonAlong /= toonLength;
+      vec2 toonNormal = vec2(-toonAlong.y, toonAlong.x);
+      if (dot(toonNormal, toonOutward) < 0.0)
+      {
+        toonNormal = -toonNormal;
+      }
+      float toonThickness = toonSilhouetteThickness(toonNormal);
+      vec2 toonShift = max(0.0, 0.5 * toonThickness - toonSilhouetteOverlap) * toonNormal;
+
+      // Where the silhouette goes on, lengthen the segment past this end so that it meets
+      // the next one: by toonSilhouetteJoinOverlap, and where it turns towards the object
+      // by less than a right angle, by what the outer edge of the turn needs (a mitre; a
+      // sharper turn, a cusp of the silhouette, gets none, rather than a spike).
+      vec2 toonAhead = toonSilhouetteScreen(MCDCMatrix, toonSilhouetteBeyondMC) - toonHere;
+      float toonAheadLength = length(toonAhead);
+      if (toonAheadLength > 1.0e-3)
+      {
+        toonAhead /= toonAheadLength;
+        float toonExtend = toonSilhouetteJoinOverlap;
+        float toonCos = dot(toonAlong, toonAhead);
+        if (dot(toonAhead, toonNormal) < 0.0 && toonCos > 0.0)
+        {
+          // tan(turn / 2) = sin / (1 + cos), at most 1 for a right angle.
+          float toonSin = abs(toonAlong.x * toonAhead.y - toonAlong.y * toonAhead.x);
+          toonExtend += toonThickness * toonSin / (1.0 + toonCos);
+        }
+        toonShift += toonExtend * toonAlong;
+      }
+      gl_Position.xy += toonShift * (2.0 / toonSilhouetteViewport) * gl_Position.w;
+    }
+  }

@@ -1,0 +1,359 @@
+#include "vtkToonSilhouetteLineSplitter.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkFloatArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStaticPointLocator.h"
+#include "vtkToonEdgeExtractor.h"
+
+#include <algorithm>
+#include <array>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+vtkStandardNewMacro(vtkToonSilhouetteLineSplitter);
+
+namespace
+{
+using Vector = std::array<double, 3>;
+
+// A use of an edge (smaller point id first) by a polygon.
+struct EdgeUse
+{
+  vtkIdType A;
+  vtkIdType B;
+  vtkIdType Polygon;
+
+  bool operator<(const EdgeUse& other) const
+  {
+    return this->A < other.A || (this->A == other.A && this->B < other.B);
+  }
+};
+
+EdgeUse MakeUse(vtkIdType a, vtkIdType b, vtkIdType polygon)
+{
+  return a < b ? EdgeUse{ a, b, polygon } : EdgeUse{ b, a, polygon };
+}
+
+// A silhouette point: up to two silhouette lines meet there.
+struct Joint
+{
+  vtkIdType Neighbours[2] = { -1, -1 };
+  int Count = 0;
+
+  void Add(vtkIdType neighbour)
+  {
+    if (this->Count < 2)
+    {
+      this->Neighbours[this->Count] = neighbour;
+    }
+    ++this->Count;
+  }
+
+  // The point beyond this one seen from `from`: the other neighbour where exactly two
+  // lines meet, -1 otherwise.
+  vtkIdType Beyond(vtkIdType from) const
+  {
+    if (this->Count != 2)
+    {
+      return -1;
+    }
+    return this->Neighbours[0] == from ? this->Neighbours[1] : this->Neighbours[0];
+  }
+};
+}
+
+struct vtkToonSilhouetteLineSplitter::Internals
+{
+  // Per surface: the centre of each polygon and every polygon edge, sorted, with its
+  // polygon; a point locator, made when line points must be matched by position.
+  std::vector<Vector> Centres;
+  std::vector<EdgeUse> Uses;
+  vtkSmartPointer<vtkStaticPointLocator> Locator;
+  vtkPolyData* TableInput = nullptr;
+  vtkTimeStamp TableTime;
+};
+
+//------------------------------------------------------------------------------
+vtkToonSilhouetteLineSplitter::vtkToonSilhouetteLineSplitter()
+  : Internal(new Internals)
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+vtkToonSilhouetteLineSplitter::~vtkToonSilhouetteLineSplitter() = default;
+
+//------------------------------------------------------------------------------
+const char* vtkToonSilhouetteLineSplitter::GetOtherEndArrayName()
+{
+  return "ToonSilhouetteOtherEnd";
+}
+
+//------------------------------------------------------------------------------
+const char* vtkToonSilhouetteLineSplitter::GetBeyondArrayName()
+{
+  return "ToonSilhouetteBeyond";
+}
+
+//------------------------------------------------------------------------------
+const char* vtkToonSilhouetteLineSplitter::GetOutwardArrayName()
+{
+  return "ToonSilhouetteOutward";
+}
+
+//------------------------------------------------------------------------------
+int vtkToonSilhouetteLineSplitter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSilhouetteLineSplitter::BuildTables(vtkPolyData* surface)
+{
+  ++this->TableBuildCount;
+  Internals& internal = *this->Internal;
+  internal.Centres.clear();
+  internal.Uses.clear();
+  internal.Locator = nullptr;
+  vtkPoints* points = surface->GetPoints();
+  vtkCellArray* polys = surface->GetPolys();
+  if (!points || !polys)
+  {
+    return;
+  }
+  internal.Centres.reserve(polys->GetNumberOfCells());
+  internal.Uses.reserve(3 * polys->GetNumberOfCells());
+  auto cells = vtk::TakeSmartPointer(polys->NewIterator());
+  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
+  {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    cells->GetCurrentCell(npts, pts);
+    const vtkIdType polygon = static_cast<vtkIdType>(internal.Centres.size());
+    Vector centre = { 0.0, 0.0, 0.0 };
+    for (vtkIdType i = 0; i < npts; ++i)
+    {
+      double p[3];
+      points->GetPoint(pts[i], p);
+      for (int c = 0; c < 3; ++c)
+      {
+        centre[c] += p[c] / npts;
+      }
+      if (pts[i] != pts[(i + 1) % npts])
+      {
+        internal.Uses.push_back(MakeUse(pts[i], pts[(i + 1) % npts], polygon));
+      }
+    }
+    internal.Centres.push_back(centre);
+  }
+  std::sort(internal.Uses.begin(), internal.Uses.end());
+}
+
+//------------------------------------------------------------------------------
+int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  vtkPolyData* lines = vtkPolyData::GetData(inputVector[LinesPort]);
+  vtkPolyData* surface = vtkPolyData::GetData(inputVector[SurfacePort]);
+  vtkPolyData* silhouettes = vtkPolyData::GetData(outputVector, SilhouettePort);
+  vtkPolyData* others = vtkPolyData::GetData(outputVector, OtherPort);
+  if (!lines || !surface || !silhouettes || !others)
+  {
+    vtkErrorMacro("RequestData: the inputs and outputs must be vtkPolyData.");
+    return 0;
+  }
+  Internals& internal = *this->Internal;
+  silhouettes->Initialize();
+  others->Initialize();
+  if (surface != internal.TableInput || surface->GetMTime() > internal.TableTime.GetMTime())
+  {
+    this->BuildTables(surface);
+    internal.TableInput = surface;
+    internal.TableTime.Modified();
+  }
+  vtkPoints* points = lines->GetPoints();
+  vtkCellArray* cells = lines->GetLines();
+  if (!points || !cells || cells->GetNumberOfCells() == 0)
+  {
+    return 1;
+  }
+
+  // Sort the lines by kind; the silhouette lines as segments, with the silhouette lines
+  // meeting at each point.
+  vtkDataArray* kinds =
+    lines->GetCellData()->GetArray(vtkToonEdgeExtractor::GetEdgeKindArrayName());
+  vtkNew<vtkCellArray> otherCells;
+  std::vector<std::pair<vtkIdType, vtkIdType>> segments;
+  std::unordered_map<vtkIdType, Joint> joints;
+  auto iterator = vtk::TakeSmartPointer(cells->NewIterator());
+  vtkIdType cell = 0;
+  for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal();
+       iterator->GoToNextCell(), ++cell)
+  {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    iterator->GetCurrentCell(npts, pts);
+    const bool silhouette = kinds && cell < kinds->GetNumberOfTuples() &&
+      kinds->GetComponent(cell, 0) == vtkToonEdgeExtractor::SilhouetteEdge;
+    if (!silhouette)
+    {
+      otherCells->InsertNextCell(npts, pts);
+      continue;
+    }
+    for (vtkIdType i = 1; i < npts; ++i)
+    {
+      if (pts[i - 1] != pts[i])
+      {
+        segments.emplace_back(pts[i - 1], pts[i]);
+        joints[pts[i - 1]].Add(pts[i]);
+        joints[pts[i]].Add(pts[i - 1]);
+      }
+    }
+  }
+  if (otherCells->GetNumberOfCells() > 0)
+  {
+    others->SetPoints(points);
+    others->SetLines(otherCells);
+  }
+  if (segments.empty())
+  {
+    return 1;
+  }
+
+  // The surface point of a line point: the same id, or the nearest point.
+  vtkPoints* surfacePoints = surface->GetPoints();
+  const vtkIdType surfaceSize = surfacePoints ? surfacePoints->GetNumberOfPoints() : 0;
+  const bool shared = points == surfacePoints;
+  if (!shared && surfaceSize > 0 && !internal.Locator)
+  {
+    internal.Locator = vtkSmartPointer<vtkStaticPointLocator>::New();
+    internal.Locator->SetDataSet(surface);
+    internal.Locator->BuildLocator();
+  }
+  auto surfaceId = [&](vtkIdType id) -> vtkIdType
+  {
+    if (shared)
+    {
+      return id < surfaceSize ? id : -1;
+    }
+    return surfaceSize > 0 ? internal.Locator->FindClosestPoint(points->GetPoint(id)) : -1;
+  };
+
+  // Which side of a segment is outside: for each polygon on its edge, the unit vector
+  // square to the edge from the polygon's centre towards the edge, summed.
+  auto outwardOf = [&](vtkIdType a, vtkIdType b)
+  {
+    Vector outward = { 0.0, 0.0, 0.0 };
+    const vtkIdType sa = surfaceId(a);
+    const vtkIdType sb = surfaceId(b);
+    if (sa < 0 || sb < 0 || sa == sb)
+    {
+      return outward;
+    }
+    double pa[3], pb[3], along[3], middle[3];
+    surfacePoints->GetPoint(sa, pa);
+    surfacePoints->GetPoint(sb, pb);
+    vtkMath::Subtract(pb, pa, along);
+    if (!(vtkMath::Normalize(along) > 0.0))
+    {
+      return outward;
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      middle[c] = 0.5 * (pa[c] + pb[c]);
+    }
+    const auto range =
+      std::equal_range(internal.Uses.begin(), internal.Uses.end(), MakeUse(sa, sb, 0));
+    for (auto use = range.first; use != range.second; ++use)
+    {
+      double away[3];
+      vtkMath::Subtract(middle, internal.Centres[use->Polygon].data(), away);
+      const double d = vtkMath::Dot(away, along);
+      for (int c = 0; c < 3; ++c)
+      {
+        away[c] -= d * along[c];
+      }
+      if (vtkMath::Normalize(away) > 0.0)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          outward[c] += away[c];
+        }
+      }
+    }
+    return outward;
+  };
+
+  const vtkIdType n = 2 * static_cast<vtkIdType>(segments.size());
+  vtkNew<vtkPoints> own;
+  own->SetDataType(points->GetDataType());
+  own->SetNumberOfPoints(n);
+  vtkNew<vtkFloatArray> otherEnds;
+  otherEnds->SetName(GetOtherEndArrayName());
+  vtkNew<vtkFloatArray> beyonds;
+  beyonds->SetName(GetBeyondArrayName());
+  vtkNew<vtkFloatArray> outwards;
+  outwards->SetName(GetOutwardArrayName());
+  for (vtkFloatArray* array : { otherEnds.Get(), beyonds.Get(), outwards.Get() })
+  {
+    array->SetNumberOfComponents(3);
+    array->SetNumberOfTuples(n);
+  }
+  vtkNew<vtkCellArray> silhouetteCells;
+  silhouetteCells->AllocateExact(static_cast<vtkIdType>(segments.size()), n);
+  vtkIdType next = 0;
+  for (const auto& segment : segments)
+  {
+    const Vector outward = outwardOf(segment.first, segment.second);
+    const vtkIdType ends[2] = { segment.first, segment.second };
+    const vtkIdType ids[2] = { next, next + 1 };
+    for (int e = 0; e < 2; ++e)
+    {
+      const vtkIdType here = ends[e];
+      const vtkIdType other = ends[1 - e];
+      const vtkIdType beyond = joints[here].Beyond(other);
+      double p[3], q[3], r[3];
+      points->GetPoint(here, p);
+      points->GetPoint(other, q);
+      points->GetPoint(beyond >= 0 ? beyond : here, r);
+      own->SetPoint(ids[e], p);
+      for (int c = 0; c < 3; ++c)
+      {
+        otherEnds->SetTypedComponent(ids[e], c, static_cast<float>(q[c]));
+        beyonds->SetTypedComponent(ids[e], c, static_cast<float>(r[c]));
+        outwards->SetTypedComponent(ids[e], c, static_cast<float>(outward[c]));
+      }
+    }
+    silhouetteCells->InsertNextCell(2, ids);
+    next += 2;
+  }
+  silhouettes->SetPoints(own);
+  silhouettes->SetLines(silhouetteCells);
+  for (vtkFloatArray* array : { otherEnds.Get(), beyonds.Get(), outwards.Get() })
+  {
+    silhouettes->GetPointData()->AddArray(array);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSilhouetteLineSplitter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "TableBuildCount: " << this->TableBuildCount << "\n";
+}

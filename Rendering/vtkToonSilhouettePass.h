@@ -1,0 +1,73 @@
+/**
+ * @class   vtkToonSilhouettePass
+ * @brief   The per-actor shader hook of vtkToonSilhouetteActor (private): moves its silhouette
+ *          lines off the object, on screen, by half their width.
+ *
+ * Like vtkToonHullPass, a vtkOpenGLRenderPass that is never a renderer's pass: it sits on the
+ * silhouette actor's vtkOpenGLRenderPass::RenderPasses() key. The actor draws two mappers;
+ * only the one named by Mapper (its silhouette lines) gets the code. When that mapper builds
+ * shader source, the pass inserts the shift after VTK's position code (keeping VTK's tags
+ * for later replacements); before every draw it sets the width and viewport uniforms from
+ * its public members. Its shader-stage time never changes, so it never makes a mapper
+ * rebuild a shader.
+ *
+ * How far a line moves depends on who widens it, which the mapper decides when it builds
+ * its shaders (vtkOpenGLPolyDataMapper::HaveWideLines()): OpenGL widens a line by the width
+ * rounded to whole pixels, along the screen axis closer to square to the line, and VTK's
+ * wide-line geometry shader by the width along the line's normal in normalized device
+ * coordinates. The pass reads which from the geometry shader it is given and moves the
+ * line so that its inner edge lies on the silhouette either way.
+ */
+#ifndef vtkToonSilhouettePass_h
+#define vtkToonSilhouettePass_h
+
+#include "vtkOpenGLRenderPass.h"
+
+class vtkToonSilhouettePass : public vtkOpenGLRenderPass
+{
+public:
+  static vtkToonSilhouettePass* New();
+  vtkTypeMacro(vtkToonSilhouettePass, vtkOpenGLRenderPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The vertex attributes the shift reads: the segment's other end, the point beyond this
+  /// end, the outward vector (see vtkToonSilhouetteLineSplitter for the arrays).
+  static const char* GetOtherEndAttributeName();
+  static const char* GetBeyondAttributeName();
+  static const char* GetOutwardAttributeName();
+  ///@}
+
+  /// Not used as a renderer's pass; does nothing.
+  void Render(const vtkRenderState* s) override;
+
+  bool PreReplaceShaderValues(std::string& vertexShader,
+    std::string& geometryShader,
+    std::string& fragmentShader,
+    vtkAbstractMapper* mapper,
+    vtkProp* prop) override;
+  bool SetShaderParameters(vtkShaderProgram* program,
+    vtkAbstractMapper* mapper,
+    vtkProp* prop,
+    vtkOpenGLVertexArrayObject* vao = nullptr) override;
+
+  /// The mapper whose lines are moved; not owned (the actor owns both).
+  vtkAbstractMapper* Mapper = nullptr;
+
+  /// The values of the next draw's uniforms, set by the actor before each draw.
+  float Width = 0.0f;
+  float Viewport[2] = { 1.0f, 1.0f };
+
+  /// How many times shader source was built with the shift in it.
+  int ShaderBuildCount = 0;
+
+protected:
+  vtkToonSilhouettePass() = default;
+  ~vtkToonSilhouettePass() override = default;
+
+private:
+  vtkToonSilhouettePass(const vtkToonSilhouettePass&) = delete;
+  void operator=(const vtkToonSilhouettePass&) = delete;
+};
+
+#endif
