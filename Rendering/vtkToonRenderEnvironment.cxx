@@ -39,31 +39,34 @@ std::string vtkToonRenderEnvironment::GetCannotRenderReason()
            "(run under xvfb-run -a, or use a VTK built with OSMesa or EGL)";
   }
   // Ask libX11, which VTK's X render window links anyway, without linking it
-  // here: VTK aborts the process when it cannot connect.
+  // here. A connection that opens is kept until the process ends: an X server
+  // started without -noreset (xvfb-run's Xvfb) resets when its last client
+  // disconnects and refuses connections meanwhile, so closing the probe's
+  // connection would make the render window that follows fail, and VTK aborts.
+  static void* heldConnection = nullptr;
+  if (heldConnection)
+  {
+    return std::string();
+  }
   void* x11 = dlopen("libX11.so.6", RTLD_LAZY | RTLD_LOCAL);
   if (!x11)
   {
     return "libX11.so.6 cannot be loaded, so no X display can be opened";
   }
   using OpenDisplay = void* (*)(const char*);
-  using CloseDisplay = int (*)(void*);
   auto openDisplay = reinterpret_cast<OpenDisplay>(dlsym(x11, "XOpenDisplay"));
-  auto closeDisplay = reinterpret_cast<CloseDisplay>(dlsym(x11, "XCloseDisplay"));
-  std::string reason;
-  if (!openDisplay || !closeDisplay)
+  if (!openDisplay)
   {
-    reason = "libX11.so.6 lacks XOpenDisplay";
+    dlclose(x11);
+    return "libX11.so.6 lacks XOpenDisplay";
   }
-  else if (void* connection = openDisplay(nullptr))
+  heldConnection = openDisplay(nullptr);
+  if (!heldConnection)
   {
-    closeDisplay(connection);
+    dlclose(x11);
+    return std::string("cannot connect to the X display \"") + display + "\"";
   }
-  else
-  {
-    reason = std::string("cannot connect to the X display \"") + display + "\"";
-  }
-  dlclose(x11);
-  return reason;
+  return std::string(); // libX11 stays loaded while the connection is held
 #else
   return std::string();
 #endif

@@ -29,7 +29,9 @@ public:
 
   /**
    * True when a render window can be created: always for OSMesa and EGL, for X
-   * when $DISPLAY names a server that accepts a connection.
+   * when $DISPLAY names a server that accepts a connection. That connection is
+   * kept open until the process ends, so that an X server which resets when its
+   * last client leaves (Xvfb without -noreset) is still up when VTK connects.
    */
   static bool CanRender();
 

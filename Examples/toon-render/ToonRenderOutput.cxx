@@ -22,7 +22,6 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <dlfcn.h>
 #include <string>
 #include <unistd.h>
 
@@ -30,28 +29,6 @@ namespace toonrender
 {
 namespace
 {
-/**
- * Opens a connection to the X display that stays open until the process ends. Xvfb (and
- * any X server started without -noreset) resets itself when its last client disconnects,
- * and refuses connections while it does; vtkToonRenderEnvironment's probe connects and
- * disconnects, and VTK's render window, connecting right after, then fails and aborts the
- * process. Holding a connection from before the probe until the window exists avoids that.
- * Returns false when the display cannot be opened.
- */
-bool HoldXDisplay()
-{
-  static void* connection = nullptr;
-  if (connection)
-  {
-    return true;
-  }
-  void* x11 = dlopen("libX11.so.6", RTLD_LAZY | RTLD_LOCAL);
-  using OpenDisplay = void* (*)(const char*);
-  auto openDisplay = x11 ? reinterpret_cast<OpenDisplay>(dlsym(x11, "XOpenDisplay")) : nullptr;
-  connection = openDisplay ? openDisplay(nullptr) : nullptr;
-  return connection != nullptr; // libX11 stays loaded while the connection is open
-}
-
 std::string FolderOf(const std::string& path)
 {
   const std::string folder = vtksys::SystemTools::GetFilenamePath(path);
@@ -156,14 +133,10 @@ void CheckCanRender(const Options& options)
                 "only (" +
       backend + ")");
   }
-  const bool haveDisplay = backend != "X" || HoldXDisplay();
-  if (!haveDisplay || !vtkToonRenderEnvironment::CanRender())
+  // The probe keeps its X connection open, so the window below can connect too.
+  const std::string why = vtkToonRenderEnvironment::GetCannotRenderReason();
+  if (!why.empty())
   {
-    std::string why = vtkToonRenderEnvironment::GetCannotRenderReason();
-    if (why.empty())
-    {
-      why = "cannot connect to the X display";
-    }
     throw Error(
       (options.Interactive ? "--interactive needs a display: " : "cannot render: ") + why);
   }
