@@ -13,6 +13,7 @@ set(private_classes
   vtkToonHullPass
   vtkToonLineWidthProperty
   vtkToonPainterPass
+  vtkToonPropShaderPass
   vtkToonSilhouetteLineSplitter
   vtkToonSilhouettePass)
 

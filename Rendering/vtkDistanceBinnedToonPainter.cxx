@@ -3,7 +3,6 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCommand.h"
-#include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkRenderer.h"
@@ -56,6 +55,15 @@ struct vtkDistanceBinnedToonPainter::Internals
   std::map<vtkRenderer*, WatchedRenderer> Renderers;
   // The renderer between its StartEvent and EndEvent, if one of ours.
   vtkRenderer* Current = nullptr;
+  // The shader builds counted by the passes of actors no longer attached.
+  int DetachedShaderBuilds = 0;
+
+  // Stops an actor's pass serving the painter, keeping the count of its builds.
+  void ReleasePass(AttachedActor& attached)
+  {
+    this->DetachedShaderBuilds += attached.Pass->GetShaderBuildCount();
+    attached.Pass->Painter = nullptr;
+  }
 
   void ForgetActor(vtkActor* actor)
   {
@@ -142,18 +150,11 @@ bool vtkDistanceBinnedToonPainter::Attach(vtkActor* actor)
     vtkWarningMacro("Attach: the actor's mapper has no input yet; it is shaded once it has one.");
   }
 
-  vtkInformation* keys = actor->GetPropertyKeys();
-  if (!keys)
-  {
-    vtkNew<vtkInformation> newKeys;
-    actor->SetPropertyKeys(newKeys);
-    keys = newKeys;
-  }
   Internals::AttachedActor attached;
   attached.Actor = actor;
   attached.Pass = vtkSmartPointer<vtkToonPainterPass>::New();
   attached.Pass->Painter = this;
-  keys->Append(vtkOpenGLRenderPass::RenderPasses(), attached.Pass);
+  attached.Pass->InstallOn(actor);
   attached.DeleteTag = actor->AddObserver(
     vtkCommand::DeleteEvent, this, &vtkDistanceBinnedToonPainter::OnActorDeleted);
   this->Internal->Actors[actor] = attached;
@@ -173,16 +174,9 @@ void vtkDistanceBinnedToonPainter::Detach(vtkActor* actor)
   if (vtkActor* live = attached.Actor)
   {
     live->RemoveObserver(attached.DeleteTag);
-    if (vtkInformation* keys = live->GetPropertyKeys())
-    {
-      keys->Remove(vtkOpenGLRenderPass::RenderPasses(), attached.Pass);
-      if (keys->Length(vtkOpenGLRenderPass::RenderPasses()) == 0)
-      {
-        keys->Remove(vtkOpenGLRenderPass::RenderPasses());
-      }
-    }
+    attached.Pass->RemoveFrom(live);
   }
-  attached.Pass->Painter = nullptr;
+  this->Internal->ReleasePass(attached);
   this->Internal->ForgetActor(actor);
   this->Modified();
 }
@@ -216,7 +210,7 @@ void vtkDistanceBinnedToonPainter::OnActorDeleted(vtkObject* caller, unsigned lo
   auto found = this->Internal->Actors.find(actor);
   if (found != this->Internal->Actors.end())
   {
-    found->second.Pass->Painter = nullptr;
+    this->Internal->ReleasePass(found->second);
   }
   this->Internal->ForgetActor(actor);
 }
@@ -304,9 +298,19 @@ double vtkDistanceBinnedToonPainter::ComputeBandCount(double distance) const
 }
 
 //------------------------------------------------------------------------------
+int vtkDistanceBinnedToonPainter::GetShaderBuildCount()
+{
+  int builds = this->Internal->DetachedShaderBuilds;
+  for (const auto& attached : this->Internal->Actors)
+  {
+    builds += attached.second.Pass->GetShaderBuildCount();
+  }
+  return builds;
+}
+
+//------------------------------------------------------------------------------
 void vtkDistanceBinnedToonPainter::InjectShaderCode(std::string& fragmentShader)
 {
-  ++this->ShaderBuildCount;
   // Only VTK's Blinn-Phong style light code leaves `diffuse` and `specular`
   // behind; unlit fragments (complexity 0, value passes) and PBR stay as VTK
   // writes them.
@@ -457,6 +461,6 @@ void vtkDistanceBinnedToonPainter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SmoothTransitions: " << this->SmoothTransitions << "\n";
   os << indent << "QuantizeSpecular: " << this->QuantizeSpecular << "\n";
   os << indent << "SpecularBands: " << this->SpecularBands << "\n";
-  os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";
+  os << indent << "ShaderBuildCount: " << this->GetShaderBuildCount() << "\n";
   os << indent << "AttachedActors: " << this->Internal->Actors.size() << "\n";
 }

@@ -166,12 +166,12 @@ public:
   double ComputeBandCount(double distance) const;
 
   /**
-   * How many times a mapper has built shader source for an attached actor,
-   * over all attached actors. It grows when a shader must be built (first draw,
-   * new data layout, a changed actor property) and never when only the camera
-   * or a painter setting changes.
+   * How many times a mapper has built shader source for an actor while it was
+   * attached, over all actors this painter has shaded. It grows when a shader
+   * must be built (first draw, new data layout, a changed actor property) and
+   * never when only the camera or a painter setting changes.
    */
-  vtkGetMacro(ShaderBuildCount, int);
+  virtual int GetShaderBuildCount();
 
 protected:
   vtkDistanceBinnedToonPainter();
@@ -195,7 +195,6 @@ private:
   bool SmoothTransitions = false;
   bool QuantizeSpecular = true;
   int SpecularBands = 1;
-  int ShaderBuildCount = 0;
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -2,7 +2,6 @@
 
 #include "vtkAlgorithmOutput.h"
 #include "vtkDataObject.h"
-#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
@@ -54,9 +53,7 @@ vtkToonHullActor::vtkToonHullActor()
   this->GetProperty()->BackfaceCullingOff();
   this->GetProperty()->FrontfaceCullingOn();
 
-  vtkNew<vtkInformation> keys;
-  keys->Append(vtkOpenGLRenderPass::RenderPasses(), internal.Pass);
-  this->SetPropertyKeys(keys);
+  internal.Pass->InstallOn(this);
 }
 
 //------------------------------------------------------------------------------
@@ -93,7 +90,7 @@ vtkPolyData* vtkToonHullActor::GetHullSurface()
 //------------------------------------------------------------------------------
 int vtkToonHullActor::GetShaderBuildCount() const
 {
-  return this->Internal->Pass->ShaderBuildCount;
+  return this->Internal->Pass->GetShaderBuildCount();
 }
 
 //------------------------------------------------------------------------------

@@ -20,9 +20,6 @@ constexpr const char* PositionTag = "//VTK::PositionVC::Impl";
 }
 
 //------------------------------------------------------------------------------
-void vtkToonHullPass::Render(const vtkRenderState*) {}
-
-//------------------------------------------------------------------------------
 bool vtkToonHullPass::PreReplaceShaderValues(std::string& vertexShader,
   std::string&,
   std::string&,
@@ -35,7 +32,7 @@ bool vtkToonHullPass::PreReplaceShaderValues(std::string& vertexShader,
   {
     return true;
   }
-  ++this->ShaderBuildCount;
+  this->CountShaderBuild();
   // Both tags stay, after our code for the declarations and before it for the position,
   // so that VTK's own replacements still find them.
   vtkShaderProgram::Substitute(vertexShader,
@@ -69,5 +66,4 @@ void vtkToonHullPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Thickness: " << this->Thickness << "\n";
   os << indent << "Viewport: " << this->Viewport[0] << " x " << this->Viewport[1] << "\n";
   os << indent << "DepthOffset: " << this->DepthOffset << "\n";
-  os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";
 }

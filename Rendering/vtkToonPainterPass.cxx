@@ -7,9 +7,6 @@
 vtkStandardNewMacro(vtkToonPainterPass);
 
 //------------------------------------------------------------------------------
-void vtkToonPainterPass::Render(const vtkRenderState*) {}
-
-//------------------------------------------------------------------------------
 bool vtkToonPainterPass::PostReplaceShaderValues(std::string&,
   std::string&,
   std::string& fragmentShader,
@@ -18,6 +15,7 @@ bool vtkToonPainterPass::PostReplaceShaderValues(std::string&,
 {
   if (this->Painter)
   {
+    this->CountShaderBuild();
     this->Painter->InjectShaderCode(fragmentShader);
   }
   return true;

@@ -2,28 +2,25 @@
  * @class   vtkToonPainterPass
  * @brief   The per-actor shader hook of vtkDistanceBinnedToonPainter (private).
  *
- * A vtkOpenGLRenderPass that is never a renderer's pass: the painter puts it on
- * an actor's vtkOpenGLRenderPass::RenderPasses() key, where every
- * vtkOpenGLPolyDataMapper asks it to edit the shader source it builds and to
- * set uniforms before each draw. Its shader-stage time never changes, so it
- * never makes a mapper rebuild a shader.
+ * A vtkToonPropShaderPass: the painter puts one on each attached actor's
+ * vtkOpenGLRenderPass::RenderPasses() key. When a mapper builds shader source for
+ * the actor, the pass counts the build (GetShaderBuildCount()) and has the painter
+ * add its banding code (to lit fragments only); before every draw it has the painter
+ * set the band uniforms. It does nothing once Painter is nullptr.
  */
 #ifndef vtkToonPainterPass_h
 #define vtkToonPainterPass_h
 
-#include "vtkOpenGLRenderPass.h"
+#include "vtkToonPropShaderPass.h"
 
 class vtkDistanceBinnedToonPainter;
 
-class vtkToonPainterPass : public vtkOpenGLRenderPass
+class vtkToonPainterPass : public vtkToonPropShaderPass
 {
 public:
   static vtkToonPainterPass* New();
-  vtkTypeMacro(vtkToonPainterPass, vtkOpenGLRenderPass);
+  vtkTypeMacro(vtkToonPainterPass, vtkToonPropShaderPass);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  /// Not used as a renderer's pass; does nothing.
-  void Render(const vtkRenderState* s) override;
 
   bool PostReplaceShaderValues(std::string& vertexShader,
     std::string& geometryShader,

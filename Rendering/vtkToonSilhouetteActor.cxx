@@ -2,7 +2,6 @@
 
 #include "vtkAlgorithmOutput.h"
 #include "vtkDataObject.h"
-#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -63,9 +62,7 @@ vtkToonSilhouetteActor::vtkToonSilhouetteActor()
   }
   this->SetMapper(internal.SilhouetteMapper);
   internal.Pass->Mapper = internal.SilhouetteMapper;
-  vtkNew<vtkInformation> keys;
-  keys->Append(vtkOpenGLRenderPass::RenderPasses(), internal.Pass);
-  this->SetPropertyKeys(keys);
+  internal.Pass->InstallOn(this);
 
   this->InitializeOutlineProperty();
   // Makes VTK apply the line mappers' coincident-topology offset (see the class notes).
@@ -120,7 +117,7 @@ vtkPolyData* vtkToonSilhouetteActor::GetSilhouetteLines()
 //------------------------------------------------------------------------------
 int vtkToonSilhouetteActor::GetShaderBuildCount() const
 {
-  return this->Internal->Pass->ShaderBuildCount;
+  return this->Internal->Pass->GetShaderBuildCount();
 }
 
 //------------------------------------------------------------------------------

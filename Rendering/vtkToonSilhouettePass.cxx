@@ -41,9 +41,6 @@ const char* vtkToonSilhouettePass::GetOutwardAttributeName()
 }
 
 //------------------------------------------------------------------------------
-void vtkToonSilhouettePass::Render(const vtkRenderState*) {}
-
-//------------------------------------------------------------------------------
 bool vtkToonSilhouettePass::PreReplaceShaderValues(std::string& vertexShader,
   std::string& geometryShader,
   std::string&,
@@ -56,7 +53,7 @@ bool vtkToonSilhouettePass::PreReplaceShaderValues(std::string& vertexShader,
   {
     return true;
   }
-  ++this->ShaderBuildCount;
+  this->CountShaderBuild();
   std::string declarations = vtkToonSilhouetteDec;
   const bool geometry = geometryShader.find(WideLineUniform) != std::string::npos;
   vtkShaderProgram::Substitute(declarations,
@@ -94,5 +91,4 @@ void vtkToonSilhouettePass::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Width: " << this->Width << "\n";
   os << indent << "Viewport: " << this->Viewport[0] << " x " << this->Viewport[1] << "\n";
-  os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";
 }

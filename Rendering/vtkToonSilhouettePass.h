@@ -3,13 +3,12 @@
  * @brief   The per-actor shader hook of vtkToonSilhouetteActor (private): moves its silhouette
  *          lines off the object, on screen, by half their width.
  *
- * Like vtkToonHullPass, a vtkOpenGLRenderPass that is never a renderer's pass: it sits on the
- * silhouette actor's vtkOpenGLRenderPass::RenderPasses() key. The actor draws two mappers;
- * only the one named by Mapper (its silhouette lines) gets the code. When that mapper builds
- * shader source, the pass inserts the shift after VTK's position code (keeping VTK's tags
- * for later replacements); before every draw it sets the width and viewport uniforms from
- * its public members. Its shader-stage time never changes, so it never makes a mapper
- * rebuild a shader.
+ * Like vtkToonHullPass, a vtkToonPropShaderPass that sits on its actor's
+ * vtkOpenGLRenderPass::RenderPasses() key. The actor draws two mappers; only the one named
+ * by Mapper (its silhouette lines) gets the code. When that mapper builds shader source, the
+ * pass inserts the shift after VTK's position code (keeping VTK's tags for later
+ * replacements) and counts the build (GetShaderBuildCount()); before every draw it sets the
+ * width and viewport uniforms from its public members.
  *
  * How far a line moves depends on who widens it, which the mapper decides when it builds
  * its shaders (vtkOpenGLPolyDataMapper::HaveWideLines()): OpenGL widens a line by the width
@@ -21,13 +20,13 @@
 #ifndef vtkToonSilhouettePass_h
 #define vtkToonSilhouettePass_h
 
-#include "vtkOpenGLRenderPass.h"
+#include "vtkToonPropShaderPass.h"
 
-class vtkToonSilhouettePass : public vtkOpenGLRenderPass
+class vtkToonSilhouettePass : public vtkToonPropShaderPass
 {
 public:
   static vtkToonSilhouettePass* New();
-  vtkTypeMacro(vtkToonSilhouettePass, vtkOpenGLRenderPass);
+  vtkTypeMacro(vtkToonSilhouettePass, vtkToonPropShaderPass);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -37,9 +36,6 @@ public:
   static const char* GetBeyondAttributeName();
   static const char* GetOutwardAttributeName();
   ///@}
-
-  /// Not used as a renderer's pass; does nothing.
-  void Render(const vtkRenderState* s) override;
 
   bool PreReplaceShaderValues(std::string& vertexShader,
     std::string& geometryShader,
@@ -57,9 +53,6 @@ public:
   /// The values of the next draw's uniforms, set by the actor before each draw.
   float Width = 0.0f;
   float Viewport[2] = { 1.0f, 1.0f };
-
-  /// How many times shader source was built with the shift in it.
-  int ShaderBuildCount = 0;
 
 protected:
   vtkToonSilhouettePass() = default;

@@ -1,0 +1,47 @@
+#include "vtkToonPropShaderPass.h"
+
+#include "vtkInformation.h"
+#include "vtkNew.h"
+#include "vtkProp.h"
+
+//------------------------------------------------------------------------------
+void vtkToonPropShaderPass::Render(const vtkRenderState*) {}
+
+//------------------------------------------------------------------------------
+void vtkToonPropShaderPass::InstallOn(vtkProp* prop)
+{
+  if (!prop)
+  {
+    return;
+  }
+  vtkInformation* keys = prop->GetPropertyKeys();
+  if (!keys)
+  {
+    vtkNew<vtkInformation> newKeys;
+    prop->SetPropertyKeys(newKeys);
+    keys = newKeys;
+  }
+  keys->Append(vtkOpenGLRenderPass::RenderPasses(), this);
+}
+
+//------------------------------------------------------------------------------
+void vtkToonPropShaderPass::RemoveFrom(vtkProp* prop)
+{
+  vtkInformation* keys = prop ? prop->GetPropertyKeys() : nullptr;
+  if (!keys)
+  {
+    return;
+  }
+  keys->Remove(vtkOpenGLRenderPass::RenderPasses(), this);
+  if (keys->Length(vtkOpenGLRenderPass::RenderPasses()) == 0)
+  {
+    keys->Remove(vtkOpenGLRenderPass::RenderPasses());
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkToonPropShaderPass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";
+}
