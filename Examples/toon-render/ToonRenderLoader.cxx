@@ -118,15 +118,6 @@ const std::vector<Format>& Formats()
   return formats;
 }
 
-std::string Lower(std::string text)
-{
-  std::transform(text.begin(),
-    text.end(),
-    text.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
-
 std::string KnownExtensions()
 {
   std::string list;
@@ -212,7 +203,8 @@ Input Loader::Load(const std::string& path)
   {
     throw Error("cannot read " + name + ": it is a folder, not a file");
   }
-  const std::string extension = Lower(vtksys::SystemTools::GetFilenameLastExtension(path));
+  const std::string extension =
+    vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(path));
   const auto format = std::find_if(Formats().begin(),
     Formats().end(),
     [&extension](const Format& f) { return extension == f.Info.Extension; });

@@ -1,4 +1,5 @@
 #include "ToonRenderOptionTable.h"
+#include <vtksys/SystemTools.hxx>
 
 #include "ToonRenderColorMaps.h"
 #include "ToonRenderError.h"
@@ -181,7 +182,8 @@ const std::vector<OptionSpec>& OptionTable()
       [](O& o, S v)
       {
         const auto colon = v.find(':');
-        const std::string prefix = colon == std::string::npos ? "" : Lower(v.substr(0, colon));
+        const std::string prefix =
+          colon == std::string::npos ? "" : vtksys::SystemTools::LowerCase(v.substr(0, colon));
         if (prefix == "point" || prefix == "cell")
         {
           o.ColorByAssociation = prefix;

@@ -1,4 +1,5 @@
 #include "ToonRenderOptionValues.h"
+#include <vtksys/SystemTools.hxx>
 
 #include "ToonRenderError.h"
 #include "ToonRenderOptions.h"
@@ -14,15 +15,6 @@
 
 namespace toonrender
 {
-std::string Lower(std::string text)
-{
-  std::transform(text.begin(),
-    text.end(),
-    text.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
-
 std::string Show(double value)
 {
   std::ostringstream out;
@@ -122,7 +114,7 @@ Vector3 ParseVector(const std::string& option, const std::string& text)
 
 void ParseSize(const std::string& option, const std::string& text, int& width, int& height)
 {
-  const std::string lower = Lower(text);
+  const std::string lower = vtksys::SystemTools::LowerCase(text);
   const auto x = lower.find('x');
   if (x == std::string::npos)
   {
@@ -153,7 +145,7 @@ std::string OneOf(const std::string& option,
   const std::string& text,
   const std::vector<std::string>& choices)
 {
-  const std::string lower = Lower(text);
+  const std::string lower = vtksys::SystemTools::LowerCase(text);
   if (std::find(choices.begin(), choices.end(), lower) != choices.end())
   {
     return lower;
@@ -207,11 +199,11 @@ Vector3 ParseColor(const std::string& option, const std::string& text)
     return rgb;
   }
   vtkNew<vtkNamedColors> names;
-  if (text.empty() || !names->ColorExists(Lower(text)))
+  if (text.empty() || !names->ColorExists(vtksys::SystemTools::LowerCase(text)))
   {
     throw Error(Bad(option, text, "not a colour name, #rrggbb or r,g,b"), Error::Usage);
   }
-  names->GetColor(Lower(text), rgb[0], rgb[1], rgb[2]);
+  names->GetColor(vtksys::SystemTools::LowerCase(text), rgb[0], rgb[1], rgb[2]);
   return rgb;
 }
 }

@@ -13,7 +13,6 @@ namespace toonrender
 {
 using Vector3 = std::array<double, 3>;
 
-std::string Lower(std::string text);
 std::string Show(double value);
 std::string Show(const Vector3& v);
 std::string Join(const std::vector<std::string>& items);

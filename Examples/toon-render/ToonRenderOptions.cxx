@@ -1,4 +1,5 @@
 #include "ToonRenderOptions.h"
+#include <vtksys/SystemTools.hxx>
 
 #include "ToonRenderError.h"
 #include "ToonRenderLoader.h"
@@ -47,8 +48,8 @@ void CheckTogether(const Options& o)
         " for --band-mapping " + o.BandMapping,
       Error::Usage);
   }
-  const std::string extension =
-    Lower(o.Output.size() >= 4 ? o.Output.substr(o.Output.size() - 4) : "");
+  const std::string extension = vtksys::SystemTools::LowerCase(
+    o.Output.size() >= 4 ? o.Output.substr(o.Output.size() - 4) : "");
   if (extension != ".png")
   {
     throw Error(

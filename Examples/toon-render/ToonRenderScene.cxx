@@ -312,11 +312,16 @@ std::vector<ActorState> Scene::GetActorStates() const
     state.Points = item->Source.Points;
     state.Triangles = item->Source.Surface->GetShadingSurface()->GetNumberOfPolys();
     state.Scale = item->Actor->GetScale()[0];
-    state.Distance = vtkToonDistanceMapping::ComputeDistance(
-      item->Actor, camera, vtkToonDistanceMapping::BoundsCenter);
     if (this->Painter->IsAttached(item->Actor))
     {
+      // What the painter used in the render, not a second computation of it.
+      state.Distance = this->Painter->GetLastDistance(item->Actor, this->Renderer);
       state.Bands = this->Painter->GetLastBandCount(item->Actor, this->Renderer);
+    }
+    else
+    {
+      state.Distance = vtkToonDistanceMapping::ComputeDistance(
+        item->Actor, camera, this->Painter->GetReferencePoint());
     }
     if (item->Outline)
     {

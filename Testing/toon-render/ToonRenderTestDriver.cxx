@@ -150,15 +150,6 @@ std::vector<std::string> Lines(const std::string& text)
   return lines;
 }
 
-std::string Lower(std::string text)
-{
-  std::transform(text.begin(),
-    text.end(),
-    text.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
-
 /// Files in the output's folder named like toon-render's temporary ".<name>.<pid>.tmp".
 std::vector<std::string> LeftoverTemporaries(const std::string& output)
 {
@@ -511,7 +502,8 @@ int main(int argc, char* argv[])
     const std::string first = errLines.empty() ? "" : errLines.front();
     ok &= Check(
       first.rfind("toon-render: error: ", 0) == 0, "the line starts with 'toon-render: error: '");
-    ok &= Check(Lower(first).find(Lower(s.ErrorText)) != std::string::npos,
+    ok &= Check(vtksys::SystemTools::LowerCase(first).find(
+                  vtksys::SystemTools::LowerCase(s.ErrorText)) != std::string::npos,
       "the line names the problem: '" + s.ErrorText + "'");
     if (!s.Output.empty())
     {
