@@ -5,10 +5,13 @@
 #include "vtkCommand.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLPolyDataMapper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkToonPainterPass.h"
 #include "vtkWeakPointer.h"
+#include "vtk_glew.h" // For GL_VIEWPORT
 
 #include "vtkToonBandsDec.h"
 #include "vtkToonBandsImpl.h"
@@ -17,6 +20,7 @@
 #include <cmath>
 #include <map>
 #include <utility>
+#include <vector>
 
 vtkStandardNewMacro(vtkDistanceBinnedToonPainter);
 
@@ -26,6 +30,48 @@ namespace
 constexpr const char* BandsUniform = "toonBands";
 constexpr const char* SpecularBandsUniform = "toonSpecularBands";
 constexpr const char* QuantizeSpecularUniform = "toonQuantizeSpecular";
+// How many assembly levels above an actor are searched for its renderers.
+constexpr int MaximumAssemblyDepth = 16;
+
+/**
+ * Calls visit(consumer) for every prop or renderer that holds `prop`, directly
+ * or through assemblies: a renderer, and a vtkAssembly or vtkPropAssembly,
+ * registers itself as a consumer of each prop it holds.
+ */
+template<typename Visit>
+void VisitHolders(vtkProp* prop, Visit&& visit, int depth = 0)
+{
+  if (!prop || depth > MaximumAssemblyDepth)
+  {
+    return;
+  }
+  for (int i = 0; i < prop->GetNumberOfConsumers(); ++i)
+  {
+    vtkObject* consumer = prop->GetConsumer(i);
+    visit(consumer);
+    if (vtkProp* holder = vtkProp::SafeDownCast(consumer))
+    {
+      VisitHolders(holder, visit, depth + 1);
+    }
+  }
+}
+
+/// True when the renderer's viewport is the one OpenGL draws into now.
+bool IsDrawingNow(vtkRenderer* renderer)
+{
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
+  if (!window || !window->GetState())
+  {
+    return false;
+  }
+  int viewport[4];
+  window->GetState()->vtkglGetIntegerv(GL_VIEWPORT, viewport);
+  int size[2];
+  int origin[2];
+  renderer->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
+  return viewport[0] == origin[0] && viewport[1] == origin[1] && viewport[2] == size[0] &&
+    viewport[3] == size[1];
+}
 }
 
 struct vtkDistanceBinnedToonPainter::Internals
@@ -35,6 +81,9 @@ struct vtkDistanceBinnedToonPainter::Internals
     vtkWeakPointer<vtkActor> Actor;
     vtkSmartPointer<vtkToonPainterPass> Pass;
     unsigned long DeleteTag = 0;
+    // Assemblies holding the actor, whose property keys carry the pass too:
+    // vtkAssembly hands its own keys to its parts before drawing them.
+    std::vector<vtkWeakPointer<vtkProp>> Assemblies;
   };
   struct DrawRecord
   {
@@ -62,7 +111,12 @@ struct vtkDistanceBinnedToonPainter::Internals
   void ReleasePass(AttachedActor& attached)
   {
     this->DetachedShaderBuilds += attached.Pass->GetShaderBuildCount();
+    for (vtkProp* assembly : attached.Assemblies)
+    {
+      attached.Pass->RemoveFrom(assembly);
+    }
     attached.Pass->Painter = nullptr;
+    attached.Pass->Actor = nullptr;
   }
 
   void ForgetActor(vtkActor* actor)
@@ -154,10 +208,12 @@ bool vtkDistanceBinnedToonPainter::Attach(vtkActor* actor)
   attached.Actor = actor;
   attached.Pass = vtkSmartPointer<vtkToonPainterPass>::New();
   attached.Pass->Painter = this;
+  attached.Pass->Actor = actor;
   attached.Pass->InstallOn(actor);
   attached.DeleteTag = actor->AddObserver(
     vtkCommand::DeleteEvent, this, &vtkDistanceBinnedToonPainter::OnActorDeleted);
   this->Internal->Actors[actor] = attached;
+  this->CoverHolders(actor);
   this->Modified();
   return true;
 }
@@ -223,6 +279,12 @@ void vtkDistanceBinnedToonPainter::OnRendererEvent(vtkObject* caller, unsigned l
   {
     case vtkCommand::StartEvent:
       this->Internal->Current = renderer;
+      // Actors may have joined renderers or assemblies since they were attached:
+      // watching a renderer now still catches its StartEvent later in this frame.
+      for (auto& attached : this->Internal->Actors)
+      {
+        this->CoverHolders(attached.first);
+      }
       break;
     case vtkCommand::EndEvent:
       if (this->Internal->Current == renderer)
@@ -239,31 +301,68 @@ void vtkDistanceBinnedToonPainter::OnRendererEvent(vtkObject* caller, unsigned l
 }
 
 //------------------------------------------------------------------------------
+void vtkDistanceBinnedToonPainter::CoverHolders(vtkActor* actor)
+{
+  // Watches the renderers holding the actor and puts its pass on the keys of
+  // the assemblies holding it.
+  auto found = this->Internal->Actors.find(actor);
+  if (found == this->Internal->Actors.end() || !found->second.Actor)
+  {
+    return;
+  }
+  Internals::AttachedActor& attached = found->second;
+  VisitHolders(actor,
+    [&](vtkObject* holder)
+    {
+      if (vtkRenderer* renderer = vtkRenderer::SafeDownCast(holder))
+      {
+        this->WatchRenderer(renderer);
+      }
+      else if (vtkProp* assembly = vtkProp::SafeDownCast(holder))
+      {
+        auto& assemblies = attached.Assemblies;
+        if (std::find(assemblies.begin(), assemblies.end(), assembly) == assemblies.end())
+        {
+          attached.Pass->InstallOn(assembly);
+          assemblies.emplace_back(assembly);
+        }
+      }
+    });
+}
+
+//------------------------------------------------------------------------------
 vtkRenderer* vtkDistanceBinnedToonPainter::FindRenderer(vtkActor* actor)
 {
-  // A renderer registers itself as a consumer of each prop it holds. When the
-  // actor is in several, the one drawing now is the one between its StartEvent
-  // and EndEvent; watch every consumer so that this is known from the next frame.
-  vtkRenderer* first = nullptr;
-  bool currentHoldsActor = false;
-  for (int i = 0; i < actor->GetNumberOfConsumers(); ++i)
-  {
-    vtkRenderer* renderer = vtkRenderer::SafeDownCast(actor->GetConsumer(i));
-    if (!renderer)
+  // The renderers holding the actor, directly or through assemblies. When there
+  // are several, the one drawing now is the one between its StartEvent and
+  // EndEvent; failing that (not watched yet), the one whose viewport OpenGL
+  // draws into.
+  std::vector<vtkRenderer*> holders;
+  VisitHolders(actor,
+    [&](vtkObject* holder)
     {
-      continue;
-    }
-    this->WatchRenderer(renderer);
-    first = first ? first : renderer;
-    currentHoldsActor = currentHoldsActor || renderer == this->Internal->Current;
-  }
-  if (currentHoldsActor || !first)
+      if (vtkRenderer* renderer = vtkRenderer::SafeDownCast(holder))
+      {
+        this->WatchRenderer(renderer);
+        holders.push_back(renderer);
+      }
+    });
+  vtkRenderer* current = this->Internal->Current;
+  if (holders.empty() || std::find(holders.begin(), holders.end(), current) != holders.end())
   {
-    // No consumer renderer: the actor is part of an assembly; the renderer
-    // drawing now is the best answer.
-    return this->Internal->Current;
+    return current;
   }
-  return first;
+  if (holders.size() > 1)
+  {
+    for (vtkRenderer* renderer : holders)
+    {
+      if (IsDrawingNow(renderer))
+      {
+        return renderer;
+      }
+    }
+  }
+  return holders.front();
 }
 
 //------------------------------------------------------------------------------
@@ -314,8 +413,10 @@ void vtkDistanceBinnedToonPainter::InjectShaderCode(std::string& fragmentShader)
   // Only VTK's Blinn-Phong style light code leaves `diffuse` and `specular`
   // behind; unlit fragments (complexity 0, value passes) and PBR stay as VTK
   // writes them.
-  const bool lit = fragmentShader.find("vec3 diffuse") != std::string::npos &&
-    fragmentShader.find("vec3 specular") != std::string::npos;
+  // (`vec3 diffuseColor` and `vec3 specularColor` are declared in every lit
+  // shader, so the locals are looked for with their initialisation.)
+  const bool lit = fragmentShader.find("vec3 diffuse =") != std::string::npos &&
+    fragmentShader.find("vec3 specular =") != std::string::npos;
   const bool pbr = fragmentShader.find("F_Schlick") != std::string::npos;
   const bool done = fragmentShader.find(BandsUniform) != std::string::npos;
   const std::string::size_type mainAt = fragmentShader.find("void main()");

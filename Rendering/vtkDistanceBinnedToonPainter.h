@@ -28,6 +28,14 @@
  * only changes uniform values; it never rebuilds a shader (GetShaderBuildCount()
  * lets a caller check).
  *
+ * Parts of a vtkAssembly work too: VTK hands an assembly's property keys to its
+ * parts before drawing them, so the pass is put on the keys of every assembly
+ * holding the actor (found when attaching and before each render), and acts on
+ * the attached part's draws only. The renderer drawing an actor held by several
+ * renderers is the one between its StartEvent and EndEvent, or, before the
+ * painter has seen it start, the one whose viewport OpenGL draws into; so the
+ * first frame is right too.
+ *
  * Caveats: fragments that VTK does not light (lighting off, points or lines
  * without normals, PBR interpolation) are drawn as VTK draws them. A mapper shared
  * between an attached and an unattached actor rebuilds its shaders whenever it
@@ -186,6 +194,7 @@ private:
   void InjectShaderCode(std::string& fragmentShader);
   void SetDrawUniforms(vtkShaderProgram* program, vtkActor* actor);
   vtkRenderer* FindRenderer(vtkActor* actor);
+  void CoverHolders(vtkActor* actor);
   void WatchRenderer(vtkRenderer* renderer);
   void OnActorDeleted(vtkObject* caller, unsigned long event, void* data);
   void OnRendererEvent(vtkObject* caller, unsigned long event, void* data);

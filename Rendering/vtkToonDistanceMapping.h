@@ -68,8 +68,9 @@ public:
   ///@{
   /**
    * Distances where the Linear and Logarithmic modes reach Maximum (near) and
-   * Minimum (far), in world units. Defaults 1 and 100. NearDistance must be
-   * positive; negative or non-finite values are refused with a warning.
+   * Minimum (far), in world units. Defaults 1 and 100. Both must be positive and
+   * finite: zero, negative or non-finite values are refused with a warning, and
+   * the old value stays.
    */
   void SetNearDistance(double d);
   vtkGetMacro(NearDistance, double);

@@ -11,9 +11,9 @@ bool vtkToonPainterPass::PostReplaceShaderValues(std::string&,
   std::string&,
   std::string& fragmentShader,
   vtkAbstractMapper*,
-  vtkProp*)
+  vtkProp* prop)
 {
-  if (this->Painter)
+  if (this->Painter && prop == this->Actor)
   {
     this->CountShaderBuild();
     this->Painter->InjectShaderCode(fragmentShader);
@@ -27,10 +27,9 @@ bool vtkToonPainterPass::SetShaderParameters(vtkShaderProgram* program,
   vtkProp* prop,
   vtkOpenGLVertexArrayObject*)
 {
-  vtkActor* actor = vtkActor::SafeDownCast(prop);
-  if (this->Painter && actor && program)
+  if (this->Painter && this->Actor && prop == this->Actor && program)
   {
-    this->Painter->SetDrawUniforms(program, actor);
+    this->Painter->SetDrawUniforms(program, this->Actor);
   }
   return true;
 }

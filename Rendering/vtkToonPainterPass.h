@@ -13,6 +13,7 @@
 
 #include "vtkToonPropShaderPass.h"
 
+class vtkActor;
 class vtkDistanceBinnedToonPainter;
 
 class vtkToonPainterPass : public vtkToonPropShaderPass
@@ -34,6 +35,11 @@ public:
 
   /// The painter it serves; not owned. The painter clears it when it goes away.
   vtkDistanceBinnedToonPainter* Painter = nullptr;
+
+  /// The actor it shades; not owned. The pass can also sit on the keys of an
+  /// assembly holding the actor, which VTK hands to every part: it acts on this
+  /// actor's draws only.
+  vtkActor* Actor = nullptr;
 
 protected:
   vtkToonPainterPass() = default;

@@ -8,6 +8,8 @@ vtk_add_test_cxx(ToonVTKRenderingCxxTests tests
   TestToonSmoothTransitions.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonCompositeMapper.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonBadInput.cxx,NO_VALID,NO_DATA,NO_OUTPUT
+  TestToonAssembly.cxx,NO_VALID,NO_DATA,NO_OUTPUT
+  TestToonPositionalLight.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineSilhouette.cxx,NO_DATA
   TestToonOutlineHull.cxx,NO_DATA
   TestToonOutlineWidth.cxx,NO_VALID,NO_DATA,NO_OUTPUT

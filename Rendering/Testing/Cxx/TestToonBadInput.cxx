@@ -7,7 +7,9 @@
 #include "vtkCellArray.h"
 #include "vtkDistanceBinnedToonPainter.h"
 #include "vtkGlyph3DMapper.h"
+#include "vtkInformation.h"
 #include "vtkNew.h"
+#include "vtkOpenGLRenderPass.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -154,9 +156,17 @@ int TestToonBadInput(int, char*[])
     painter->GetNumberOfAttachedActors() == attached - 1, "a deleted actor is forgotten");
   window->Render();
 
-  // The painter goes first; its actors draw as plain VTK actors again.
+  // The painter goes first: it takes its passes off its actors, which draw as
+  // plain VTK actors again.
   painter = nullptr;
   window->Render();
-  ok &= toontest::Check(true, "rendering after the painter was deleted works");
+  bool clean = true;
+  for (vtkActor* actor : { actors[0].Get(), actors[2].Get(), actors[3].Get(), noInput.Get() })
+  {
+    clean &= !actor->GetPropertyKeys() ||
+      !actor->GetPropertyKeys()->Has(vtkOpenGLRenderPass::RenderPasses());
+  }
+  ok &=
+    toontest::Check(clean, "a deleted painter leaves no pass on its actors, and they still render");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

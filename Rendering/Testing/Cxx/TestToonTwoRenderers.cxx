@@ -60,5 +60,23 @@ int TestToonTwoRenderers(int argc, char* argv[])
   ok &= toontest::Check(farLevels.size() == 2, "the far view shows 2 levels");
   ok &= toontest::Check(toontest::CompareWithBaseline(argc, argv, window),
     "the picture matches the baseline TestToonTwoRenderers.png");
+
+  // The very first frame is right too, whatever order the actor was added to
+  // the renderers in and whether the painter knew them at Attach: a fresh
+  // actor, attached before it is in any renderer, added to the far one first.
+  auto other = toontest::MakeSphereActor(0.0, 0.0, 0.0);
+  vtkNew<vtkDistanceBinnedToonPainter> fresh;
+  fresh->GetBandMapping()->SetK(36.0);
+  ok &= fresh->Attach(other);
+  nearRenderer->RemoveActor(actor);
+  farRenderer->RemoveActor(actor);
+  farRenderer->AddActor(other);
+  nearRenderer->AddActor(other);
+  window->Render();
+  std::cout << "first frame, added far first: near " << fresh->GetLastBandCount(other, nearRenderer)
+            << " bands, far " << fresh->GetLastBandCount(other, farRenderer) << " bands\n";
+  ok &= toontest::Check(fresh->GetLastBandCount(other, nearRenderer) == 7 &&
+      fresh->GetLastBandCount(other, farRenderer) == 2,
+    "on the first frame each renderer already uses its own camera (7 and 2 bands)");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
