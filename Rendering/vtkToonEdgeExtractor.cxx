@@ -32,7 +32,7 @@ void vtkToonEdgeExtractor::SetCamera(vtkCamera* camera)
   if (this->Camera != camera)
   {
     this->Camera = camera;
-    this->Modified();
+    this->ViewTime.Modified();
   }
 }
 
@@ -48,7 +48,7 @@ void vtkToonEdgeExtractor::SetProp3D(vtkProp3D* prop)
   if (this->Prop3D != prop)
   {
     this->Prop3D = prop;
-    this->Modified();
+    this->ViewTime.Modified();
   }
 }
 
@@ -59,9 +59,15 @@ vtkProp3D* vtkToonEdgeExtractor::GetProp3D()
 }
 
 //------------------------------------------------------------------------------
+vtkMTimeType vtkToonEdgeExtractor::GetSettingsMTime()
+{
+  return this->Superclass::GetMTime();
+}
+
+//------------------------------------------------------------------------------
 vtkMTimeType vtkToonEdgeExtractor::GetMTime()
 {
-  vtkMTimeType time = this->Superclass::GetMTime();
+  vtkMTimeType time = std::max(this->GetSettingsMTime(), this->ViewTime.GetMTime());
   if (!this->Silhouettes)
   {
     return time;

@@ -20,6 +20,9 @@
  * parallel ones along their direction of projection. GetMTime() includes the camera's and
  * the prop matrix's modification times while silhouettes are on, so a pipeline update after
  * a camera move runs the extraction again, and one without a camera move does not.
+ * SetCamera() and SetProp3D() do not call Modified(): GetSettingsMTime() leaves the view
+ * out, so that vtkToonSilhouetteActor can tell, per renderer, whether lines extracted for
+ * one camera are still current after another renderer set its own.
  *
  * Output: a vtkPolyData holding only line cells of two points, one per edge, never the same
  * edge twice. Its points are in the input's coordinates (an implementation may share the
@@ -44,6 +47,7 @@
 
 #include "ToonVTKRenderingToonModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
+#include "vtkTimeStamp.h"   // For vtkTimeStamp
 #include "vtkWeakPointer.h" // For vtkWeakPointer
 
 class vtkCamera;
@@ -121,9 +125,18 @@ public:
 
   /**
    * The extractor's own modification time, and while Silhouettes is on also its camera's
-   * and its prop matrix's.
+   * and its prop matrix's, and the time the camera or the prop was last replaced.
    */
   vtkMTimeType GetMTime() override;
+
+  /**
+   * The modification time of everything but the view: the settings and the input
+   * connection, not SetCamera() or SetProp3D(), which do not call Modified(). An outline
+   * drawn in several renderers compares it to decide whether one renderer's lines are still
+   * current after another renderer's camera was set. A subclass with settings held in
+   * other objects overrides it to include them.
+   */
+  virtual vtkMTimeType GetSettingsMTime();
 
 protected:
   vtkToonEdgeExtractor() = default;
@@ -133,6 +146,8 @@ protected:
 
   vtkWeakPointer<vtkCamera> Camera;
   vtkWeakPointer<vtkProp3D> Prop3D;
+  // When the camera or the prop was last replaced.
+  vtkTimeStamp ViewTime;
   bool Silhouettes = true;
   bool Creases = true;
   bool Borders = true;

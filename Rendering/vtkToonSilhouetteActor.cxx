@@ -1,7 +1,9 @@
 #include "vtkToonSilhouetteActor.h"
 
 #include "vtkAlgorithmOutput.h"
+#include "vtkCamera.h"
 #include "vtkDataObject.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -14,32 +16,19 @@
 #include "vtkToonPolyDataSilhouetteExtractor.h"
 #include "vtkToonSilhouetteLineSplitter.h"
 #include "vtkToonSilhouettePass.h"
+#include "vtkTrivialProducer.h"
+#include "vtkWeakPointer.h"
 
+#include <algorithm>
 #include <utility>
+#include <vector>
 
 vtkStandardNewMacro(vtkToonSilhouetteActor);
 
-struct vtkToonSilhouetteActor::Internals
+namespace
 {
-  vtkSmartPointer<vtkToonEdgeExtractor> Extractor;
-  vtkNew<vtkToonSilhouetteLineSplitter> Splitter;
-  // The actor's own mapper: the silhouette lines, moved off the object by the pass.
-  vtkNew<vtkPolyDataMapper> SilhouetteMapper;
-  // Every other line, where the extractor put it.
-  vtkNew<vtkPolyDataMapper> EdgeMapper;
-  vtkNew<vtkToonSilhouettePass> Pass;
-};
-
-//------------------------------------------------------------------------------
-vtkToonSilhouetteActor::vtkToonSilhouetteActor()
-  : Internal(new Internals)
+void ConfigureMappers(vtkPolyDataMapper* silhouetteMapper, vtkPolyDataMapper* edgeMapper)
 {
-  Internals& internal = *this->Internal;
-  internal.Extractor = vtkSmartPointer<vtkToonPolyDataSilhouetteExtractor>::New();
-  internal.Splitter->SetInputConnection(
-    vtkToonSilhouetteLineSplitter::LinesPort, internal.Extractor->GetOutputPort());
-  internal.SilhouetteMapper->SetInputConnection(
-    internal.Splitter->GetOutputPort(vtkToonSilhouetteLineSplitter::SilhouettePort));
   // What the shift reads, as vertex attributes of the silhouette lines.
   const std::pair<const char*, const char*> attributes[] = {
     { vtkToonSilhouettePass::GetOtherEndAttributeName(),
@@ -51,15 +40,122 @@ vtkToonSilhouetteActor::vtkToonSilhouetteActor()
   };
   for (const auto& attribute : attributes)
   {
-    internal.SilhouetteMapper->MapDataArrayToVertexAttribute(
+    silhouetteMapper->MapDataArrayToVertexAttribute(
       attribute.first, attribute.second, vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
   }
-  internal.EdgeMapper->SetInputConnection(
-    internal.Splitter->GetOutputPort(vtkToonSilhouetteLineSplitter::OtherPort));
-  for (vtkPolyDataMapper* mapper : { internal.SilhouetteMapper.Get(), internal.EdgeMapper.Get() })
+  for (vtkPolyDataMapper* mapper : { silhouetteMapper, edgeMapper })
   {
     mapper->ScalarVisibilityOff();
   }
+}
+
+bool SameMatrix(vtkMatrix4x4* a, vtkMatrix4x4* b)
+{
+  return std::equal(a->GetData(), a->GetData() + 16, b->GetData());
+}
+}
+
+struct vtkToonSilhouetteActor::Internals
+{
+  // The view-dependent chain of one renderer: its extraction (a shallow copy of the
+  // extractor's output, taken when it ran for this renderer), its split and its two
+  // mappers with their buffers, and what the extraction was made from. Another renderer
+  // drawing in between touches none of it, so a renderer whose camera did not move runs
+  // nothing again.
+  struct View
+  {
+    vtkWeakPointer<vtkRenderer> Renderer;
+    vtkNew<vtkPolyData> Lines;
+    vtkNew<vtkTrivialProducer> LinesProducer;
+    vtkNew<vtkToonSilhouetteLineSplitter> Splitter;
+    // The silhouette lines, moved off the object by the pass.
+    vtkSmartPointer<vtkPolyDataMapper> SilhouetteMapper;
+    // Every other line, where the extractor put it.
+    vtkSmartPointer<vtkPolyDataMapper> EdgeMapper;
+
+    bool Extracted = false;
+    vtkToonEdgeExtractor* Extractor = nullptr; // compared only, never dereferenced
+    vtkMTimeType SettingsTime = 0;
+    vtkDataObject* Surface = nullptr; // compared only
+    vtkMTimeType SurfaceTime = 0;
+    vtkCamera* Camera = nullptr; // compared only
+    vtkMTimeType CameraTime = 0;
+    vtkActor* Shaded = nullptr; // compared only
+    vtkNew<vtkMatrix4x4> Matrix;
+  };
+
+  vtkSmartPointer<vtkToonEdgeExtractor> Extractor;
+  // The actor's own mapper and its partner, used by the first renderer's view.
+  vtkNew<vtkPolyDataMapper> SilhouetteMapper;
+  vtkNew<vtkPolyDataMapper> EdgeMapper;
+  vtkNew<vtkToonSilhouettePass> Pass;
+  std::vector<std::unique_ptr<View>> Views;
+  // The view of the last draw, for GetLines() and Render().
+  View* Current = nullptr;
+  // What GetLines() and GetSilhouetteLines() give before the first draw.
+  vtkNew<vtkPolyData> Empty;
+
+  View& ViewFor(vtkRenderer* renderer)
+  {
+    // Renderers that were deleted: VTK released their graphics resources already.
+    this->Views.erase(std::remove_if(this->Views.begin(),
+                        this->Views.end(),
+                        [this](const std::unique_ptr<View>& view)
+                        {
+                          if (view->Renderer)
+                          {
+                            return false;
+                          }
+                          if (this->Current == view.get())
+                          {
+                            this->Current = nullptr;
+                          }
+                          return true;
+                        }),
+      this->Views.end());
+    for (auto& view : this->Views)
+    {
+      if (view->Renderer == renderer)
+      {
+        return *view;
+      }
+    }
+    const bool ownInUse = std::any_of(this->Views.begin(),
+      this->Views.end(),
+      [this](const std::unique_ptr<View>& view)
+      { return view->SilhouetteMapper == this->SilhouetteMapper.Get(); });
+    this->Views.emplace_back(new View);
+    View& view = *this->Views.back();
+    view.Renderer = renderer;
+    if (ownInUse)
+    {
+      view.SilhouetteMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+      view.EdgeMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+      ConfigureMappers(view.SilhouetteMapper, view.EdgeMapper);
+    }
+    else
+    {
+      view.SilhouetteMapper = this->SilhouetteMapper.Get();
+      view.EdgeMapper = this->EdgeMapper.Get();
+    }
+    view.LinesProducer->SetOutput(view.Lines);
+    view.Splitter->SetInputConnection(
+      vtkToonSilhouetteLineSplitter::LinesPort, view.LinesProducer->GetOutputPort());
+    view.SilhouetteMapper->SetInputConnection(
+      view.Splitter->GetOutputPort(vtkToonSilhouetteLineSplitter::SilhouettePort));
+    view.EdgeMapper->SetInputConnection(
+      view.Splitter->GetOutputPort(vtkToonSilhouetteLineSplitter::OtherPort));
+    return view;
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkToonSilhouetteActor::vtkToonSilhouetteActor()
+  : Internal(new Internals)
+{
+  Internals& internal = *this->Internal;
+  internal.Extractor = vtkSmartPointer<vtkToonPolyDataSilhouetteExtractor>::New();
+  ConfigureMappers(internal.SilhouetteMapper, internal.EdgeMapper);
   this->SetMapper(internal.SilhouetteMapper);
   internal.Pass->Mapper = internal.SilhouetteMapper;
   internal.Pass->InstallOn(this);
@@ -96,8 +192,6 @@ void vtkToonSilhouetteActor::SetEdgeExtractor(vtkToonEdgeExtractor* extractor)
   if (extractor != this->Internal->Extractor)
   {
     this->Internal->Extractor = extractor;
-    this->Internal->Splitter->SetInputConnection(
-      vtkToonSilhouetteLineSplitter::LinesPort, extractor->GetOutputPort());
     this->Modified();
   }
 }
@@ -105,13 +199,17 @@ void vtkToonSilhouetteActor::SetEdgeExtractor(vtkToonEdgeExtractor* extractor)
 //------------------------------------------------------------------------------
 vtkPolyData* vtkToonSilhouetteActor::GetLines()
 {
-  return this->Internal->Extractor->GetOutput();
+  Internals& internal = *this->Internal;
+  return internal.Current ? internal.Current->Lines.Get() : internal.Empty.Get();
 }
 
 //------------------------------------------------------------------------------
 vtkPolyData* vtkToonSilhouetteActor::GetSilhouetteLines()
 {
-  return this->Internal->Splitter->GetOutput(vtkToonSilhouetteLineSplitter::SilhouettePort);
+  Internals& internal = *this->Internal;
+  return internal.Current
+    ? internal.Current->Splitter->GetOutput(vtkToonSilhouetteLineSplitter::SilhouettePort)
+    : internal.Empty.Get();
 }
 
 //------------------------------------------------------------------------------
@@ -123,18 +221,28 @@ int vtkToonSilhouetteActor::GetShaderBuildCount() const
 //------------------------------------------------------------------------------
 void vtkToonSilhouetteActor::Render(vtkRenderer* renderer, vtkMapper* mapper)
 {
-  this->Superclass::Render(renderer, mapper);
-  if (mapper == this->Internal->SilhouetteMapper)
+  Internals::View* view = this->Internal->Current;
+  if (mapper != this->GetMapper() || !view || view->Renderer != renderer)
   {
-    this->Superclass::Render(renderer, this->Internal->EdgeMapper);
+    this->Superclass::Render(renderer, mapper);
+    return;
   }
+  // This renderer's own mappers, in place of the actor's.
+  this->Superclass::Render(renderer, view->SilhouetteMapper);
+  this->Superclass::Render(renderer, view->EdgeMapper);
 }
 
 //------------------------------------------------------------------------------
 void vtkToonSilhouetteActor::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Superclass::ReleaseGraphicsResources(window);
-  this->Internal->EdgeMapper->ReleaseGraphicsResources(window);
+  Internals& internal = *this->Internal;
+  internal.EdgeMapper->ReleaseGraphicsResources(window);
+  for (auto& view : internal.Views)
+  {
+    view->SilhouetteMapper->ReleaseGraphicsResources(window);
+    view->EdgeMapper->ReleaseGraphicsResources(window);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -147,12 +255,46 @@ bool vtkToonSilhouetteActor::PrepareDraw(vtkRenderer* renderer, vtkCamera* camer
   {
     return false;
   }
+  // The topology surface, brought up to date: part of what this view's lines depend on.
+  vtkAlgorithmOutput* topology = this->GetTopologyPort();
+  vtkAlgorithm* topologyProducer = topology->GetProducer();
+  topologyProducer->Update(topology->GetIndex());
+  vtkDataObject* surface = topologyProducer->GetOutputDataObject(topology->GetIndex());
+  vtkActor* shaded = this->GetShadedActor();
   vtkToonEdgeExtractor* extractor = internal.Extractor;
-  extractor->SetInputConnection(this->GetTopologyPort());
-  extractor->SetCamera(camera);
-  extractor->SetProp3D(this->GetShadedActor());
-  internal.Splitter->SetInputConnection(
-    vtkToonSilhouetteLineSplitter::SurfacePort, this->GetTopologyPort());
+  extractor->SetInputConnection(topology);
+
+  // Extract again for this renderer only when something its lines depend on changed since
+  // its last extraction; other renderers' draws in between do not count.
+  Internals::View& view = internal.ViewFor(renderer);
+  bool stale = !view.Extracted || view.Extractor != extractor ||
+    view.SettingsTime != extractor->GetSettingsMTime() || view.Surface != surface ||
+    view.SurfaceTime != surface->GetMTime();
+  if (extractor->GetSilhouettes())
+  {
+    stale = stale || view.Camera != camera || view.CameraTime != camera->GetMTime() ||
+      view.Shaded != shaded || !SameMatrix(shaded->GetMatrix(), view.Matrix);
+  }
+  if (stale)
+  {
+    extractor->SetCamera(camera);
+    extractor->SetProp3D(shaded);
+    extractor->Update();
+    view.Lines->ShallowCopy(extractor->GetOutput());
+    view.Lines->Modified();
+    view.Extracted = true;
+    view.Extractor = extractor;
+    view.SettingsTime = extractor->GetSettingsMTime();
+    view.Surface = surface;
+    view.SurfaceTime = surface->GetMTime();
+    view.Camera = camera;
+    view.CameraTime = camera->GetMTime();
+    view.Shaded = shaded;
+    view.Matrix->DeepCopy(shaded->GetMatrix());
+  }
+  view.Splitter->SetInputConnection(vtkToonSilhouetteLineSplitter::SurfacePort, topology);
+  internal.Current = &view;
+  internal.Pass->Mapper = view.SilhouetteMapper;
   internal.Pass->Width = static_cast<float>(width);
   internal.Pass->Viewport[0] = static_cast<float>(size[0]);
   internal.Pass->Viewport[1] = static_cast<float>(size[1]);
@@ -163,7 +305,7 @@ bool vtkToonSilhouetteActor::PrepareDraw(vtkRenderer* renderer, vtkCamera* camer
   vtkMapper::GetResolveCoincidentTopologyLineOffsetParameters(globalFactor, globalUnits);
   const double wantFactor = -globalFactor;
   const double wantUnits = -globalUnits - this->CoincidentLineOffset;
-  for (vtkPolyDataMapper* mapper : { internal.SilhouetteMapper.Get(), internal.EdgeMapper.Get() })
+  for (vtkPolyDataMapper* mapper : { view.SilhouetteMapper.Get(), view.EdgeMapper.Get() })
   {
     double factor, units;
     mapper->GetRelativeCoincidentTopologyLineOffsetParameters(factor, units);

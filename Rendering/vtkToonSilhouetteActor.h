@@ -6,7 +6,12 @@
  * Before each draw it hands its edge extractor (GetEdgeExtractor(), by default a
  * vtkToonPolyDataSilhouetteExtractor) the topology surface, the active camera of the
  * renderer it is drawn in and the shaded actor, and draws the lines the extractor returns.
- * Only the extraction runs again when the camera moves; the topology stages do not. Which
+ * Only the extraction runs again when the camera moves; the topology stages do not. Each
+ * renderer the actor is drawn in has its own view-dependent chain (its extraction's lines,
+ * their split and the two line mappers with their buffers), kept while that renderer
+ * lives: a renderer runs the extraction again only when its camera, the shaded actor's
+ * matrix (by value), the topology surface or the extractor's settings changed since its
+ * own last extraction, so two renderers with still cameras run nothing. Which
  * edges are drawn is the extractor's setting: silhouettes, creases (FeatureAngle 30
  * degrees) and borders are all on by default. Replacing the extractor (SetEdgeExtractor())
  * keeps everything else; the new extractor's own settings apply.
@@ -95,8 +100,9 @@ public:
   ///@}
 
   /**
-   * The lines of the last draw, as the extractor made them (see vtkToonEdgeExtractor for
-   * the cell array that tells each line's kind). Empty before the first draw.
+   * The lines of the last draw (in the renderer drawn last), as the extractor made them
+   * (see vtkToonEdgeExtractor for the cell array that tells each line's kind). Empty before
+   * the first draw.
    */
   vtkPolyData* GetLines();
 
@@ -108,15 +114,17 @@ public:
   vtkPolyData* GetSilhouetteLines();
 
   /**
-   * How many times the silhouette lines' mapper built shader source with the shift: at the
-   * first draw with silhouettes and when the property changes (the colour, lines as tubes,
-   * a width across one of the limits above), never for a camera move or a new width.
+   * How many times the silhouette lines' mappers (one per renderer) built shader source with
+   * the shift: at the first draw with silhouettes in each renderer and when the property changes
+   * (the colour, lines as tubes, a width across one of the limits above), never for a camera move
+   * or a new width.
    */
   int GetShaderBuildCount() const;
 
   ///@{
   /**
-   * Draws both line mappers (the silhouette one is the actor's mapper), and releases both.
+   * Draws the two line mappers of the renderer's chain (the first renderer's silhouette
+   * mapper is the actor's mapper), and releases those of every renderer.
    */
   void Render(vtkRenderer* renderer, vtkMapper* mapper) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;

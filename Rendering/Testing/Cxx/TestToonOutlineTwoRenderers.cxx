@@ -6,9 +6,14 @@
 //   camera distance, and the two differ;
 // - in each viewport, the outline covers at least 95% of each object's contour there, so
 //   each renderer drew the silhouette of its own view;
-// - the silhouette extractor keeps one view per camera (2).
+// - the silhouette extractor keeps one view per camera (2);
+// - each renderer keeps its own lines: a second frame with both cameras still runs no
+//   extraction, and a frame in which only the right camera moved runs one, for the right
+//   renderer.
 #include "vtkActor.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
+#include "vtkCommand.h"
 #include "vtkCubeSource.h"
 #include "vtkNew.h"
 #include "vtkPolyDataMapper.h"
@@ -56,6 +61,11 @@ double ViewportCoverage(vtkRenderWindow* window,
     }
   }
   return toonoutline::Coverage(boundary, outline, 2);
+}
+
+void CountRun(vtkObject*, unsigned long, void* clientData, void*)
+{
+  ++*static_cast<int*>(clientData);
 }
 }
 
@@ -118,6 +128,12 @@ int TestToonOutlineTwoRenderers(int, char*[])
     renderer->ResetCameraClippingRange();
   }
 
+  int extractions = 0;
+  vtkNew<vtkCallbackCommand> countExtraction;
+  countExtraction->SetCallback(CountRun);
+  countExtraction->SetClientData(&extractions);
+  torusOutline->GetEdgeExtractor()->AddObserver(vtkCommand::StartEvent, countExtraction);
+
   const toontest::Image image = toontest::Capture(window);
   const toontest::RGB red = { 255, 0, 0 };
   const toonoutline::Mask outline = toonoutline::MaskOf(image, toonoutline::IsColour(red));
@@ -155,5 +171,23 @@ int TestToonOutlineTwoRenderers(int, char*[])
     vtkToonPolyDataSilhouetteExtractor::SafeDownCast(torusOutline->GetEdgeExtractor());
   ok &= toontest::Check(extractor && extractor->GetNumberOfCachedViews() == 2,
     "the silhouette extractor keeps one view per camera");
+
+  // Still cameras: nothing to extract again. Then only the right camera moves.
+  const int firstFrame = extractions;
+  window->Render();
+  const int stillFrame = extractions - firstFrame;
+  const int beforeMove = extractions;
+  right->GetActiveCamera()->Azimuth(20.0);
+  window->Render();
+  const int movedFrame = extractions - beforeMove;
+  const vtkIdType rightLines = torusOutline->GetLines()->GetNumberOfLines();
+  std::cout << "  extractions: " << firstFrame << " in the first frame, " << stillFrame
+            << " in a frame with both cameras still, " << movedFrame
+            << " in a frame with only the right camera moved (" << rightLines
+            << " lines on the right)\n";
+  ok &= toontest::Check(firstFrame == 2, "the first frame extracts once per renderer");
+  ok &= toontest::Check(stillFrame == 0, "a frame with both cameras still extracts nothing");
+  ok &= toontest::Check(
+    movedFrame == 1 && rightLines > 0, "moving one camera extracts again for that renderer only");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
