@@ -12,10 +12,12 @@
 #include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkReverseSense.h"
 #include "vtkSphereSource.h"
 
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -81,6 +83,27 @@ vtkIdType CountOutwardNormals(vtkPolyData* surface)
     outward += (p[0] * n[0] + p[1] * n[1] + p[2] * n[2]) > 0.0 ? 1 : 0;
   }
   return outward;
+}
+
+/**
+ * The geometric normal (not unit) of cell's first three points, from their winding.
+ */
+std::array<double, 3> WindingNormal(vtkPolyData* surface, vtkIdType cell)
+{
+  vtkNew<vtkIdList> ids;
+  surface->GetCellPoints(cell, ids);
+  double a[3], b[3], c[3];
+  surface->GetPoint(ids->GetId(0), a);
+  surface->GetPoint(ids->GetId(1), b);
+  surface->GetPoint(ids->GetId(2), c);
+  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  return { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
+}
+
+double Dot(const std::array<double, 3>& u, const double v[3])
+{
+  return u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
 }
 
 void TestCube(toon_test::Status& status)
@@ -262,12 +285,95 @@ void TestSphereSettings(toon_test::Status& status)
 }
 }
 
+void TestTriangleSoupWinding(toon_test::Status& status)
+{
+  // A triangle soup, as OBJ, PLY and STL files give: the sphere's triangles with three points
+  // of their own each, every other one wound the other way. Only the merged topology surface
+  // can make the winding consistent; the shading surface must wind each triangle as it does.
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(16);
+  sphere->SetPhiResolution(8);
+  sphere->Update();
+  vtkPolyData* source = sphere->GetOutput();
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType cell = 0; cell < source->GetNumberOfCells(); ++cell)
+  {
+    source->GetCellPoints(cell, ids);
+    vtkIdType soup[3];
+    for (vtkIdType k = 0; k < 3; ++k)
+    {
+      const vtkIdType from = ids->GetId(cell % 2 == 0 ? k : 2 - k);
+      soup[k] = points->InsertNextPoint(source->GetPoint(from));
+    }
+    polys->InsertNextCell(3, soup);
+  }
+  vtkNew<vtkPolyData> input;
+  input->SetPoints(points);
+  input->SetPolys(polys);
+
+  for (int autoOrient = 0; autoOrient < 2; ++autoOrient)
+  {
+    const std::string mode = autoOrient ? " (AutoOrientNormals)" : "";
+    vtkNew<vtkToonSurfaceFilter> filter;
+    filter->SetInputData(input);
+    filter->SetAutoOrientNormals(autoOrient);
+    filter->Update();
+    vtkPolyData* shading = filter->GetShadingSurface();
+    vtkPolyData* topology = filter->GetTopologySurface();
+    const vtkIdType triangles = source->GetNumberOfCells();
+    status.Equal(shading->GetNumberOfPoints(), 3 * triangles, "soup shading points" + mode);
+    status.Equal(
+      topology->GetNumberOfPoints(), source->GetNumberOfPoints(), "soup topology points" + mode);
+    if (!status.Equal(shading->GetNumberOfCells(), triangles, "soup shading triangles" + mode) ||
+      !status.Equal(topology->GetNumberOfCells(), triangles, "soup topology triangles" + mode))
+    {
+      continue;
+    }
+    vtkDataArray* normals = shading->GetPointData()->GetNormals();
+    if (!status.Check(normals != nullptr, "soup shading normals" + mode))
+    {
+      continue;
+    }
+    vtkIdType agreeing = 0, outward = 0, normalsAlong = 0;
+    for (vtkIdType cell = 0; cell < triangles; ++cell)
+    {
+      const std::array<double, 3> shaded = WindingNormal(shading, cell);
+      const std::array<double, 3> merged = WindingNormal(topology, cell);
+      agreeing += Dot(shaded, merged.data()) > 0.0 ? 1 : 0;
+      double centre[3] = { 0.0, 0.0, 0.0 };
+      shading->GetCellPoints(cell, ids);
+      bool along = true;
+      for (vtkIdType k = 0; k < 3; ++k)
+      {
+        double p[3], n[3];
+        shading->GetPoint(ids->GetId(k), p);
+        normals->GetTuple(ids->GetId(k), n);
+        along = along && Dot(shaded, n) > 0.0;
+        for (int c = 0; c < 3; ++c)
+        {
+          centre[c] += p[c] / 3.0;
+        }
+      }
+      normalsAlong += along ? 1 : 0;
+      outward += Dot(merged, centre) > 0.0 ? 1 : 0;
+    }
+    status.Equal(agreeing, triangles, "soup triangles wound alike on both surfaces" + mode);
+    status.Equal(
+      normalsAlong, triangles, "soup shading normals on the side their winding says" + mode);
+    // The first triangle keeps its winding (outward) unless AutoOrientNormals decides: outward.
+    status.Equal(outward, triangles, "soup topology winding consistent and outward" + mode);
+  }
+}
+
 int TestToonSurfaceFilter(int, char*[])
 {
   toon_test::Status status;
   TestCube(status);
   TestComputeNormalsOff(status);
   TestSphereSettings(status);
+  TestTriangleSoupWinding(status);
 
   vtkNew<vtkToonSurfaceFilter> filter;
   std::ostringstream printed;
