@@ -49,6 +49,8 @@ void vtkToonEdgeExtractor::SetProp3D(vtkProp3D* prop)
   {
     this->Prop3D = prop;
     this->ViewTime.Modified();
+    this->SeenMatrix->Identity();
+    this->MatrixTime.Modified();
   }
 }
 
@@ -78,8 +80,15 @@ vtkMTimeType vtkToonEdgeExtractor::GetMTime()
   }
   if (vtkProp3D* prop = this->Prop3D)
   {
-    // The matrix, not the whole prop: an actor's MTime also follows its property.
-    time = std::max(time, prop->GetMatrix()->GetMTime());
+    // The matrix by value: VTK recomputes a prop's matrix, and bumps its time, whenever the
+    // prop's MTime is newer, and an actor's MTime follows its property (a new colour).
+    vtkMatrix4x4* matrix = prop->GetMatrix();
+    if (!std::equal(matrix->GetData(), matrix->GetData() + 16, this->SeenMatrix->GetData()))
+    {
+      this->SeenMatrix->DeepCopy(matrix);
+      this->MatrixTime.Modified();
+    }
+    time = std::max(time, this->MatrixTime.GetMTime());
   }
   return time;
 }

@@ -17,9 +17,10 @@
  * View: GetCamera() in world coordinates and GetProp3D(), whose matrix maps the input's
  * coordinates to world coordinates (no prop: the identity). Neither is reference counted;
  * the extractor forgets one that is deleted. Perspective cameras look from their position,
- * parallel ones along their direction of projection. GetMTime() includes the camera's and
- * the prop matrix's modification times while silhouettes are on, so a pipeline update after
- * a camera move runs the extraction again, and one without a camera move does not.
+ * parallel ones along their direction of projection. GetMTime() includes the camera's
+ * modification time and the time the prop matrix's value last changed while silhouettes
+ * are on (the value, not the matrix's MTime, which VTK bumps for a property change), so a pipeline
+ * update after a camera move runs the extraction again, and one without a camera move does not.
  * SetCamera() and SetProp3D() do not call Modified(): GetSettingsMTime() leaves the view
  * out, so that vtkToonSilhouetteActor can tell, per renderer, whether lines extracted for
  * one camera are still current after another renderer set its own.
@@ -46,6 +47,8 @@
 #define vtkToonEdgeExtractor_h
 
 #include "ToonVTKRenderingToonModule.h" // For export macro
+#include "vtkMatrix4x4.h"               // For vtkMatrix4x4
+#include "vtkNew.h"                     // For vtkNew
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkTimeStamp.h"   // For vtkTimeStamp
 #include "vtkWeakPointer.h" // For vtkWeakPointer
@@ -125,7 +128,8 @@ public:
 
   /**
    * The extractor's own modification time, and while Silhouettes is on also its camera's
-   * and its prop matrix's, and the time the camera or the prop was last replaced.
+   * and the last change of its prop matrix's value, and the time the camera or the prop was last
+   * replaced.
    */
   vtkMTimeType GetMTime() override;
 
@@ -148,6 +152,9 @@ protected:
   vtkWeakPointer<vtkProp3D> Prop3D;
   // When the camera or the prop was last replaced.
   vtkTimeStamp ViewTime;
+  // The prop matrix as GetMTime() last saw it, and when its value last changed.
+  vtkNew<vtkMatrix4x4> SeenMatrix;
+  vtkTimeStamp MatrixTime;
   bool Silhouettes = true;
   bool Creases = true;
   bool Borders = true;

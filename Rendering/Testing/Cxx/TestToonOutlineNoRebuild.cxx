@@ -16,6 +16,8 @@
 // - the topology surface and the hull's normals are not recomputed (their modification
 //   times stay), the silhouette extractor's edge table is built once, while the extraction
 //   itself runs once per frame in which the camera moved and not in a frame where it did not;
+// - a colour change on the shaded actor does not run the extraction again, in the outline
+//   or in an extractor used on its own, while a rotation of the shaded actor does;
 // - changing the value of a vtkShaderProperty custom uniform does not rebuild either (the
 //   approach the hull's uniforms could also take).
 #include "vtkActor.h"
@@ -232,6 +234,40 @@ int TestToonOutlineNoRebuild(int, char*[])
     "the extractor's view-independent edge table is built once");
   ok &= toontest::Check(extractions.Runs - extractionsFirst == Frames && stillExtractions == 0,
     "the silhouette extraction runs once per camera move and not when nothing moved");
+
+  // A new colour changes the shaded actor's MTime, and VTK then bumps its matrix's MTime,
+  // but not the matrix: no extraction. A rotation: one.
+  const int beforeColour = extractions.Runs;
+  shaded->GetProperty()->SetColor(0.2, 0.4, 0.9);
+  window->Render();
+  const int colourExtractions = extractions.Runs - beforeColour;
+  shaded->RotateZ(15.0);
+  window->Render();
+  const int rotateExtractions = extractions.Runs - beforeColour - colourExtractions;
+  // The same for an extractor on its own, whose pipeline reads the prop matrix.
+  vtkNew<vtkToonPolyDataSilhouetteExtractor> alone;
+  alone->SetInputConnection(source->GetOutputPort());
+  alone->SetCamera(camera);
+  alone->SetProp3D(shaded);
+  ExecutionCount aloneRuns;
+  vtkNew<vtkCallbackCommand> countAlone;
+  countAlone->SetCallback(CountRun);
+  countAlone->SetClientData(&aloneRuns);
+  alone->AddObserver(vtkCommand::StartEvent, countAlone);
+  alone->Update();
+  shaded->GetProperty()->SetColor(0.9, 0.4, 0.2);
+  alone->Update();
+  const int aloneColour = aloneRuns.Runs - 1;
+  shaded->RotateZ(15.0);
+  alone->Update();
+  const int aloneRotate = aloneRuns.Runs - 1 - aloneColour;
+  std::cout << "  extractions for a colour change / a rotation of the shaded actor: outline "
+            << colourExtractions << " / " << rotateExtractions << ", extractor on its own "
+            << aloneColour << " / " << aloneRotate << "\n";
+  ok &= toontest::Check(colourExtractions == 0 && aloneColour == 0,
+    "a colour change on the shaded actor does not run the extraction again");
+  ok &= toontest::Check(
+    rotateExtractions == 1 && aloneRotate == 1, "a rotation of the shaded actor runs it once");
 
   // The same property of vtkShaderProperty custom uniforms: a value change is no rebuild.
   hull->GetShaderProperty()->AddVertexShaderReplacement("//VTK::CustomEnd::Impl",
