@@ -18,7 +18,10 @@
  *
  * Output port 0 (ShadingSurfacePort), the shading surface: the triangles with point normals
  * from vtkPolyDataNormals, split at FeatureAngle when Splitting is on, so hard edges stay hard.
- * Winding is made consistent; cell normals are not computed.
+ * Each triangle takes the winding the topology surface gives it (oriented once, on the merged
+ * mesh, where consistency can spread across triangles that share no points), also when
+ * ComputeNormals is off, so both outputs agree on which side is out. Cell normals are not
+ * computed.
  *
  * Output port 1 (TopologySurfacePort), the topology surface: the same triangles with
  * coincident points merged (exact coordinates, tolerance 0), so that a seam where the input or
