@@ -19,7 +19,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <memory>
 #include <utility>
 #include <vector>
 
@@ -73,12 +72,6 @@ struct vtkToonPolyDataSilhouetteExtractor::Internals
     Edge Points;
     unsigned char Kind;
   };
-  struct View
-  {
-    vtkWeakPointer<vtkCamera> Camera;
-    vtkNew<vtkPolyDataSilhouette> Filter;
-  };
-
   // The view-independent edges, sorted by point ids, and what they were built from.
   std::vector<StaticEdge> StaticEdges;
   vtkPolyData* TableInput = nullptr;
@@ -91,50 +84,23 @@ struct vtkToonPolyDataSilhouetteExtractor::Internals
   vtkPolyData* SurfaceInput = nullptr;
   vtkTimeStamp SurfaceTime;
 
-  std::vector<std::unique_ptr<View>> Views;
-
-  vtkPolyDataSilhouette* FilterFor(vtkCamera* camera)
-  {
-    this->Views.erase(std::remove_if(this->Views.begin(),
-                        this->Views.end(),
-                        [](const std::unique_ptr<View>& view) { return !view->Camera; }),
-      this->Views.end());
-    for (auto& view : this->Views)
-    {
-      if (view->Camera == camera)
-      {
-        return view->Filter;
-      }
-    }
-    this->Views.emplace_back(new View);
-    View& view = *this->Views.back();
-    view.Camera = camera;
-    view.Filter->SetEnableFeatureAngle(0);
-    view.Filter->BorderEdgesOff();
-    view.Filter->SetInputData(this->Surface);
-    return view.Filter;
-  }
+  // One filter for every camera: between runs it keeps only the surface's edge
+  // connectivity and face normals (see the class notes).
+  vtkNew<vtkPolyDataSilhouette> Filter;
 };
 
 //------------------------------------------------------------------------------
 vtkToonPolyDataSilhouetteExtractor::vtkToonPolyDataSilhouetteExtractor()
   : Internal(new Internals)
 {
+  vtkPolyDataSilhouette* filter = this->Internal->Filter;
+  filter->SetEnableFeatureAngle(0);
+  filter->BorderEdgesOff();
+  filter->SetInputData(this->Internal->Surface);
 }
 
 //------------------------------------------------------------------------------
 vtkToonPolyDataSilhouetteExtractor::~vtkToonPolyDataSilhouetteExtractor() = default;
-
-//------------------------------------------------------------------------------
-int vtkToonPolyDataSilhouetteExtractor::GetNumberOfCachedViews() const
-{
-  int n = 0;
-  for (const auto& view : this->Internal->Views)
-  {
-    n += view->Camera ? 1 : 0;
-  }
-  return n;
-}
 
 //------------------------------------------------------------------------------
 void vtkToonPolyDataSilhouetteExtractor::BuildEdgeTable(vtkPolyData* input)
@@ -259,7 +225,7 @@ int vtkToonPolyDataSilhouetteExtractor::RequestData(vtkInformation*,
       internal.SurfaceInput = input;
       internal.SurfaceTime.Modified();
     }
-    vtkPolyDataSilhouette* filter = internal.FilterFor(camera);
+    vtkPolyDataSilhouette* filter = internal.Filter;
     if (camera->GetParallelProjection())
     {
       filter->SetDirectionToCameraVector();
@@ -330,5 +296,4 @@ void vtkToonPolyDataSilhouetteExtractor::PrintSelf(ostream& os, vtkIndent indent
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "EdgeTableBuildCount: " << this->EdgeTableBuildCount << "\n";
-  os << indent << "CachedViews: " << this->GetNumberOfCachedViews() << "\n";
 }

@@ -9,11 +9,14 @@
  *   moves (GetEdgeTableBuildCount() counts the builds).
  * - The silhouettes come from VTK's vtkPolyDataSilhouette, with its own crease and border
  *   options off (its crease test also reports every border edge, and its border test every
- *   edge next to a degenerate polygon). vtkPolyDataSilhouette keeps its edge connectivity
- *   between runs and only redoes the per-view test, but it decides whether the view changed
- *   by comparing modification times with its last output. So that the same extractor can
- *   serve two renderers with different cameras, it holds one vtkPolyDataSilhouette per
- *   camera (GetNumberOfCachedViews()); a camera that is deleted is dropped at the next run.
+ *   edge next to a degenerate polygon). One vtkPolyDataSilhouette serves every camera:
+ *   between runs it keeps only what depends on the input (the edge-to-face-normals map,
+ *   rebuilt when the input's MTime is newer than its own), and it redoes the per-view edge
+ *   test at every run (its test for a changed view direction compares with a vector it
+ *   never stores, and SetCamera() marks it modified anyway). So a camera switch costs one
+ *   per-view test, as a camera move does, and the connectivity exists once, whatever the
+ *   number of cameras. vtkToonSilhouetteActor keeps each renderer's lines itself, so a
+ *   still camera runs nothing.
  *
  * Degenerate polygons have no normal: they are never on a silhouette or a crease, and they
  * count as neighbours, so that their edges are not borders either.
@@ -38,11 +41,6 @@ public:
    * or FeatureAngle, never per camera move.
    */
   vtkGetMacro(EdgeTableBuildCount, int);
-
-  /**
-   * How many cameras currently have their own vtkPolyDataSilhouette.
-   */
-  int GetNumberOfCachedViews() const;
 
 protected:
   vtkToonPolyDataSilhouetteExtractor();

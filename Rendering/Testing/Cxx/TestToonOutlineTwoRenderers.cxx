@@ -6,16 +6,21 @@
 //   camera distance, and the two differ;
 // - in each viewport, the outline covers at least 95% of each object's contour there, so
 //   each renderer drew the silhouette of its own view;
-// - the silhouette extractor keeps one view per camera (2);
+// - one extractor switched between three cameras, back and forth, gives for each camera
+//   exactly the lines of an extractor used for that camera alone (its single
+//   vtkPolyDataSilhouette keeps nothing from one view to the next but the connectivity);
 // - each renderer keeps its own lines: a second frame with both cameras still runs no
 //   extraction, and a frame in which only the right camera moved runs one, for the right
 //   renderer.
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
+#include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkCubeSource.h"
+#include "vtkDataArray.h"
 #include "vtkNew.h"
+#include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
@@ -27,7 +32,10 @@
 
 #include "vtkToonOutlineTestUtilities.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <set>
 
 namespace
 {
@@ -61,6 +69,24 @@ double ViewportCoverage(vtkRenderWindow* window,
     }
   }
   return toonoutline::Coverage(boundary, outline, 2);
+}
+
+// Each line as (kind, smaller point id, larger point id).
+std::set<std::array<vtkIdType, 3>> LineSet(vtkPolyData* lines)
+{
+  std::set<std::array<vtkIdType, 3>> set;
+  vtkDataArray* kinds =
+    lines->GetCellData()->GetArray(vtkToonEdgeExtractor::GetEdgeKindArrayName());
+  for (vtkIdType i = 0; i < lines->GetNumberOfCells(); ++i)
+  {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    lines->GetCellPoints(i, npts, pts);
+    set.insert({ kinds ? static_cast<vtkIdType>(kinds->GetTuple1(i)) : -1,
+      std::min(pts[0], pts[1]),
+      std::max(pts[0], pts[1]) });
+  }
+  return set;
 }
 
 void CountRun(vtkObject*, unsigned long, void* clientData, void*)
@@ -167,10 +193,37 @@ int TestToonOutlineTwoRenderers(int, char*[])
   ok &= toontest::Check(std::abs(cubeWidths[0] - cubeWidths[1]) > 1.0 &&
       std::abs(torusWidths[0] - torusWidths[1]) > 1.0,
     "the near (left) and far (right) views give different widths");
-  auto* extractor =
-    vtkToonPolyDataSilhouetteExtractor::SafeDownCast(torusOutline->GetEdgeExtractor());
-  ok &= toontest::Check(extractor && extractor->GetNumberOfCachedViews() == 2,
-    "the silhouette extractor keeps one view per camera");
+  // One extractor for three cameras, against one extractor per camera, on the torus's
+  // topology surface (the source makes triangle strips, with points split at the seam).
+  vtkPolyData* torusSurface = torusOutline->GetTopologySurface();
+  vtkNew<vtkCamera> third;
+  third->SetPosition(4.0, -2.0, 1.0);
+  third->SetFocalPoint(0.0, 0.0, 0.0);
+  vtkCamera* cameras[] = { left->GetActiveCamera(), right->GetActiveCamera(), third };
+  vtkNew<vtkToonPolyDataSilhouetteExtractor> shared;
+  shared->SetInputData(torusSurface);
+  shared->SetProp3D(torus);
+  int sameRuns = 0, runs = 0;
+  for (int run = 0; run < 6; ++run)
+  {
+    vtkCamera* camera = cameras[run % 3];
+    vtkNew<vtkToonPolyDataSilhouetteExtractor> alone;
+    alone->SetInputData(torusSurface);
+    alone->SetProp3D(torus);
+    alone->SetCamera(camera);
+    alone->Update();
+    shared->SetCamera(camera);
+    shared->Update();
+    sameRuns += LineSet(shared->GetOutput()) == LineSet(alone->GetOutput()) &&
+        shared->GetOutput()->GetNumberOfLines() > 0
+      ? 1
+      : 0;
+    ++runs;
+  }
+  std::cout << "  one extractor for three cameras: the same lines as one per camera in " << sameRuns
+            << " of " << runs << " runs\n";
+  ok &= toontest::Check(
+    sameRuns == runs, "one extractor switched between cameras gives each camera its own lines");
 
   // Still cameras: nothing to extract again. Then only the right camera moves.
   const int firstFrame = extractions;
