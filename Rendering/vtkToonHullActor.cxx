@@ -1,7 +1,9 @@
 #include "vtkToonHullActor.h"
 
 #include "vtkAlgorithmOutput.h"
+#include "vtkCamera.h"
 #include "vtkDataObject.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
@@ -94,7 +96,7 @@ int vtkToonHullActor::GetShaderBuildCount() const
 }
 
 //------------------------------------------------------------------------------
-bool vtkToonHullActor::PrepareDraw(vtkRenderer* renderer, vtkCamera*, double width)
+bool vtkToonHullActor::PrepareDraw(vtkRenderer* renderer, vtkCamera* camera, double width)
 {
   Internals& internal = *this->Internal;
   internal.Normals->SetInputConnection(this->GetTopologyPort());
@@ -107,7 +109,22 @@ bool vtkToonHullActor::PrepareDraw(vtkRenderer* renderer, vtkCamera*, double wid
   internal.Pass->Thickness = static_cast<float>(width);
   internal.Pass->Viewport[0] = static_cast<float>(size[0]);
   internal.Pass->Viewport[1] = static_cast<float>(size[1]);
-  internal.Pass->DepthOffset = static_cast<float>(this->DepthOffset);
+  // Each hull vertex moves away from the eye to (1 + k) times its distance, which changes
+  // only its clip z (see glsl/vtkToonHullDec.glsl), by an amount read from the projection.
+  const double k = this->DepthOffset;
+  const double p23 =
+    camera->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1.0, 1.0)
+      ->GetElement(2, 3);
+  if (camera->GetParallelProjection())
+  {
+    internal.Pass->DepthScale = static_cast<float>(k);
+    internal.Pass->DepthShift = static_cast<float>(-k * p23);
+  }
+  else
+  {
+    internal.Pass->DepthScale = 0.0f;
+    internal.Pass->DepthShift = static_cast<float>(-k / (1.0 + k) * p23);
+  }
   return true;
 }
 

@@ -15,8 +15,9 @@
  *   vertex attribute toonHullNormalMC (vtkOpenGLPolyDataMapper::MapDataArrayToVertexAttribute),
  *   so the hull is drawn unlit.
  * - Front faces are culled, so only the extruded back faces show, around the object where
- *   nothing of the object is in front of them. A small depth offset (DepthOffset) keeps the
- *   object in front of its own hull where the inside of an open surface shows.
+ *   nothing of the object is in front of them. A small depth offset (DepthOffset, a
+ *   fraction of the distance from the eye) keeps the object in front of its own hull where
+ *   the inside of an open surface shows.
  *
  * The width, the thickness of the hull beyond the silhouette, comes from the distance
  * mapping (see vtkToonOutlineActor). It reaches the shader as a uniform set before each
@@ -70,8 +71,16 @@ public:
 
   ///@{
   /**
-   * How far the hull is pushed back, in normalized device depth (the depth range is 2).
-   * Default 0.0002. Clamped to [MinimumDepthOffset, MaximumDepthOffset].
+   * How far the hull is pushed back, as a fraction of each point's distance from the eye
+   * along its line of sight (along the direction of projection for a parallel camera):
+   * 0.001 pushes a point 10 units away by 0.01. Relative to the distance, it is the same
+   * share of the view near and far and whatever the near plane, where a constant in
+   * normalized depth would be a tiny distance near the camera and a large one far away
+   * (under perspective, with a near plane n, normalized depth d at distance z is a distance
+   * of about d * z * z / (2 * n)), so that a far object's hull would vanish behind scenery
+   * just behind the object. Points do not move on screen. Default 0.001, enough for a
+   * 24-bit depth buffer at VTK's default near-plane tolerance (0.001 of the far distance).
+   * Clamped to [MinimumDepthOffset, MaximumDepthOffset].
    */
   vtkSetClampMacro(DepthOffset, double, MinimumDepthOffset, MaximumDepthOffset);
   vtkGetMacro(DepthOffset, double);
@@ -96,7 +105,7 @@ protected:
 
   bool PrepareDraw(vtkRenderer* renderer, vtkCamera* camera, double width) override;
 
-  double DepthOffset = 0.0002;
+  double DepthOffset = 0.001;
 
 private:
   vtkToonHullActor(const vtkToonHullActor&) = delete;

@@ -12,7 +12,11 @@
 // - an inside-out copy of the L-shape has no hull until AutoOrientNormals is on;
 // - after the camera turns by 90 degrees the outline pixels change, and both checks above
 //   still hold, and so they do with a parallel projection;
-// - the picture matches the baseline TestToonOutlineHull.png.
+// - the picture matches the baseline TestToonOutlineHull.png;
+// - a far object's hull stays in front of a wall just behind it under a perspective camera
+//   with a small near plane (the depth offset is relative to the distance, not a constant
+//   normalized depth, which there would be several world units): it covers at least 95% of
+//   the sphere's contour.
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
@@ -20,6 +24,7 @@
 #include "vtkDistanceBinnedToonPainter.h"
 #include "vtkLinearExtrusionFilter.h"
 #include "vtkNew.h"
+#include "vtkPlaneSource.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -27,6 +32,7 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkReverseSense.h"
+#include "vtkSphereSource.h"
 #include "vtkSuperquadricSource.h"
 #include "vtkToonHullActor.h"
 #include "vtkToonOutline.h"
@@ -264,5 +270,49 @@ int TestToonOutlineHull(int argc, char* argv[])
   window->Render();
   ok &= toontest::Check(toontest::CompareWithBaseline(argc, argv, window),
     "the picture matches the baseline TestToonOutlineHull.png");
+
+  {
+    // A sphere of radius 4 at distance 50, a wall 0.2 behind its back, near plane 0.05.
+    vtkNew<vtkSphereSource> sphereSource;
+    sphereSource->SetRadius(4.0);
+    sphereSource->SetThetaResolution(48);
+    sphereSource->SetPhiResolution(32);
+    auto sphere = MakeActor(sphereSource->GetOutputPort(), 0.3, 0.8, 0.4);
+    vtkNew<vtkPlaneSource> wallSource;
+    wallSource->SetOrigin(-20.0, -20.0, -4.2);
+    wallSource->SetPoint1(20.0, -20.0, -4.2);
+    wallSource->SetPoint2(-20.0, 20.0, -4.2);
+    auto wall = MakeActor(wallSource->GetOutputPort(), 0.5, 0.5, 0.9);
+    vtkNew<vtkToonHullActor> sphereHull;
+    sphereHull->SetShadedActor(sphere);
+    sphereHull->SetOutlineColor(1.0, 0.0, 0.0);
+    sphereHull->SetMaximumWidth(4.0);
+    sphereHull->SetMinimumWidth(4.0);
+    vtkNew<vtkRenderer> farRenderer;
+    farRenderer->SetBackground(1.0, 1.0, 1.0);
+    farRenderer->AddActor(wall);
+    farRenderer->AddActor(sphere);
+    farRenderer->AddActor(sphereHull);
+    vtkNew<vtkRenderWindow> farWindow;
+    farWindow->SetOffScreenRendering(1);
+    farWindow->SetMultiSamples(0);
+    farWindow->SetSize(300, 300);
+    farWindow->AddRenderer(farRenderer);
+    vtkCamera* farCamera = farRenderer->GetActiveCamera();
+    farCamera->SetPosition(0.0, 0.0, 50.0);
+    farCamera->SetFocalPoint(0.0, 0.0, 0.0);
+    farCamera->SetViewUp(0.0, 1.0, 0.0);
+    farCamera->SetClippingRange(0.05, 1000.0);
+    const toontest::Image farImage = toontest::Capture(farWindow);
+    const toonoutline::Mask sphereMask =
+      toonoutline::ObjectMask(farWindow, farRenderer, { sphere });
+    const double farCoverage = toonoutline::Coverage(toonoutline::Boundary(sphereMask),
+      toonoutline::MaskOf(farImage, toonoutline::IsColour(red)),
+      2);
+    std::cout << "  far sphere before a wall 0.2 behind it (near plane 0.05): "
+              << 100.0 * farCoverage << "% of its contour covered\n";
+    ok &= toontest::Check(
+      farCoverage >= 0.95, "a far object's hull is not hidden by a wall just behind the object");
+  }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
