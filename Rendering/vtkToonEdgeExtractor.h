@@ -27,7 +27,9 @@
  *
  * Output: a vtkPolyData holding only line cells of two points, one per edge, never the same
  * edge twice. Its points are in the input's coordinates (an implementation may share the
- * input's vtkPoints). The cell array named GetEdgeKindArrayName() (vtkUnsignedCharArray,
+ * input's vtkPoints). Each run makes its output's cell arrays anew rather than changing
+ * those of an earlier output in place: vtkToonSilhouetteActor keeps a shallow copy of the
+ * output per renderer. The cell array named GetEdgeKindArrayName() (vtkUnsignedCharArray,
  * one component) tells each line's EdgeKinds value; an edge that is both a silhouette and a
  * crease is a SilhouetteEdge. Which edges:
  * - SilhouetteEdge (when Silhouettes is on and a camera is set): an edge between two
