@@ -21,6 +21,16 @@ namespace toonrender
 {
 namespace
 {
+/// The camera's unit view direction, and the up and right directions square to it.
+void CameraBasis(vtkCamera* camera, double forward[3], double up[3], double right[3])
+{
+  camera->GetDirectionOfProjection(forward);
+  camera->GetViewUp(up);
+  vtkMath::Cross(forward, up, right);
+  vtkMath::Normalize(right);
+  vtkMath::Cross(right, forward, up);
+}
+
 // Layout of several inputs: the farthest eye it looks for, in scene sizes, and the largest
 // angle from the view direction an input is put at.
 constexpr double MaximumEyeDistance = 1000.0;
@@ -152,11 +162,7 @@ void Layout::LayOut()
     return;
   }
   double forward[3], up[3], right[3];
-  camera->GetDirectionOfProjection(forward);
-  camera->GetViewUp(up);
-  vtkMath::Cross(forward, up, right);
-  vtkMath::Normalize(right);
-  vtkMath::Cross(right, forward, up);
+  CameraBasis(camera, forward, up, right);
   // Unless told to keep them, every input is scaled about its centre to the size of the
   // largest, so that near and far show the same object size at different depths.
   for (auto& item : this->Pieces)
@@ -251,11 +257,7 @@ void Layout::Frame()
   // lie on; two opposite sides fix the camera's offset across the view and its depth.
   vtkCamera* camera = this->Renderer->GetActiveCamera();
   double forward[3], up[3], right[3];
-  camera->GetDirectionOfProjection(forward);
-  camera->GetViewUp(up);
-  vtkMath::Cross(forward, up, right);
-  vtkMath::Normalize(right);
-  vtkMath::Cross(right, forward, up);
+  CameraBasis(camera, forward, up, right);
   const double aspect = static_cast<double>(this->Opts.Width) / this->Opts.Height;
   const double slopeY =
     std::tan(vtkMath::RadiansFromDegrees(camera->GetViewAngle() / 2.0)) * (1.0 - FrameMargin);
