@@ -44,17 +44,7 @@
 
 namespace
 {
-std::array<int, 4> CountKinds(vtkPolyData* lines)
-{
-  std::array<int, 4> counts = { 0, 0, 0, 0 };
-  auto* kinds = vtkUnsignedCharArray::SafeDownCast(
-    lines->GetCellData()->GetArray(vtkToonEdgeExtractor::GetEdgeKindArrayName()));
-  for (vtkIdType i = 0; kinds && i < kinds->GetNumberOfTuples(); ++i)
-  {
-    ++counts[kinds->GetValue(i) & 3];
-  }
-  return counts;
-}
+using toonoutline::CountKinds;
 
 vtkSmartPointer<vtkPolyData> MakeSurface(const std::vector<std::array<double, 3>>& points,
   const std::vector<std::vector<vtkIdType>>& polys,
@@ -133,11 +123,7 @@ int TestToonOutlineBadInput(int, char*[])
   }
   vtkNew<vtkTest::ErrorObserver> messages;
   vtkNew<vtkRenderer> renderer;
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(200, 200);
-  window->AddRenderer(renderer);
+  auto window = toonoutline::MakeWindowWith(renderer, 200, 200);
   renderer->AddObserver(vtkCommand::ErrorEvent, messages);
   renderer->AddObserver(vtkCommand::WarningEvent, messages);
   bool ok = true;

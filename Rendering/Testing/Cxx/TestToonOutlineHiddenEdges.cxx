@@ -27,15 +27,7 @@
 
 namespace
 {
-vtkSmartPointer<vtkActor> MakeActor(vtkAlgorithmOutput* port, double r, double g, double b)
-{
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(port);
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetColor(r, g, b);
-  return actor;
-}
+using toonoutline::MakeActor;
 
 // How many line points of the given kind land inside the screen rectangle.
 int PointsInside(vtkRenderer* renderer,
@@ -75,10 +67,7 @@ int TestToonOutlineHiddenEdges(int, char*[])
   {
     return toontest::SkipReturnCode;
   }
-  vtkNew<vtkCubeSource> cubeSource;
-  cubeSource->SetXLength(1.4);
-  cubeSource->SetYLength(1.4);
-  cubeSource->SetZLength(1.4);
+  auto cubeSource = toonoutline::MakeCubeSource(1.4);
   vtkNew<vtkSphereSource> sphereSource;
   sphereSource->SetCenter(0.9, 0.6, -3.0);
   sphereSource->SetRadius(1.2);
@@ -89,11 +78,7 @@ int TestToonOutlineHiddenEdges(int, char*[])
 
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 1.0, 1.0);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(300, 300);
-  window->AddRenderer(renderer);
+  auto window = toonoutline::MakeWindowWith(renderer, 300, 300);
   renderer->AddActor(cube);
   renderer->AddActor(sphere);
   vtkNew<vtkToonSilhouetteActor> cubeOutline;
@@ -106,12 +91,7 @@ int TestToonOutlineHiddenEdges(int, char*[])
     outline->GetWidthMapping()->SetK(16.0);
     renderer->AddActor(outline);
   }
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetPosition(0.0, 0.0, 5.0);
-  camera->SetFocalPoint(0.0, 0.0, 0.0);
-  camera->SetViewUp(0.0, 1.0, 0.0);
-  camera->SetViewAngle(30.0);
-  renderer->ResetCameraClippingRange();
+  toonoutline::AimAtOrigin(renderer, 0.0, 0.0, 5.0);
 
   const toontest::Image image = toontest::Capture(window);
   const toontest::RGB red = { 255, 0, 0 };
@@ -128,15 +108,9 @@ int TestToonOutlineHiddenEdges(int, char*[])
 
   vtkPolyData* cubeLines = cubeOutline->GetLines();
   vtkPolyData* sphereLines = sphereOutline->GetLines();
-  auto* kinds = vtkUnsignedCharArray::SafeDownCast(
-    cubeLines->GetCellData()->GetArray(vtkToonEdgeExtractor::GetEdgeKindArrayName()));
-  int creases = 0;
-  int silhouettes = 0;
-  for (vtkIdType i = 0; kinds && i < kinds->GetNumberOfTuples(); ++i)
-  {
-    creases += kinds->GetValue(i) == vtkToonEdgeExtractor::CreaseEdge;
-    silhouettes += kinds->GetValue(i) == vtkToonEdgeExtractor::SilhouetteEdge;
-  }
+  const auto kinds = toonoutline::CountKinds(cubeLines);
+  const int creases = kinds[vtkToonEdgeExtractor::CreaseEdge];
+  const int silhouettes = kinds[vtkToonEdgeExtractor::SilhouetteEdge];
   const int hiddenCubePoints =
     PointsInside(renderer, cubeLines, vtkToonEdgeExtractor::CreaseEdge, inner);
   const int hiddenSpherePoints =

@@ -42,17 +42,7 @@
 
 namespace
 {
-vtkSmartPointer<vtkActor> MakeActor(vtkAlgorithmOutput* port, double r, double g, double b)
-{
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(port);
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetColor(r, g, b);
-  actor->GetProperty()->SetAmbient(0.1);
-  actor->GetProperty()->SetDiffuse(0.9);
-  return actor;
-}
+using toonoutline::MakeShadedActor;
 
 // An L-shaped polygon in the xy plane, clockwise seen from +z.
 vtkSmartPointer<vtkPolyData> MakeLShape()
@@ -81,10 +71,7 @@ int TestToonOutlineHull(int argc, char* argv[])
     return toontest::SkipReturnCode;
   }
 
-  vtkNew<vtkCubeSource> cubeSource;
-  cubeSource->SetXLength(1.3);
-  cubeSource->SetYLength(1.3);
-  cubeSource->SetZLength(1.3);
+  auto cubeSource = toonoutline::MakeCubeSource(1.3);
   vtkNew<vtkSuperquadricSource> torusSource;
   torusSource->ToroidalOn();
   torusSource->SetThetaRoundness(1.0);
@@ -103,77 +90,45 @@ int TestToonOutlineHull(int argc, char* argv[])
   lSource->SetScaleFactor(0.6);
   lSource->CappingOn();
 
-  auto cube = MakeActor(cubeSource->GetOutputPort(), 0.9, 0.75, 0.2);
+  auto cube = MakeShadedActor(cubeSource->GetOutputPort(), 0.9, 0.75, 0.2);
   cube->SetPosition(-2.4, 0.0, 0.0);
   cube->RotateX(25.0);
   cube->RotateY(35.0);
-  auto torus = MakeActor(torusSource->GetOutputPort(), 0.3, 0.8, 0.4);
+  auto torus = MakeShadedActor(torusSource->GetOutputPort(), 0.3, 0.8, 0.4);
   torus->RotateX(25.0);
-  auto lShape = MakeActor(lSource->GetOutputPort(), 0.3, 0.6, 0.9);
+  auto lShape = MakeShadedActor(lSource->GetOutputPort(), 0.3, 0.6, 0.9);
   lShape->SetPosition(2.4, 0.0, 0.0);
   lShape->RotateX(-30.0);
   lShape->RotateY(30.0);
 
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 1.0, 1.0);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(600, 300);
-  window->AddRenderer(renderer);
+  auto window = toonoutline::MakeWindowWith(renderer, 600, 300);
 
   vtkNew<vtkDistanceBinnedToonPainter> painter;
   std::vector<vtkActor*> shaded = { cube, torus, lShape };
   std::vector<vtkSmartPointer<vtkToonOutlineActor>> outlines;
   bool ok = true;
-  for (vtkActor* actor : shaded)
+  if (!toonoutline::AddOutlines<vtkToonHullActor>(renderer,
+        painter,
+        shaded,
+        vtkToonOutline::Hull,
+        "AddOutline(hull) makes a hull actor",
+        outlines,
+        ok))
   {
-    renderer->AddActor(actor);
-    ok &= painter->Attach(actor);
-    auto outline = vtkToonOutline::AddOutline(renderer, actor, vtkToonOutline::Hull);
-    ok &= toontest::Check(
-      vtkToonHullActor::SafeDownCast(outline) != nullptr, "AddOutline(hull) makes a hull actor");
-    if (!outline)
-    {
-      return EXIT_FAILURE;
-    }
-    outline->GetWidthMapping()->SetK(30.0);
-    outline->SetMaximumWidth(5.0);
-    outline->SetOutlineColor(1.0, 0.0, 0.0);
-    outlines.push_back(outline);
+    return EXIT_FAILURE;
   }
 
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetPosition(0.0, 2.0, 9.0);
-  camera->SetFocalPoint(0.0, 0.0, 0.0);
-  camera->SetViewUp(0.0, 1.0, 0.0);
-  camera->SetViewAngle(30.0);
-  renderer->ResetCameraClippingRange();
+  vtkCamera* camera = toonoutline::AimAtOrigin(renderer, 0.0, 2.0, 9.0);
 
   const toontest::RGB red = { 255, 0, 0 };
   const toontest::RGB white = { 255, 255, 255 };
   const char* names[] = { "cube", "torus", "L-shape" };
   auto checkContour = [&](const char* when)
   {
-    const toontest::Image image = toontest::Capture(window);
-    const toonoutline::Mask outlinePixels = toonoutline::MaskOf(image, toonoutline::IsColour(red));
-    bool all = true;
-    for (size_t i = 0; i < shaded.size(); ++i)
-    {
-      const toonoutline::Mask object = toonoutline::ObjectMask(window, renderer, { shaded[i] });
-      const auto boundary = toonoutline::Boundary(object);
-      const double coverage = toonoutline::Coverage(boundary, outlinePixels, 2);
-      const int gaps =
-        toonoutline::CountGaps(boundary, object, image, toonoutline::IsColour(white, 0));
-      std::cout << "  " << names[i] << " " << when << ": " << boundary.size() << " contour pixels, "
-                << 100.0 * coverage << "% within 2 px of the outline, " << gaps
-                << " next to background, width " << outlines[i]->GetLastWidth(renderer) << " px\n";
-      all &= toontest::Check(coverage >= 0.95,
-        std::string("the hull covers at least 95% of the ") + names[i] + "'s contour " + when);
-      all &= toontest::Check(gaps == 0,
-        std::string("no background pixel between the ") + names[i] + " and its hull " + when);
-    }
-    return all;
+    return toonoutline::CheckContours(
+      window, renderer, shaded, outlines, names, "hull", true, when);
   };
 
   lSource->Update();
@@ -213,7 +168,7 @@ int TestToonOutlineHull(int argc, char* argv[])
     reverse->SetInputConnection(lSource->GetOutputPort());
     reverse->ReverseCellsOn();
     reverse->ReverseNormalsOn();
-    auto insideOut = MakeActor(reverse->GetOutputPort(), 0.3, 0.6, 0.9);
+    auto insideOut = MakeShadedActor(reverse->GetOutputPort(), 0.3, 0.6, 0.9);
     insideOut->SetUserMatrix(lShape->GetMatrix());
     vtkNew<vtkToonHullActor> insideOutHull;
     insideOutHull->SetShadedActor(insideOut);
@@ -242,23 +197,15 @@ int TestToonOutlineHull(int argc, char* argv[])
     lShape->VisibilityOn();
   }
 
-  camera->Elevation(90.0);
-  camera->OrthogonalizeViewUp();
-  renderer->ResetCameraClippingRange();
+  toonoutline::TurnOver(renderer);
   const toontest::Image after = toontest::Capture(window);
-  const toonoutline::Mask maskBefore = toonoutline::MaskOf(before, toonoutline::IsColour(red));
-  const toonoutline::Mask maskAfter = toonoutline::MaskOf(after, toonoutline::IsColour(red));
-  const int changed = toonoutline::CountDifferent(maskBefore, maskAfter);
-  std::cout << "  outline pixels " << maskBefore.Count() << " before, " << maskAfter.Count()
-            << " after, " << changed << " changed\n";
-  ok &= toontest::Check(changed > maskBefore.Count() / 2,
+  const toonoutline::OutlineChange change = toonoutline::CompareOutlines(before, after);
+  std::cout << "  outline pixels " << change.Before << " before, " << change.After << " after, "
+            << change.Changed << " changed\n";
+  ok &= toontest::Check(change.Changed > change.Before / 2,
     "after a 90 degree turn, more than half as many outline pixels changed as there were");
   ok &= checkContour("(after the turn)");
-  camera->SetPosition(0.0, 2.0, 9.0);
-  camera->SetViewUp(0.0, 1.0, 0.0);
-  camera->ParallelProjectionOn();
-  camera->SetParallelScale(2.5);
-  renderer->ResetCameraClippingRange();
+  toonoutline::ViewParallel(renderer, 0.0, 2.0, 9.0, 2.5);
   ok &= checkContour("(parallel projection)");
   camera->ParallelProjectionOff();
   renderer->ResetCameraClippingRange();
@@ -277,12 +224,12 @@ int TestToonOutlineHull(int argc, char* argv[])
     sphereSource->SetRadius(4.0);
     sphereSource->SetThetaResolution(48);
     sphereSource->SetPhiResolution(32);
-    auto sphere = MakeActor(sphereSource->GetOutputPort(), 0.3, 0.8, 0.4);
+    auto sphere = MakeShadedActor(sphereSource->GetOutputPort(), 0.3, 0.8, 0.4);
     vtkNew<vtkPlaneSource> wallSource;
     wallSource->SetOrigin(-20.0, -20.0, -4.2);
     wallSource->SetPoint1(20.0, -20.0, -4.2);
     wallSource->SetPoint2(-20.0, 20.0, -4.2);
-    auto wall = MakeActor(wallSource->GetOutputPort(), 0.5, 0.5, 0.9);
+    auto wall = MakeShadedActor(wallSource->GetOutputPort(), 0.5, 0.5, 0.9);
     vtkNew<vtkToonHullActor> sphereHull;
     sphereHull->SetShadedActor(sphere);
     sphereHull->SetOutlineColor(1.0, 0.0, 0.0);
@@ -293,15 +240,8 @@ int TestToonOutlineHull(int argc, char* argv[])
     farRenderer->AddActor(wall);
     farRenderer->AddActor(sphere);
     farRenderer->AddActor(sphereHull);
-    vtkNew<vtkRenderWindow> farWindow;
-    farWindow->SetOffScreenRendering(1);
-    farWindow->SetMultiSamples(0);
-    farWindow->SetSize(300, 300);
-    farWindow->AddRenderer(farRenderer);
-    vtkCamera* farCamera = farRenderer->GetActiveCamera();
-    farCamera->SetPosition(0.0, 0.0, 50.0);
-    farCamera->SetFocalPoint(0.0, 0.0, 0.0);
-    farCamera->SetViewUp(0.0, 1.0, 0.0);
+    auto farWindow = toonoutline::MakeWindowWith(farRenderer, 300, 300);
+    vtkCamera* farCamera = toonoutline::AimAtOrigin(farRenderer, 0.0, 0.0, 50.0);
     farCamera->SetClippingRange(0.05, 1000.0);
     const toontest::Image farImage = toontest::Capture(farWindow);
     const toonoutline::Mask sphereMask =

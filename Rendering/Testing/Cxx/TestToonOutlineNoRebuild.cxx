@@ -132,11 +132,7 @@ int TestToonOutlineNoRebuild(int, char*[])
   renderer->AddActor(shadedRight);
   renderer->AddActor(silhouette);
   renderer->AddActor(hull);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(300, 300);
-  window->AddRenderer(renderer);
+  auto window = toonoutline::MakeWindowWith(renderer, 300, 300);
   renderer->ResetCamera();
 
   vtkNew<BuildCounter> silhouetteBuilds;

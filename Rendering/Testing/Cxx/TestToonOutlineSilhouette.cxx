@@ -40,17 +40,8 @@
 
 namespace
 {
-std::array<int, 4> CountKinds(vtkPolyData* lines)
-{
-  std::array<int, 4> counts = { 0, 0, 0, 0 };
-  auto* kinds = vtkUnsignedCharArray::SafeDownCast(
-    lines->GetCellData()->GetArray(vtkToonEdgeExtractor::GetEdgeKindArrayName()));
-  for (vtkIdType i = 0; kinds && i < kinds->GetNumberOfTuples(); ++i)
-  {
-    ++counts[kinds->GetValue(i) & 3];
-  }
-  return counts;
-}
+using toonoutline::CountKinds;
+using toonoutline::MakeShadedActor;
 
 std::set<std::pair<vtkIdType, vtkIdType>> SilhouetteEdges(vtkPolyData* lines)
 {
@@ -77,18 +68,6 @@ std::string Describe(const std::array<int, 4>& counts)
     << counts[3] << " non-manifold";
   return s.str();
 }
-
-vtkSmartPointer<vtkActor> MakeActor(vtkAlgorithmOutput* port, double r, double g, double b)
-{
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(port);
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetColor(r, g, b);
-  actor->GetProperty()->SetAmbient(0.1);
-  actor->GetProperty()->SetDiffuse(0.9);
-  return actor;
-}
 }
 
 int TestToonOutlineSilhouette(int argc, char* argv[])
@@ -109,76 +88,44 @@ int TestToonOutlineSilhouette(int argc, char* argv[])
   sphereSource->SetPhiResolution(24);
   sphereSource->SetStartTheta(40.0);
   sphereSource->SetEndTheta(320.0);
-  vtkNew<vtkCubeSource> cubeSource;
-  cubeSource->SetXLength(1.3);
-  cubeSource->SetYLength(1.3);
-  cubeSource->SetZLength(1.3);
+  auto cubeSource = toonoutline::MakeCubeSource(1.3);
 
-  auto cylinder = MakeActor(cylinderSource->GetOutputPort(), 0.3, 0.6, 0.9);
+  auto cylinder = MakeShadedActor(cylinderSource->GetOutputPort(), 0.3, 0.6, 0.9);
   cylinder->SetPosition(-2.3, 0.0, 0.0);
   cylinder->RotateX(25.0);
-  auto sphere = MakeActor(sphereSource->GetOutputPort(), 0.3, 0.8, 0.4);
+  auto sphere = MakeShadedActor(sphereSource->GetOutputPort(), 0.3, 0.8, 0.4);
   sphere->RotateY(-60.0);
-  auto cube = MakeActor(cubeSource->GetOutputPort(), 0.9, 0.75, 0.2);
+  auto cube = MakeShadedActor(cubeSource->GetOutputPort(), 0.9, 0.75, 0.2);
   cube->SetPosition(2.3, 0.0, 0.0);
   cube->RotateX(25.0);
   cube->RotateY(35.0);
 
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 1.0, 1.0);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(600, 300);
-  window->AddRenderer(renderer);
+  auto window = toonoutline::MakeWindowWith(renderer, 600, 300);
 
   vtkNew<vtkDistanceBinnedToonPainter> painter;
   std::vector<vtkActor*> shaded = { cylinder, sphere, cube };
   std::vector<vtkSmartPointer<vtkToonSilhouetteActor>> outlines;
   bool ok = true;
-  for (vtkActor* actor : shaded)
+  if (!toonoutline::AddOutlines<vtkToonSilhouetteActor>(renderer,
+        painter,
+        shaded,
+        vtkToonOutline::Silhouette,
+        "AddOutline(silhouette) makes a silhouette actor",
+        outlines,
+        ok))
   {
-    renderer->AddActor(actor);
-    ok &= painter->Attach(actor);
-    auto outline = vtkToonSilhouetteActor::SafeDownCast(
-      vtkToonOutline::AddOutline(renderer, actor, vtkToonOutline::Silhouette));
-    ok &= toontest::Check(outline != nullptr, "AddOutline(silhouette) makes a silhouette actor");
-    if (!outline)
-    {
-      return EXIT_FAILURE;
-    }
-    outline->GetWidthMapping()->SetK(30.0);
-    outline->SetMaximumWidth(5.0);
-    outline->SetOutlineColor(1.0, 0.0, 0.0);
-    outlines.push_back(outline);
+    return EXIT_FAILURE;
   }
 
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetPosition(0.0, 2.0, 9.0);
-  camera->SetFocalPoint(0.0, 0.0, 0.0);
-  camera->SetViewUp(0.0, 1.0, 0.0);
-  camera->SetViewAngle(30.0);
-  renderer->ResetCameraClippingRange();
+  vtkCamera* camera = toonoutline::AimAtOrigin(renderer, 0.0, 2.0, 9.0);
 
-  const toontest::RGB red = { 255, 0, 0 };
   const char* names[] = { "cylinder", "cut sphere", "cube" };
   auto checkCoverage = [&](const char* when)
   {
-    const toontest::Image image = toontest::Capture(window);
-    const toonoutline::Mask outlinePixels = toonoutline::MaskOf(image, toonoutline::IsColour(red));
-    bool all = true;
-    for (size_t i = 0; i < shaded.size(); ++i)
-    {
-      const toonoutline::Mask object = toonoutline::ObjectMask(window, renderer, { shaded[i] });
-      const auto boundary = toonoutline::Boundary(object);
-      const double coverage = toonoutline::Coverage(boundary, outlinePixels, 2);
-      std::cout << "  " << names[i] << " " << when << ": " << boundary.size() << " contour pixels, "
-                << 100.0 * coverage << "% within 2 px of the outline, width "
-                << outlines[i]->GetLastWidth(renderer) << " px\n";
-      all &= toontest::Check(coverage >= 0.95,
-        std::string("the outline covers at least 95% of the ") + names[i] + "'s contour " + when);
-    }
-    return all;
+    return toonoutline::CheckContours(
+      window, renderer, shaded, outlines, names, "outline", false, when);
   };
 
   ok &= checkCoverage("(front view)");
@@ -242,27 +189,19 @@ int TestToonOutlineSilhouette(int argc, char* argv[])
   // Turn the camera by 90 degrees, up over the objects (a turn about the vertical would
   // line them up behind each other): the outline follows.
   const auto sphereEdgesBefore = SilhouetteEdges(outlines[1]->GetLines());
-  camera->Elevation(90.0);
-  camera->OrthogonalizeViewUp();
-  renderer->ResetCameraClippingRange();
+  toonoutline::TurnOver(renderer);
   const toontest::Image after = toontest::Capture(window);
   const auto sphereEdgesAfter = SilhouetteEdges(outlines[1]->GetLines());
-  const toonoutline::Mask maskBefore = toonoutline::MaskOf(before, toonoutline::IsColour(red));
-  const toonoutline::Mask maskAfter = toonoutline::MaskOf(after, toonoutline::IsColour(red));
-  const int changed = toonoutline::CountDifferent(maskBefore, maskAfter);
-  std::cout << "  outline pixels " << maskBefore.Count() << " before, " << maskAfter.Count()
-            << " after, " << changed << " changed; sphere silhouette edges "
-            << sphereEdgesBefore.size() << " before, " << sphereEdgesAfter.size() << " after\n";
-  ok &= toontest::Check(changed > maskBefore.Count() / 2,
+  const toonoutline::OutlineChange change = toonoutline::CompareOutlines(before, after);
+  std::cout << "  outline pixels " << change.Before << " before, " << change.After << " after, "
+            << change.Changed << " changed; sphere silhouette edges " << sphereEdgesBefore.size()
+            << " before, " << sphereEdgesAfter.size() << " after\n";
+  ok &= toontest::Check(change.Changed > change.Before / 2,
     "after a 90 degree turn, more than half as many outline pixels changed as there were");
   ok &= toontest::Check(sphereEdgesBefore != sphereEdgesAfter && !sphereEdgesAfter.empty(),
     "after a 90 degree turn, the sphere's silhouette edges are different ones");
   ok &= checkCoverage("(after the turn)");
-  camera->SetPosition(0.0, 2.0, 9.0);
-  camera->SetViewUp(0.0, 1.0, 0.0);
-  camera->ParallelProjectionOn();
-  camera->SetParallelScale(2.5);
-  renderer->ResetCameraClippingRange();
+  toonoutline::ViewParallel(renderer, 0.0, 2.0, 9.0, 2.5);
   ok &= checkCoverage("(parallel projection)");
   camera->ParallelProjectionOff();
   renderer->ResetCameraClippingRange();

@@ -40,13 +40,9 @@ namespace
 {
 vtkSmartPointer<vtkActor> MakeActor(vtkAlgorithmOutput* port)
 {
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(port);
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
+  auto actor = toonoutline::MakeActor(port, 0.3, 0.6, 0.9);
   // Unlit and flat, so that no shade of it can be mistaken for the outline or background.
   actor->GetProperty()->LightingOff();
-  actor->GetProperty()->SetColor(0.3, 0.6, 0.9);
   return actor;
 }
 
@@ -197,11 +193,7 @@ int TestToonOutlineSilhouetteWidth(int, char*[])
 
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 1.0, 1.0);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(600, 400);
-  window->AddRenderer(renderer);
+  auto window = toonoutline::MakeWindowWith(renderer, 600, 400);
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetPosition(0.0, 0.0, 0.0);
   camera->SetFocalPoint(0.0, 0.0, -1.0);

@@ -38,14 +38,7 @@ int CountBorders(vtkAlgorithmOutput* port)
   extractor->SetInputConnection(port);
   extractor->CreasesOff();
   extractor->Update();
-  auto* kinds = vtkUnsignedCharArray::SafeDownCast(
-    extractor->GetOutput()->GetCellData()->GetArray(vtkToonEdgeExtractor::GetEdgeKindArrayName()));
-  int borders = 0;
-  for (vtkIdType i = 0; kinds && i < kinds->GetNumberOfTuples(); ++i)
-  {
-    borders += kinds->GetValue(i) == vtkToonEdgeExtractor::BorderEdge;
-  }
-  return borders;
+  return toonoutline::CountKinds(extractor->GetOutput())[vtkToonEdgeExtractor::BorderEdge];
 }
 }
 
@@ -92,20 +85,11 @@ int TestToonOutlineTeapot(int argc, char* argv[])
   renderer->AddActor(right);
   renderer->AddActor(silhouette);
   renderer->AddActor(hull);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(600, 300);
-  window->AddRenderer(renderer);
+  auto window = toonoutline::MakeWindowWith(renderer, 600, 300);
   vtkNew<vtkDistanceBinnedToonPainter> painter;
   bool ok = painter->Attach(left) && painter->Attach(right);
 
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetPosition(0.0, 5.0, 17.0);
-  camera->SetFocalPoint(0.0, 0.0, 0.0);
-  camera->SetViewUp(0.0, 1.0, 0.0);
-  camera->SetViewAngle(30.0);
-  renderer->ResetCameraClippingRange();
+  toonoutline::AimAtOrigin(renderer, 0.0, 5.0, 17.0);
 
   // Borders: split shading surface, merged topology surface, the actor's own merge.
   const int splitBorders = CountBorders(shading);
@@ -114,13 +98,8 @@ int TestToonOutlineTeapot(int argc, char* argv[])
   ownMerge->SetInputData(silhouette->GetTopologySurface());
   ownMerge->CreasesOff();
   ownMerge->Update();
-  auto* kinds = vtkUnsignedCharArray::SafeDownCast(
-    ownMerge->GetOutput()->GetCellData()->GetArray(vtkToonEdgeExtractor::GetEdgeKindArrayName()));
-  int ownBorders = 0;
-  for (vtkIdType i = 0; kinds && i < kinds->GetNumberOfTuples(); ++i)
-  {
-    ownBorders += kinds->GetValue(i) == vtkToonEdgeExtractor::BorderEdge;
-  }
+  const int ownBorders =
+    toonoutline::CountKinds(ownMerge->GetOutput())[vtkToonEdgeExtractor::BorderEdge];
   std::cout << "  border edges: " << splitBorders << " on the shading surface, " << topologyBorders
             << " on the topology surface, " << ownBorders
             << " after the silhouette actor's own merge\n";

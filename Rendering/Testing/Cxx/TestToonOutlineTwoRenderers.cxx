@@ -39,15 +39,7 @@
 
 namespace
 {
-vtkSmartPointer<vtkActor> MakeActor(vtkAlgorithmOutput* port, double r, double g, double b)
-{
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(port);
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetColor(r, g, b);
-  return actor;
-}
+using toonoutline::MakeActor;
 
 // Contour coverage of `shaded` inside one viewport.
 double ViewportCoverage(vtkRenderWindow* window,
@@ -127,10 +119,7 @@ int TestToonOutlineTwoRenderers(int, char*[])
   cubeOutline->SetOutlineColor(1.0, 0.0, 0.0);
   torusOutline->SetOutlineColor(1.0, 0.0, 0.0);
 
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(600, 300);
+  auto window = toontest::MakeWindow(600, 300);
   vtkNew<vtkRenderer> left;
   vtkNew<vtkRenderer> right;
   left->SetViewport(0.0, 0.0, 0.5, 1.0);

@@ -34,12 +34,7 @@ namespace
 {
 vtkSmartPointer<vtkActor> MakeActor(vtkAlgorithmOutput* port)
 {
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(port);
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetColor(0.3, 0.6, 0.9);
-  return actor;
+  return toonoutline::MakeActor(port, 0.3, 0.6, 0.9);
 }
 
 int Median(std::vector<int> values)
@@ -107,11 +102,7 @@ int TestToonOutlineWidth(int, char*[])
 
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 1.0, 1.0);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(500, 300);
-  window->AddRenderer(renderer);
+  auto window = toonoutline::MakeWindowWith(renderer, 500, 300);
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetPosition(0.0, 0.0, 0.0);
   camera->SetFocalPoint(0.0, 0.0, -1.0);

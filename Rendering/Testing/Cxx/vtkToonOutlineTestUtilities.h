@@ -12,21 +12,52 @@
  *   line-width measurement).
  * - ObjectMask(): renders the shaded actors flat white on black with the outlines hidden
  *   and returns their mask, restoring everything afterwards.
+ *
+ * Scene set-up shared by the outline tests:
+ *
+ * - MakeActor() / MakeShadedActor(): an actor for a pipeline output, in one colour (shaded:
+ *   with ambient 0.1 and diffuse 0.9 for the toon painter).
+ * - MakeCubeSource(): a cube source with all edges the same length.
+ * - MakeWindowWith(): toontest::MakeWindow() with a renderer added.
+ * - AimAtOrigin(): a camera at a point looking at the origin, y up, 30 degree view angle.
+ * - AddOutlines(): each shaded actor added, painted and given a red outline of one kind.
+ * - CountKinds(): the number of lines of each vtkToonEdgeExtractor::EdgeKinds value.
+ *
+ * Checks shared by the outline tests:
+ *
+ * - CheckContours(): the "outline covers 95% of each object's contour" check (and for hulls
+ *   the "no background pixel between object and hull" check), printed per object.
+ * - TurnOver(), ViewParallel(), CompareOutlines(): the "outline follows a 90 degree turn"
+ *   and "holds under a parallel projection" steps.
  */
 #ifndef vtkToonOutlineTestUtilities_h
 #define vtkToonOutlineTestUtilities_h
 
 #include "vtkActor.h"
+#include "vtkAlgorithmOutput.h"
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkCubeSource.h"
+#include "vtkDistanceBinnedToonPainter.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkToonEdgeExtractor.h"
+#include "vtkToonOutline.h"
+#include "vtkToonOutlineActor.h"
+#include "vtkUnsignedCharArray.h"
 
 #include "vtkToonTestUtilities.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <functional>
+#include <iostream>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -261,6 +292,204 @@ inline int CountDifferent(const Mask& a, const Mask& b)
     n += a.Bits[i] != b.Bits[i] ? 1 : 0;
   }
   return n;
+}
+/// An actor drawing `port` in the colour (r, g, b), with the default lighting.
+inline vtkSmartPointer<vtkActor> MakeActor(vtkAlgorithmOutput* port, double r, double g, double b)
+{
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(port);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(r, g, b);
+  return actor;
+}
+
+/// MakeActor() with ambient 0.1 and diffuse 0.9, the look of the painted test objects.
+inline vtkSmartPointer<vtkActor> MakeShadedActor(vtkAlgorithmOutput* port,
+  double r,
+  double g,
+  double b)
+{
+  auto actor = MakeActor(port, r, g, b);
+  actor->GetProperty()->SetAmbient(0.1);
+  actor->GetProperty()->SetDiffuse(0.9);
+  return actor;
+}
+
+/// A cube source centred on the origin whose edges are all `edge` long.
+inline vtkSmartPointer<vtkCubeSource> MakeCubeSource(double edge)
+{
+  auto cube = vtkSmartPointer<vtkCubeSource>::New();
+  cube->SetXLength(edge);
+  cube->SetYLength(edge);
+  cube->SetZLength(edge);
+  return cube;
+}
+
+/// toontest::MakeWindow() (offscreen, no multisampling) showing `renderer`.
+inline vtkSmartPointer<vtkRenderWindow> MakeWindowWith(vtkRenderer* renderer, int width, int height)
+{
+  auto window = toontest::MakeWindow(width, height);
+  window->AddRenderer(renderer);
+  return window;
+}
+
+/**
+ * Puts the renderer's camera at (x, y, z) looking at the origin, y up, with a 30 degree
+ * view angle, and resets its clipping range. Returns the camera.
+ */
+inline vtkCamera* AimAtOrigin(vtkRenderer* renderer, double x, double y, double z)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(x, y, z);
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  camera->SetViewAngle(30.0);
+  renderer->ResetCameraClippingRange();
+  return camera;
+}
+
+/**
+ * For each shaded actor: adds it to the renderer, attaches the painter (ok &= the result),
+ * and adds an outline of `kind` (vtkToonOutline::AddOutline) with K = 30, at most 5 pixels
+ * wide, in red, appended to `outlines`. Checks, in the words of `what`, that each outline
+ * is an `Expected`. Returns false, at once, when an outline is not a `Kept` (the test
+ * cannot go on); `ok` then holds the failed check.
+ */
+template<class Expected, class Kept>
+bool AddOutlines(vtkRenderer* renderer,
+  vtkDistanceBinnedToonPainter* painter,
+  const std::vector<vtkActor*>& shaded,
+  int kind,
+  const std::string& what,
+  std::vector<vtkSmartPointer<Kept>>& outlines,
+  bool& ok)
+{
+  for (vtkActor* actor : shaded)
+  {
+    renderer->AddActor(actor);
+    ok &= painter->Attach(actor);
+    vtkSmartPointer<vtkToonOutlineActor> made = vtkToonOutline::AddOutline(renderer, actor, kind);
+    ok &= toontest::Check(Expected::SafeDownCast(made) != nullptr, what);
+    Kept* outline = Kept::SafeDownCast(made);
+    if (!outline)
+    {
+      return false;
+    }
+    outline->GetWidthMapping()->SetK(30.0);
+    outline->SetMaximumWidth(5.0);
+    outline->SetOutlineColor(1.0, 0.0, 0.0);
+    outlines.push_back(outline);
+  }
+  return true;
+}
+
+/**
+ * The contour checks on a picture of red outlines on a white background: captures the
+ * window, and for each shaded actor (named `names[i]`, outlined by `outlines[i]`) prints its
+ * contour size, the coverage and the outline width, and checks that "the `outlineWord`
+ * covers at least 95% of the <name>'s contour <when>". With `checkGaps` it also counts and
+ * prints the contour pixels next to background and checks "no background pixel between the
+ * <name> and its hull <when>". Returns whether all checks passed.
+ */
+template<class OutlineT>
+bool CheckContours(vtkRenderWindow* window,
+  vtkRenderer* renderer,
+  const std::vector<vtkActor*>& shaded,
+  const std::vector<vtkSmartPointer<OutlineT>>& outlines,
+  const char* const names[],
+  const char* outlineWord,
+  bool checkGaps,
+  const char* when)
+{
+  const RGB red = { 255, 0, 0 };
+  const RGB white = { 255, 255, 255 };
+  const Image image = toontest::Capture(window);
+  const Mask outlinePixels = MaskOf(image, IsColour(red));
+  bool all = true;
+  for (size_t i = 0; i < shaded.size(); ++i)
+  {
+    const Mask object = ObjectMask(window, renderer, { shaded[i] });
+    const auto boundary = Boundary(object);
+    const double coverage = Coverage(boundary, outlinePixels, 2);
+    std::cout << "  " << names[i] << " " << when << ": " << boundary.size() << " contour pixels, "
+              << 100.0 * coverage << "% within 2 px of the outline, ";
+    int gaps = 0;
+    if (checkGaps)
+    {
+      gaps = CountGaps(boundary, object, image, IsColour(white, 0));
+      std::cout << gaps << " next to background, ";
+    }
+    std::cout << "width " << outlines[i]->GetLastWidth(renderer) << " px\n";
+    all &= toontest::Check(coverage >= 0.95,
+      std::string("the ") + outlineWord + " covers at least 95% of the " + names[i] +
+        "'s contour " + when);
+    if (checkGaps)
+    {
+      all &= toontest::Check(gaps == 0,
+        std::string("no background pixel between the ") + names[i] + " and its hull " + when);
+    }
+  }
+  return all;
+}
+
+/// Turns the renderer's camera by 90 degrees up over the scene and resets the clipping range.
+inline void TurnOver(vtkRenderer* renderer)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->Elevation(90.0);
+  camera->OrthogonalizeViewUp();
+  renderer->ResetCameraClippingRange();
+}
+
+/**
+ * Puts the renderer's camera back at (x, y, z), y up, with a parallel projection of the given
+ * scale, and resets the clipping range. The focal point is kept.
+ */
+inline void ViewParallel(vtkRenderer* renderer, double x, double y, double z, double scale)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(x, y, z);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  camera->ParallelProjectionOn();
+  camera->SetParallelScale(scale);
+  renderer->ResetCameraClippingRange();
+}
+
+/// Red outline pixels in two pictures, and how many of them differ between the two.
+struct OutlineChange
+{
+  int Before = 0;
+  int After = 0;
+  int Changed = 0;
+};
+
+inline OutlineChange CompareOutlines(const Image& before, const Image& after)
+{
+  const RGB red = { 255, 0, 0 };
+  const Mask maskBefore = MaskOf(before, IsColour(red));
+  const Mask maskAfter = MaskOf(after, IsColour(red));
+  OutlineChange change;
+  change.Before = maskBefore.Count();
+  change.After = maskAfter.Count();
+  change.Changed = CountDifferent(maskBefore, maskAfter);
+  return change;
+}
+
+/**
+ * The number of lines of each vtkToonEdgeExtractor::EdgeKinds value (silhouette, crease,
+ * border, non-manifold) in an extractor's output; all zero without the kind array.
+ */
+inline std::array<int, 4> CountKinds(vtkPolyData* lines)
+{
+  std::array<int, 4> counts = { 0, 0, 0, 0 };
+  auto* kinds = vtkUnsignedCharArray::SafeDownCast(
+    lines->GetCellData()->GetArray(vtkToonEdgeExtractor::GetEdgeKindArrayName()));
+  for (vtkIdType i = 0; kinds && i < kinds->GetNumberOfTuples(); ++i)
+  {
+    ++counts[kinds->GetValue(i) & 3];
+  }
+  return counts;
 }
 }
 
