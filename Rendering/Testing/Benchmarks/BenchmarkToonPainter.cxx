@@ -1,7 +1,7 @@
 // Frame time of a cel-shaded actor against the same actor with plain VTK
 // shading, in one run, printed as a table and as ratios (toon / plain).
 //
-//   build/toon-run build/bin/toon-benchmark-painter
+//   build/toon-run build/bin/BenchmarkToonPainter
 //
 // Each frame rotates the camera (so the painter recomputes distance and band
 // count for every draw) and waits for the GPU to finish.
@@ -102,7 +102,7 @@ int main(int argc, char** argv)
 {
   if (!vtkToonRenderEnvironment::CanRender())
   {
-    std::cerr << "toon-benchmark-painter: " << vtkToonRenderEnvironment::GetCannotRenderReason()
+    std::cerr << "BenchmarkToonPainter: " << vtkToonRenderEnvironment::GetCannotRenderReason()
               << std::endl;
     return 1;
   }

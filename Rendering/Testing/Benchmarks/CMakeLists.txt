@@ -6,12 +6,12 @@ if (NOT benchmark_FOUND)
   return ()
 endif ()
 
-add_executable(toon-benchmark-painter BenchmarkToonPainter.cxx)
-target_link_libraries(toon-benchmark-painter
+add_executable(BenchmarkToonPainter BenchmarkToonPainter.cxx)
+target_link_libraries(BenchmarkToonPainter
   PRIVATE
     ToonVTK::RenderingToon
     VTK::FiltersSources
     VTK::RenderingOpenGL2
     benchmark::benchmark)
-vtk_module_autoinit(TARGETS toon-benchmark-painter
+vtk_module_autoinit(TARGETS BenchmarkToonPainter
   MODULES ToonVTK::RenderingToon VTK::RenderingOpenGL2)
