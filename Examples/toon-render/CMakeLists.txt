@@ -1,4 +1,4 @@
-# toon-render: any dataset file to a cel-shaded picture (docs/toon-render.md).
+# toon-render: any dataset file to a cel-shaded picture (README.md, section toon-render).
 find_package(Threads REQUIRED)
 
 add_executable(toon-render
