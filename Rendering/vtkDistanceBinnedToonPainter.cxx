@@ -81,6 +81,7 @@ struct vtkDistanceBinnedToonPainter::Internals
     vtkWeakPointer<vtkActor> Actor;
     vtkSmartPointer<vtkToonPainterPass> Pass;
     unsigned long DeleteTag = 0;
+    unsigned long ModifiedTag = 0;
     // Assemblies holding the actor, whose property keys carry the pass too:
     // vtkAssembly hands its own keys to its parts before drawing them.
     std::vector<vtkWeakPointer<vtkProp>> Assemblies;
@@ -212,6 +213,10 @@ bool vtkDistanceBinnedToonPainter::Attach(vtkActor* actor)
   attached.Pass->InstallOn(actor);
   attached.DeleteTag = actor->AddObserver(
     vtkCommand::DeleteEvent, this, &vtkDistanceBinnedToonPainter::OnActorDeleted);
+  // vtkAssembly replaces a part's property keys with its own right before drawing it, which
+  // modifies the part: the pass then goes on the new keys before the draw.
+  attached.ModifiedTag = actor->AddObserver(
+    vtkCommand::ModifiedEvent, this, &vtkDistanceBinnedToonPainter::OnActorModified);
   this->Internal->Actors[actor] = attached;
   this->CoverHolders(actor);
   this->Modified();
@@ -230,6 +235,7 @@ void vtkDistanceBinnedToonPainter::Detach(vtkActor* actor)
   if (vtkActor* live = attached.Actor)
   {
     live->RemoveObserver(attached.DeleteTag);
+    live->RemoveObserver(attached.ModifiedTag);
     attached.Pass->RemoveFrom(live);
   }
   this->Internal->ReleasePass(attached);
@@ -272,6 +278,18 @@ void vtkDistanceBinnedToonPainter::OnActorDeleted(vtkObject* caller, unsigned lo
 }
 
 //------------------------------------------------------------------------------
+void vtkDistanceBinnedToonPainter::OnActorModified(vtkObject* caller, unsigned long, void*)
+{
+  auto* actor = static_cast<vtkActor*>(caller);
+  auto found = this->Internal->Actors.find(actor);
+  if (found != this->Internal->Actors.end())
+  {
+    found->second.Pass->InstallOn(actor); // does nothing when the keys still hold it
+    this->CoverHolders(actor);
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkDistanceBinnedToonPainter::OnRendererEvent(vtkObject* caller, unsigned long event, void*)
 {
   auto* renderer = static_cast<vtkRenderer*>(caller);
@@ -303,14 +321,15 @@ void vtkDistanceBinnedToonPainter::OnRendererEvent(vtkObject* caller, unsigned l
 //------------------------------------------------------------------------------
 void vtkDistanceBinnedToonPainter::CoverHolders(vtkActor* actor)
 {
-  // Watches the renderers holding the actor and puts its pass on the keys of
-  // the assemblies holding it.
+  // Watches the renderers holding the actor and puts its pass on the keys of the
+  // assemblies holding it, taking it off those that no longer do.
   auto found = this->Internal->Actors.find(actor);
   if (found == this->Internal->Actors.end() || !found->second.Actor)
   {
     return;
   }
   Internals::AttachedActor& attached = found->second;
+  std::vector<vtkWeakPointer<vtkProp>> holding;
   VisitHolders(actor,
     [&](vtkObject* holder)
     {
@@ -320,14 +339,18 @@ void vtkDistanceBinnedToonPainter::CoverHolders(vtkActor* actor)
       }
       else if (vtkProp* assembly = vtkProp::SafeDownCast(holder))
       {
-        auto& assemblies = attached.Assemblies;
-        if (std::find(assemblies.begin(), assemblies.end(), assembly) == assemblies.end())
-        {
-          attached.Pass->InstallOn(assembly);
-          assemblies.emplace_back(assembly);
-        }
+        attached.Pass->InstallOn(assembly); // once per key object
+        holding.emplace_back(assembly);
       }
     });
+  for (vtkProp* assembly : attached.Assemblies)
+  {
+    if (assembly && std::find(holding.begin(), holding.end(), assembly) == holding.end())
+    {
+      attached.Pass->RemoveFrom(assembly);
+    }
+  }
+  attached.Assemblies = std::move(holding);
 }
 
 //------------------------------------------------------------------------------

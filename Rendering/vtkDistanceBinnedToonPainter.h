@@ -30,11 +30,16 @@
  *
  * Parts of a vtkAssembly work too: VTK hands an assembly's property keys to its
  * parts before drawing them, so the pass is put on the keys of every assembly
- * holding the actor (found when attaching and before each render), and acts on
- * the attached part's draws only. The renderer drawing an actor held by several
- * renderers is the one between its StartEvent and EndEvent, or, before the
- * painter has seen it start, the one whose viewport OpenGL draws into; so the
- * first frame is right too.
+ * holding the actor (found when attaching, before each render and when the
+ * assembly hands the part its keys), and acts on the attached part's draws only;
+ * attaching or detaching one part rebuilds the shaders of the assembly's other
+ * parts once, since they share the key. The renderer drawing an actor held by
+ * several renderers is the one between its StartEvent and EndEvent, or, before
+ * the painter has seen it start, the one whose viewport OpenGL draws into. That
+ * makes the first frame right for side-by-side renderers; for layered renderers
+ * sharing one viewport, or renderers drawn through an offscreen pass, the first
+ * frame of an actor the painter found no renderer for at Attach can use the
+ * first renderer's camera.
  *
  * Caveats: fragments that VTK does not light (lighting off, points or lines
  * without normals, PBR interpolation) are drawn as VTK draws them. A mapper shared
@@ -197,6 +202,7 @@ private:
   void CoverHolders(vtkActor* actor);
   void WatchRenderer(vtkRenderer* renderer);
   void OnActorDeleted(vtkObject* caller, unsigned long event, void* data);
+  void OnActorModified(vtkObject* caller, unsigned long event, void* data);
   void OnRendererEvent(vtkObject* caller, unsigned long event, void* data);
 
   vtkSmartPointer<vtkToonDistanceMapping> BandMapping;

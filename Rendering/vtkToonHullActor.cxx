@@ -109,21 +109,22 @@ bool vtkToonHullActor::PrepareDraw(vtkRenderer* renderer, vtkCamera* camera, dou
   internal.Pass->Thickness = static_cast<float>(width);
   internal.Pass->Viewport[0] = static_cast<float>(size[0]);
   internal.Pass->Viewport[1] = static_cast<float>(size[1]);
-  // Each hull vertex moves away from the eye to (1 + k) times its distance, which changes
-  // only its clip z (see glsl/vtkToonHullDec.glsl), by an amount read from the projection.
+  // Under perspective each hull vertex moves away from the eye to (1 + k) times its
+  // distance, which changes only its clip z (see glsl/vtkToonHullDec.glsl), by an amount
+  // read from the projection. Under a parallel projection the camera's distance does not
+  // show in the picture, so the push is k times the view's half height (ParallelScale):
+  // eye z moves by -delta, clip z by -P22 * delta.
   const double k = this->DepthOffset;
-  const double p23 =
-    camera->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1.0, 1.0)
-      ->GetElement(2, 3);
+  vtkMatrix4x4* projection =
+    camera->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1.0, 1.0);
   if (camera->GetParallelProjection())
   {
-    internal.Pass->DepthScale = static_cast<float>(k);
-    internal.Pass->DepthShift = static_cast<float>(-k * p23);
+    const double delta = k * camera->GetParallelScale();
+    internal.Pass->DepthShift = static_cast<float>(-projection->GetElement(2, 2) * delta);
   }
   else
   {
-    internal.Pass->DepthScale = 0.0f;
-    internal.Pass->DepthShift = static_cast<float>(-k / (1.0 + k) * p23);
+    internal.Pass->DepthShift = static_cast<float>(-k / (1.0 + k) * projection->GetElement(2, 3));
   }
   return true;
 }

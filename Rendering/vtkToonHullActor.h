@@ -78,7 +78,9 @@ public:
    * normalized depth would be a tiny distance near the camera and a large one far away
    * (under perspective, with a near plane n, normalized depth d at distance z is a distance
    * of about d * z * z / (2 * n)), so that a far object's hull would vanish behind scenery
-   * just behind the object. Points do not move on screen. Default 0.001, enough for a
+   * just behind the object. Under a parallel projection, where the camera's distance does
+   * not show in the picture, the push is DepthOffset times the view's half height
+   * (ParallelScale) instead. Points do not move on screen. Default 0.001, enough for a
    * 24-bit depth buffer at VTK's default near-plane tolerance (0.001 of the far distance).
    * Clamped to [MinimumDepthOffset, MaximumDepthOffset].
    */

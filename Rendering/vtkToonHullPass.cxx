@@ -13,7 +13,6 @@ namespace
 // Names shared with glsl/vtkToonHullDec.glsl.
 constexpr const char* ThicknessUniform = "toonHullThickness";
 constexpr const char* ViewportUniform = "toonHullViewport";
-constexpr const char* DepthScaleUniform = "toonHullDepthScale";
 constexpr const char* DepthShiftUniform = "toonHullDepthShift";
 // VTK's tags in vtkPolyDataVS.glsl.
 constexpr const char* DeclarationTag = "//VTK::CustomUniforms::Dec";
@@ -55,7 +54,6 @@ bool vtkToonHullPass::SetShaderParameters(vtkShaderProgram* program,
   {
     program->SetUniformf(ThicknessUniform, this->Thickness);
     program->SetUniform2f(ViewportUniform, this->Viewport);
-    program->SetUniformf(DepthScaleUniform, this->DepthScale);
     program->SetUniformf(DepthShiftUniform, this->DepthShift);
   }
   return true;
@@ -67,6 +65,5 @@ void vtkToonHullPass::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Thickness: " << this->Thickness << "\n";
   os << indent << "Viewport: " << this->Viewport[0] << " x " << this->Viewport[1] << "\n";
-  os << indent << "DepthScale: " << this->DepthScale << "\n";
   os << indent << "DepthShift: " << this->DepthShift << "\n";
 }

@@ -33,8 +33,7 @@ public:
   /// The values of the next draw's uniforms, set by the hull actor before each draw.
   float Thickness = 0.0f;
   float Viewport[2] = { 1.0f, 1.0f };
-  /// Clip z becomes z + DepthScale * z + DepthShift (see glsl/vtkToonHullDec.glsl).
-  float DepthScale = 0.0f;
+  /// Clip z becomes z + DepthShift (see glsl/vtkToonHullDec.glsl).
   float DepthShift = 0.0f;
 
 protected:

@@ -1,6 +1,7 @@
 #include "vtkToonPropShaderPass.h"
 
 #include "vtkInformation.h"
+#include "vtkInformationObjectBaseVectorKey.h"
 #include "vtkNew.h"
 #include "vtkProp.h"
 
@@ -21,7 +22,16 @@ void vtkToonPropShaderPass::InstallOn(vtkProp* prop)
     prop->SetPropertyKeys(newKeys);
     keys = newKeys;
   }
-  keys->Append(vtkOpenGLRenderPass::RenderPasses(), this);
+  // Props can share one key object (vtkAssembly hands its own to its parts): once is enough.
+  vtkInformationObjectBaseVectorKey* passes = vtkOpenGLRenderPass::RenderPasses();
+  for (int i = 0; i < keys->Length(passes); ++i)
+  {
+    if (keys->Get(passes, i) == this)
+    {
+      return;
+    }
+  }
+  keys->Append(passes, this);
 }
 
 //------------------------------------------------------------------------------

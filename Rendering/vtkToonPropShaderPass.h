@@ -32,7 +32,8 @@ public:
   ///@{
   /**
    * Puts this pass on the prop's vtkOpenGLRenderPass::RenderPasses() key, after the passes
-   * already there, first giving the prop a vtkInformation when it has none; and takes it off
+   * already there (once: nothing happens when it is there already), first giving the prop a
+   * vtkInformation when it has none; and takes it off
    * again, removing the key when no pass is left on it. nullptr does nothing.
    */
   void InstallOn(vtkProp* prop);

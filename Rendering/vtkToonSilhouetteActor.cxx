@@ -238,10 +238,16 @@ void vtkToonSilhouetteActor::ReleaseGraphicsResources(vtkWindow* window)
   this->Superclass::ReleaseGraphicsResources(window);
   Internals& internal = *this->Internal;
   internal.EdgeMapper->ReleaseGraphicsResources(window);
+  // Only the views drawn in that window (or whose renderer is gone): removing one renderer
+  // must not make the others upload and build everything again.
   for (auto& view : internal.Views)
   {
-    view->SilhouetteMapper->ReleaseGraphicsResources(window);
-    view->EdgeMapper->ReleaseGraphicsResources(window);
+    vtkRenderer* renderer = view->Renderer;
+    if (!renderer || !window || renderer->GetRenderWindow() == window)
+    {
+      view->SilhouetteMapper->ReleaseGraphicsResources(window);
+      view->EdgeMapper->ReleaseGraphicsResources(window);
+    }
   }
 }
 
@@ -260,6 +266,10 @@ bool vtkToonSilhouetteActor::PrepareDraw(vtkRenderer* renderer, vtkCamera* camer
   vtkAlgorithm* topologyProducer = topology->GetProducer();
   topologyProducer->Update(topology->GetIndex());
   vtkDataObject* surface = topologyProducer->GetOutputDataObject(topology->GetIndex());
+  if (!surface)
+  {
+    return false;
+  }
   vtkActor* shaded = this->GetShadedActor();
   vtkToonEdgeExtractor* extractor = internal.Extractor;
   extractor->SetInputConnection(topology);

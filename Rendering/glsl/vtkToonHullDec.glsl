@@ -9,10 +9,9 @@ uniform float toonHullThickness;
 // The size of the viewport in pixels.
 uniform vec2 toonHullViewport;
 // The depth offset, which pushes the hull back so that where the inside of an open surface
-// shows, the surface is drawn over its own hull: clip z becomes
-// z + toonHullDepthScale * z + toonHullDepthShift. Moving a point away from the eye along
-// its line of sight to (1 + k) times its distance changes only its clip z: by
-// -k / (1 + k) * P[2][3] under perspective (P the projection matrix), by k * (z - P[2][3])
-// under a parallel projection. The actor sets the two uniforms from k = DepthOffset.
-uniform float toonHullDepthScale;
+// shows, the surface is drawn over its own hull: clip z becomes z + toonHullDepthShift.
+// Under perspective, moving a point away from the eye along its line of sight to (1 + k)
+// times its distance changes only its clip z, by -k / (1 + k) * P[2][3] (P the projection
+// matrix); under a parallel projection the push is k times the view's half height, which
+// changes clip z by -P[2][2] times that. The actor sets the uniform from k = DepthOffset.
 uniform float toonHullDepthShift;

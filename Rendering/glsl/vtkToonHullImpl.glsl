@@ -14,7 +14,7 @@
       gl_Position.xy += (toonDirection / toonLength) *
         (2.0 * toonHullThickness / toonHullViewport) * gl_Position.w;
     }
-    // Push the hull away from the camera, along each vertex's line of sight, by a fixed
-    // fraction of its distance (see toonHullDepthScale): x, y and w stay.
-    gl_Position.z += toonHullDepthScale * gl_Position.z + toonHullDepthShift;
+    // Push the hull away from the camera along each vertex's line of sight (see
+    // toonHullDepthShift): x, y and w stay.
+    gl_Position.z += toonHullDepthShift;
   }

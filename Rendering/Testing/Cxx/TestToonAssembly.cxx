@@ -55,5 +55,27 @@ int TestToonAssembly(int, char*[])
   const auto detached =
     toontest::Levels(after, toontest::Region{ 0, 0, 150, 160 }, toontest::NotBackground(white));
   ok &= toontest::Check(detached.size() > 10, "after Detach the part is smooth again");
+
+  // The other order: attached first, then put in an assembly, then in the renderer.
+  auto early = toontest::MakeSphereActor(-1.2, 0.0, 0.0);
+  vtkNew<vtkDistanceBinnedToonPainter> first;
+  first->SetMinimumBands(4);
+  first->SetMaximumBands(4);
+  ok &= first->Attach(early);
+  vtkNew<vtkAssembly> later;
+  later->AddPart(early);
+  later->SetPosition(0.0, 0.5, 0.0);
+  renderer->RemoveActor(assembly);
+  renderer->AddActor(later);
+  const toontest::Image third = toontest::Capture(window);
+  const auto earlyLevels =
+    toontest::Levels(third, toontest::Region{ 0, 0, 150, 160 }, toontest::NotBackground(white));
+  std::cout << "attached before joining an assembly: " << earlyLevels.size() << " levels, "
+            << first->GetLastBandCount(early) << " bands, " << first->GetShaderBuildCount()
+            << " shader builds\n";
+  ok &= toontest::Check(earlyLevels.size() == 4 && first->GetLastBandCount(early) == 4,
+    "a part attached before it joined its assembly is shaded on the first frame");
+  ok &= toontest::Check(first->GetShaderBuildCount() == 1,
+    "and its pass sits once on the shared keys: one shader build");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
