@@ -16,8 +16,10 @@
  *   so the hull is drawn unlit.
  * - Front faces are culled, so only the extruded back faces show, around the object where
  *   nothing of the object is in front of them. A small depth offset (DepthOffset, a
- *   fraction of the distance from the eye) keeps the object in front of its own hull where
- *   the inside of an open surface shows.
+ *   fraction of the distance from the eye) is a safety margin that keeps the object in
+ *   front of its own hull where their depths tie or nearly do. (With Mesa's llvmpipe no
+ *   scene was found where it matters, even for the inside of an open cylinder: the visible
+ *   inner wall's hull is extruded toward farther surface and loses the depth test anyway.)
  *
  * The width, the thickness of the hull beyond the silhouette, comes from the distance
  * mapping (see vtkToonOutlineActor). It reaches the shader as a uniform set before each
