@@ -1,6 +1,7 @@
 set(classes
   vtkDistanceBinnedToonPainter
   vtkToonDistanceMapping
+  vtkToonDistanceReference
   vtkToonEdgeExtractor
   vtkToonHullActor
   vtkToonOutline

@@ -1,17 +1,20 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDistanceBinnedToonPainter.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCommand.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLPolyDataMapper.h"
-#include "vtkOpenGLRenderWindow.h"
-#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexBufferObject.h"
+#include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkToonPainterPass.h"
 #include "vtkWeakPointer.h"
-#include "vtk_glew.h" // For GL_VIEWPORT
 
 #include "vtkToonBandsDec.h"
 #include "vtkToonBandsImpl.h"
@@ -19,7 +22,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkDistanceBinnedToonPainter);
@@ -27,7 +29,13 @@ vtkStandardNewMacro(vtkDistanceBinnedToonPainter);
 namespace
 {
 // Uniform names shared with glsl/vtkToonBandsDec.glsl.
-constexpr const char* BandsUniform = "toonBands";
+constexpr const char* ReferenceUniform = "toonReferenceMC";
+constexpr const char* UnitLengthUniform = "toonUnitLength";
+constexpr const char* MappingModeUniform = "toonMappingMode";
+constexpr const char* MappingParametersUniform = "toonMappingKNearFar";
+constexpr const char* MappingRangeUniform = "toonMappingRange";
+constexpr const char* BandLimitsUniform = "toonBandLimits";
+constexpr const char* SmoothTransitionsUniform = "toonSmoothTransitions";
 constexpr const char* SpecularBandsUniform = "toonSpecularBands";
 constexpr const char* QuantizeSpecularUniform = "toonQuantizeSpecular";
 // How many assembly levels above an actor are searched for its renderers.
@@ -56,21 +64,58 @@ void VisitHolders(vtkProp* prop, Visit&& visit, int depth = 0)
   }
 }
 
-/// True when the renderer's viewport is the one OpenGL draws into now.
-bool IsDrawingNow(vtkRenderer* renderer)
+/**
+ * The renderer `wanted` (nullptr: the first one) holding `prop`, directly or through
+ * assemblies, and the matrix a draw there gives the prop (the assemblies' matrices times its
+ * own). nullptr when no such renderer holds it.
+ */
+vtkRenderer* FindHolder(vtkProp3D* prop, vtkRenderer* wanted, vtkMatrix4x4* matrix, int depth = 0)
 {
-  auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
-  if (!window || !window->GetState())
+  if (!prop || depth > MaximumAssemblyDepth)
   {
-    return false;
+    return nullptr;
   }
-  int viewport[4];
-  window->GetState()->vtkglGetIntegerv(GL_VIEWPORT, viewport);
-  int size[2];
-  int origin[2];
-  renderer->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
-  return viewport[0] == origin[0] && viewport[1] == origin[1] && viewport[2] == size[0] &&
-    viewport[3] == size[1];
+  for (int i = 0; i < prop->GetNumberOfConsumers(); ++i)
+  {
+    vtkObject* consumer = prop->GetConsumer(i);
+    if (vtkRenderer* renderer = vtkRenderer::SafeDownCast(consumer))
+    {
+      if (!wanted || renderer == wanted)
+      {
+        matrix->DeepCopy(prop->GetMatrix());
+        return renderer;
+      }
+    }
+    else if (vtkRenderer* renderer =
+               FindHolder(vtkProp3D::SafeDownCast(consumer), wanted, matrix, depth + 1))
+    {
+      vtkMatrix4x4::Multiply4x4(matrix, prop->GetMatrix(), matrix);
+      return renderer;
+    }
+  }
+  return nullptr;
+}
+
+/**
+ * The point in the coordinates the mapper's vertex buffer holds: the mapper may store
+ * coordinates shifted and scaled (VTK's VBO shift-scale for data far from the origin) and
+ * folds the inverse into MCVCMatrix.
+ */
+void ToVertexBufferCoordinates(vtkAbstractMapper* mapper, double point[3])
+{
+  auto* glMapper = vtkOpenGLPolyDataMapper::SafeDownCast(mapper);
+  vtkOpenGLVertexBufferObjectGroup* vbos = glMapper ? glMapper->GetVBOs() : nullptr;
+  vtkOpenGLVertexBufferObject* vbo = vbos ? vbos->GetVBO("vertexMC") : nullptr;
+  if (!vbo || !vbo->GetCoordShiftAndScaleEnabled())
+  {
+    return;
+  }
+  const std::vector<double>& shift = vbo->GetShift();
+  const std::vector<double>& scale = vbo->GetScale();
+  for (size_t i = 0; i < 3 && i < shift.size() && i < scale.size(); ++i)
+  {
+    point[i] = (point[i] - shift[i]) * scale[i];
+  }
 }
 }
 
@@ -86,27 +131,12 @@ struct vtkDistanceBinnedToonPainter::Internals
     // vtkAssembly hands its own keys to its parts before drawing them.
     std::vector<vtkWeakPointer<vtkProp>> Assemblies;
   };
-  struct DrawRecord
-  {
-    double Distance = -1.0;
-    double Bands = -1.0;
-  };
-  struct WatchedRenderer
-  {
-    vtkWeakPointer<vtkRenderer> Renderer;
-    unsigned long StartTag = 0;
-    unsigned long EndTag = 0;
-    unsigned long DeleteTag = 0;
-  };
 
   std::map<vtkActor*, AttachedActor> Actors;
-  std::map<std::pair<vtkActor*, vtkRenderer*>, DrawRecord> Draws;
-  std::map<vtkActor*, vtkRenderer*> LastRenderer;
-  std::map<vtkRenderer*, WatchedRenderer> Renderers;
-  // The renderer between its StartEvent and EndEvent, if one of ours.
-  vtkRenderer* Current = nullptr;
   // The shader builds counted by the passes of actors no longer attached.
   int DetachedShaderBuilds = 0;
+  // Set once the painter has warned about a lit shader it could not band.
+  bool WarnedUnknownLightCode = false;
 
   // Stops an actor's pass serving the painter, keeping the count of its builds.
   void ReleasePass(AttachedActor& attached)
@@ -120,40 +150,13 @@ struct vtkDistanceBinnedToonPainter::Internals
     attached.Pass->Actor = nullptr;
   }
 
-  void ForgetActor(vtkActor* actor)
-  {
-    this->Actors.erase(actor);
-    this->LastRenderer.erase(actor);
-    for (auto it = this->Draws.begin(); it != this->Draws.end();)
-    {
-      it = it->first.first == actor ? this->Draws.erase(it) : std::next(it);
-    }
-  }
-
-  void ForgetRenderer(vtkRenderer* renderer)
-  {
-    this->Renderers.erase(renderer);
-    if (this->Current == renderer)
-    {
-      this->Current = nullptr;
-    }
-    for (auto it = this->Draws.begin(); it != this->Draws.end();)
-    {
-      it = it->first.second == renderer ? this->Draws.erase(it) : std::next(it);
-    }
-    for (auto& last : this->LastRenderer)
-    {
-      if (last.second == renderer)
-      {
-        last.second = nullptr;
-      }
-    }
-  }
+  void ForgetActor(vtkActor* actor) { this->Actors.erase(actor); }
 };
 
 //------------------------------------------------------------------------------
 vtkDistanceBinnedToonPainter::vtkDistanceBinnedToonPainter()
   : BandMapping(vtkSmartPointer<vtkToonDistanceMapping>::New())
+  , DistanceReference(vtkSmartPointer<vtkToonDistanceReference>::New())
   , Internal(new Internals)
 {
 }
@@ -162,15 +165,6 @@ vtkDistanceBinnedToonPainter::vtkDistanceBinnedToonPainter()
 vtkDistanceBinnedToonPainter::~vtkDistanceBinnedToonPainter()
 {
   this->DetachAll();
-  for (auto& watched : this->Internal->Renderers)
-  {
-    if (vtkRenderer* renderer = watched.second.Renderer)
-    {
-      renderer->RemoveObserver(watched.second.StartTag);
-      renderer->RemoveObserver(watched.second.EndTag);
-      renderer->RemoveObserver(watched.second.DeleteTag);
-    }
-  }
 }
 
 //------------------------------------------------------------------------------
@@ -200,11 +194,6 @@ bool vtkDistanceBinnedToonPainter::Attach(vtkActor* actor)
          "with the OpenGL2 rendering module initialized).");
     return false;
   }
-  if (mapper->GetNumberOfInputConnections(0) == 0 && !mapper->GetInputDataObject(0, 0))
-  {
-    vtkWarningMacro("Attach: the actor's mapper has no input yet; it is shaded once it has one.");
-  }
-
   Internals::AttachedActor attached;
   attached.Actor = actor;
   attached.Pass = vtkSmartPointer<vtkToonPainterPass>::New();
@@ -290,39 +279,10 @@ void vtkDistanceBinnedToonPainter::OnActorModified(vtkObject* caller, unsigned l
 }
 
 //------------------------------------------------------------------------------
-void vtkDistanceBinnedToonPainter::OnRendererEvent(vtkObject* caller, unsigned long event, void*)
-{
-  auto* renderer = static_cast<vtkRenderer*>(caller);
-  switch (event)
-  {
-    case vtkCommand::StartEvent:
-      this->Internal->Current = renderer;
-      // Actors may have joined renderers or assemblies since they were attached:
-      // watching a renderer now still catches its StartEvent later in this frame.
-      for (auto& attached : this->Internal->Actors)
-      {
-        this->CoverHolders(attached.first);
-      }
-      break;
-    case vtkCommand::EndEvent:
-      if (this->Internal->Current == renderer)
-      {
-        this->Internal->Current = nullptr;
-      }
-      break;
-    case vtkCommand::DeleteEvent:
-      this->Internal->ForgetRenderer(renderer);
-      break;
-    default:
-      break;
-  }
-}
-
-//------------------------------------------------------------------------------
 void vtkDistanceBinnedToonPainter::CoverHolders(vtkActor* actor)
 {
-  // Watches the renderers holding the actor and puts its pass on the keys of the
-  // assemblies holding it, taking it off those that no longer do.
+  // Puts the actor's pass on the keys of the assemblies holding it, taking it off those
+  // that no longer do.
   auto found = this->Internal->Actors.find(actor);
   if (found == this->Internal->Actors.end() || !found->second.Actor)
   {
@@ -333,11 +293,7 @@ void vtkDistanceBinnedToonPainter::CoverHolders(vtkActor* actor)
   VisitHolders(actor,
     [&](vtkObject* holder)
     {
-      if (vtkRenderer* renderer = vtkRenderer::SafeDownCast(holder))
-      {
-        this->WatchRenderer(renderer);
-      }
-      else if (vtkProp* assembly = vtkProp::SafeDownCast(holder))
+      if (vtkProp* assembly = vtkProp::SafeDownCast(holder))
       {
         attached.Pass->InstallOn(assembly); // once per key object
         holding.emplace_back(assembly);
@@ -351,59 +307,6 @@ void vtkDistanceBinnedToonPainter::CoverHolders(vtkActor* actor)
     }
   }
   attached.Assemblies = std::move(holding);
-}
-
-//------------------------------------------------------------------------------
-vtkRenderer* vtkDistanceBinnedToonPainter::FindRenderer(vtkActor* actor)
-{
-  // The renderers holding the actor, directly or through assemblies. When there
-  // are several, the one drawing now is the one between its StartEvent and
-  // EndEvent; failing that (not watched yet), the one whose viewport OpenGL
-  // draws into.
-  std::vector<vtkRenderer*> holders;
-  VisitHolders(actor,
-    [&](vtkObject* holder)
-    {
-      if (vtkRenderer* renderer = vtkRenderer::SafeDownCast(holder))
-      {
-        this->WatchRenderer(renderer);
-        holders.push_back(renderer);
-      }
-    });
-  vtkRenderer* current = this->Internal->Current;
-  if (holders.empty() || std::find(holders.begin(), holders.end(), current) != holders.end())
-  {
-    return current;
-  }
-  if (holders.size() > 1)
-  {
-    for (vtkRenderer* renderer : holders)
-    {
-      if (IsDrawingNow(renderer))
-      {
-        return renderer;
-      }
-    }
-  }
-  return holders.front();
-}
-
-//------------------------------------------------------------------------------
-void vtkDistanceBinnedToonPainter::WatchRenderer(vtkRenderer* renderer)
-{
-  if (this->Internal->Renderers.count(renderer))
-  {
-    return;
-  }
-  Internals::WatchedRenderer watched;
-  watched.Renderer = renderer;
-  watched.StartTag = renderer->AddObserver(
-    vtkCommand::StartEvent, this, &vtkDistanceBinnedToonPainter::OnRendererEvent);
-  watched.EndTag = renderer->AddObserver(
-    vtkCommand::EndEvent, this, &vtkDistanceBinnedToonPainter::OnRendererEvent);
-  watched.DeleteTag = renderer->AddObserver(
-    vtkCommand::DeleteEvent, this, &vtkDistanceBinnedToonPainter::OnRendererEvent);
-  this->Internal->Renderers[renderer] = watched;
 }
 
 //------------------------------------------------------------------------------
@@ -431,83 +334,135 @@ int vtkDistanceBinnedToonPainter::GetShaderBuildCount()
 }
 
 //------------------------------------------------------------------------------
-void vtkDistanceBinnedToonPainter::InjectShaderCode(std::string& fragmentShader)
+bool vtkDistanceBinnedToonPainter::InjectShaderCode(std::string& fragmentShader)
 {
   // Only VTK's Blinn-Phong style light code leaves `diffuse` and `specular`
   // behind; unlit fragments (complexity 0, value passes) and PBR stay as VTK
-  // writes them.
+  // writes them. A lit shader computes a view-space normal; unlit ones do not.
   // (`vec3 diffuseColor` and `vec3 specularColor` are declared in every lit
   // shader, so the locals are looked for with their initialisation.)
-  const bool lit = fragmentShader.find("vec3 diffuse =") != std::string::npos &&
-    fragmentShader.find("vec3 specular =") != std::string::npos;
-  const bool pbr = fragmentShader.find("F_Schlick") != std::string::npos;
-  const bool done = fragmentShader.find(BandsUniform) != std::string::npos;
-  const std::string::size_type mainAt = fragmentShader.find("void main()");
-  if (!lit || pbr || done || mainAt == std::string::npos ||
-    fragmentShader.find("//VTK::Light::Impl") == std::string::npos)
+  if (fragmentShader.find("toonBandCount") != std::string::npos)
   {
-    return;
+    return false; // banded already
   }
-  fragmentShader.insert(mainAt, std::string(vtkToonBandsDec) + "\n");
+  const bool lit = fragmentShader.find("normalVCVSOutput") != std::string::npos;
+  const bool pbr = fragmentShader.find("F_Schlick") != std::string::npos;
+  if (!lit || pbr)
+  {
+    return false;
+  }
+  const std::string::size_type mainAt = fragmentShader.find("void main()");
+  if (fragmentShader.find("vec3 diffuse =") == std::string::npos ||
+    fragmentShader.find("vec3 specular =") == std::string::npos ||
+    fragmentShader.find("//VTK::Light::Impl") == std::string::npos ||
+    mainAt == std::string::npos)
+  {
+    if (!this->Internal->WarnedUnknownLightCode)
+    {
+      this->Internal->WarnedUnknownLightCode = true;
+      vtkWarningMacro("This VTK's lit fragment shader lacks what the cel shading reads (the "
+                      "`vec3 diffuse` and `vec3 specular` light sums before //VTK::Light::Impl); "
+                      "its actors are drawn with VTK's own smooth lighting.");
+    }
+    return false;
+  }
+  std::string declarations = vtkToonBandsDec;
+  // The band count is measured with the draw's model-view matrix, a uniform the mapper sets
+  // by name; positional lights already declare it in the fragment shader.
+  if (fragmentShader.find("uniform mat4 MCVCMatrix") == std::string::npos)
+  {
+    declarations = "uniform mat4 MCVCMatrix;\n" + declarations;
+  }
+  fragmentShader.insert(mainAt, declarations + "\n");
   // Keep the tag so that later replacements still find it.
   vtkShaderProgram::Substitute(fragmentShader,
     "//VTK::Light::Impl",
     std::string(vtkToonBandsImpl) + "\n  //VTK::Light::Impl",
     false);
+  return true;
 }
 
 //------------------------------------------------------------------------------
-void vtkDistanceBinnedToonPainter::SetDrawUniforms(vtkShaderProgram* program, vtkActor* actor)
+void vtkDistanceBinnedToonPainter::SetDrawUniforms(
+  vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkActor* actor)
 {
-  vtkRenderer* renderer = this->FindRenderer(actor);
-  const double distance = renderer ? vtkToonDistanceMapping::ComputeDistance(
-                                       actor, renderer->GetActiveCamera(), this->ReferencePoint)
-                                   : std::nan("");
-  const double bands = this->ComputeBandCount(distance);
-
-  Internals::DrawRecord& record = this->Internal->Draws[std::make_pair(actor, renderer)];
-  record.Distance = std::isfinite(distance) ? distance : -1.0;
-  record.Bands = bands;
-  this->Internal->LastRenderer[actor] = renderer;
-
-  if (program->IsUniformUsed(BandsUniform))
+  if (!program->IsUniformUsed(ReferenceUniform))
   {
-    program->SetUniformf(BandsUniform, static_cast<float>(bands));
-    program->SetUniformf(SpecularBandsUniform, static_cast<float>(this->SpecularBands));
-    program->SetUniformi(QuantizeSpecularUniform, this->QuantizeSpecular ? 1 : 0);
+    return;
   }
+  double reference[3];
+  this->DistanceReference->GetModelPoint(actor, reference);
+  ToVertexBufferCoordinates(mapper, reference);
+  const float referenceMC[3] = { static_cast<float>(reference[0]),
+    static_cast<float>(reference[1]), static_cast<float>(reference[2]) };
+  vtkToonDistanceMapping* mapping = this->BandMapping;
+  const float parameters[3] = { static_cast<float>(mapping->GetK()),
+    static_cast<float>(mapping->GetNearDistance()), static_cast<float>(mapping->GetFarDistance()) };
+  const float range[2] = { static_cast<float>(mapping->GetMinimum()),
+    static_cast<float>(mapping->GetMaximum()) };
+  const float limits[2] = { static_cast<float>(MinimumBandCount),
+    static_cast<float>(MaximumBandCount) };
+  program->SetUniform3f(ReferenceUniform, referenceMC);
+  program->SetUniformf(
+    UnitLengthUniform, static_cast<float>(this->DistanceReference->GetUnitLength(actor)));
+  program->SetUniformi(MappingModeUniform, mapping->GetMode());
+  program->SetUniform3f(MappingParametersUniform, parameters);
+  program->SetUniform2f(MappingRangeUniform, range);
+  program->SetUniform2f(BandLimitsUniform, limits);
+  program->SetUniformi(SmoothTransitionsUniform, this->SmoothTransitions ? 1 : 0);
+  program->SetUniformf(SpecularBandsUniform, static_cast<float>(this->SpecularBands));
+  program->SetUniformi(QuantizeSpecularUniform, this->QuantizeSpecular ? 1 : 0);
 }
 
 //------------------------------------------------------------------------------
-double vtkDistanceBinnedToonPainter::GetLastDistance(vtkActor* actor, vtkRenderer* renderer) const
+double vtkDistanceBinnedToonPainter::GetDistance(vtkActor* actor, vtkRenderer* renderer)
 {
-  if (!renderer)
+  if (!this->IsAttached(actor))
   {
-    auto last = this->Internal->LastRenderer.find(actor);
-    if (last == this->Internal->LastRenderer.end())
-    {
-      return -1.0;
-    }
-    renderer = last->second;
+    return -1.0;
   }
-  auto found = this->Internal->Draws.find(std::make_pair(actor, renderer));
-  return found == this->Internal->Draws.end() ? -1.0 : found->second.Distance;
+  vtkNew<vtkMatrix4x4> matrix;
+  vtkRenderer* holder = FindHolder(actor, renderer, matrix);
+  if (!holder && renderer)
+  {
+    holder = renderer; // not held by it: the actor as it stands
+    matrix->DeepCopy(actor->GetMatrix());
+  }
+  if (!holder)
+  {
+    return -1.0;
+  }
+  const double distance =
+    this->DistanceReference->ComputeDistance(actor, matrix, holder->GetActiveCamera());
+  return std::isfinite(distance) ? distance : -1.0;
 }
 
 //------------------------------------------------------------------------------
-double vtkDistanceBinnedToonPainter::GetLastBandCount(vtkActor* actor, vtkRenderer* renderer) const
+double vtkDistanceBinnedToonPainter::GetBandCount(vtkActor* actor, vtkRenderer* renderer)
 {
-  if (!renderer)
+  const double distance = this->GetDistance(actor, renderer);
+  return distance < 0.0 ? -1.0 : this->ComputeBandCount(distance);
+}
+
+//------------------------------------------------------------------------------
+vtkToonDistanceReference* vtkDistanceBinnedToonPainter::GetDistanceReference()
+{
+  return this->DistanceReference;
+}
+
+//------------------------------------------------------------------------------
+void vtkDistanceBinnedToonPainter::SetDistanceReference(vtkToonDistanceReference* reference)
+{
+  if (!reference)
   {
-    auto last = this->Internal->LastRenderer.find(actor);
-    if (last == this->Internal->LastRenderer.end())
-    {
-      return -1.0;
-    }
-    renderer = last->second;
+    vtkErrorMacro("SetDistanceReference: a painter needs a reference; nullptr refused.");
+    return;
   }
-  auto found = this->Internal->Draws.find(std::make_pair(actor, renderer));
-  return found == this->Internal->Draws.end() ? -1.0 : found->second.Bands;
+  if (reference != this->DistanceReference)
+  {
+    this->DistanceReference = reference;
+    this->Modified();
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -579,9 +534,8 @@ void vtkDistanceBinnedToonPainter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "BandMapping:\n";
   this->BandMapping->PrintSelf(os, indent.GetNextIndent());
-  os << indent << "ReferencePoint: "
-     << (this->ReferencePoint == vtkToonDistanceMapping::Origin ? "Origin" : "BoundsCenter")
-     << "\n";
+  os << indent << "DistanceReference:\n";
+  this->DistanceReference->PrintSelf(os, indent.GetNextIndent());
   os << indent << "SmoothTransitions: " << this->SmoothTransitions << "\n";
   os << indent << "QuantizeSpecular: " << this->QuantizeSpecular << "\n";
   os << indent << "SpecularBands: " << this->SpecularBands << "\n";

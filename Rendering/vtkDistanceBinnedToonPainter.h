@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkDistanceBinnedToonPainter
  * @brief   Cel shades actors, with a band count chosen per actor from its camera distance.
@@ -11,35 +13,35 @@
  * spot). The object's colour is kept: actor colour, scalar colours through a
  * lookup table, textures and opacity all pass through, only the light is banded.
  *
- * N comes from the actor's distance to the camera, through GetBandMapping()
- * (vtkToonDistanceMapping: K / d by default, or a linear or logarithmic ramp
- * between a near and a far distance), clamped to [MinimumBandCount,
- * MaximumBandCount]. It is computed before each draw, for the renderer the
- * actor is drawn in, so the same actor shown in two renderers with different
- * cameras gets its own band count in each. With SmoothTransitions on, N is
- * fractional and the shader blends the two neighbouring band counts, so a moving
- * camera does not pop from 5 bands to 4 in one frame.
+ * N comes from the actor's distance to the camera, measured as GetDistanceReference()
+ * says (vtkToonDistanceReference: to the centre of the actor's bounds by default, or to
+ * bounds set from outside, in world units or scene sizes), through GetBandMapping()
+ * (vtkToonDistanceMapping: K / d by default, or a linear or logarithmic ramp between a near
+ * and a far distance), clamped to [MinimumBandCount, MaximumBandCount]. The distance is
+ * computed where the draw happens: the shader measures it with the model-view matrix of the
+ * draw, from the reference point in model coordinates and the mapping's parameters, which
+ * the painter passes as uniforms before every draw. So the band count is right for whatever
+ * renderer, camera or render pass draws the actor (two renderers with different cameras,
+ * ParaView's compositing and offscreen passes), with no guess about who draws.
+ * GetBandCount() and GetDistance() compute the same numbers on request, for a renderer's
+ * active camera. With SmoothTransitions on, N is fractional and the shader blends the two
+ * neighbouring band counts, so a moving camera does not pop from 5 bands to 4 in one frame.
  *
  * How it hooks in: the painter puts a small vtkOpenGLRenderPass on the actor's
  * property keys (vtkOpenGLRenderPass::RenderPasses()), the mechanism VTK's own
  * passes use to change a prop's shaders. The pass adds the banding code after
- * VTK's light code when the mapper builds its shaders, and sets three uniforms
- * before every draw. Moving the camera or changing any painter or mapping setting
- * only changes uniform values; it never rebuilds a shader (GetShaderBuildCount()
- * lets a caller check).
+ * VTK's light code when the mapper builds its shaders, and sets its uniforms
+ * before every draw. Moving the camera or changing any painter, mapping or reference
+ * setting only changes uniform values; it never rebuilds a shader (GetShaderBuildCount()
+ * lets a caller check). If the mapper's light code lacks the variables the banding reads
+ * (`diffuse` and `specular`, as another VTK version might write it), the painter warns once
+ * and the actor is drawn as VTK draws it; such a build is not counted.
  *
  * Parts of a vtkAssembly work too: VTK hands an assembly's property keys to its
  * parts before drawing them, so the pass is put on the keys of every assembly
- * holding the actor (found when attaching, before each render and when the
- * assembly hands the part its keys), and acts on the attached part's draws only;
- * attaching or detaching one part rebuilds the shaders of the assembly's other
- * parts once, since they share the key. The renderer drawing an actor held by
- * several renderers is the one between its StartEvent and EndEvent, or, before
- * the painter has seen it start, the one whose viewport OpenGL draws into. That
- * makes the first frame right for side-by-side renderers; for layered renderers
- * sharing one viewport, or renderers drawn through an offscreen pass, the first
- * frame of an actor the painter found no renderer for at Attach can use the
- * first renderer's camera.
+ * holding the actor (found when attaching and when the assembly hands the part its
+ * keys), and acts on the attached part's draws only; attaching or detaching one part
+ * rebuilds the shaders of the assembly's other parts once, since they share the key.
  *
  * Caveats: fragments that VTK does not light (lighting off, points or lines
  * without normals, PBR interpolation) are drawn as VTK draws them. A mapper shared
@@ -52,7 +54,7 @@
  * painter->GetBandMapping()->SetK(30.0); // 30 / distance bands, clamped to [2, 8]
  * painter->Attach(actor);
  * renderWindow->Render();
- * painter->GetLastBandCount(actor); // the band count of that render
+ * painter->GetBandCount(actor); // the band count the shader uses for that camera
  * @endcode
  */
 #ifndef vtkDistanceBinnedToonPainter_h
@@ -62,11 +64,13 @@
 #include "vtkNew.h"                     // For vtkNew
 #include "vtkObject.h"
 #include "vtkSmartPointer.h"        // For vtkSmartPointer
-#include "vtkToonDistanceMapping.h" // For ReferencePoints
+#include "vtkToonDistanceMapping.h"   // For the mapping
+#include "vtkToonDistanceReference.h" // For the reference
 
 #include <memory> // For std::unique_ptr
 #include <string> // For std::string
 
+class vtkAbstractMapper;
 class vtkActor;
 class vtkRenderer;
 class vtkShaderProgram;
@@ -78,19 +82,25 @@ public:
   vtkTypeMacro(vtkDistanceBinnedToonPainter, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// The band counts a draw can use: [MinimumBandCount, MaximumBandCount].
-  static constexpr int MinimumBandCount = 1;
-  static constexpr int MaximumBandCount = 64;
-  /// The range of SpecularBands.
-  static constexpr int MinimumSpecularBands = 1;
-  static constexpr int MaximumSpecularBands = 16;
+  /**
+   * The band counts a draw can use, [MinimumBandCount, MaximumBandCount], and the range of
+   * SpecularBands, [MinimumSpecularBands, MaximumSpecularBands].
+   */
+  enum Limits
+  {
+    MinimumBandCount = 1,
+    MaximumBandCount = 64,
+    MinimumSpecularBands = 1,
+    MaximumSpecularBands = 16
+  };
 
   ///@{
   /**
    * Starts or stops cel shading an actor. Attach() needs an actor whose mapper
    * is a vtkOpenGLPolyDataMapper (vtkPolyDataMapper and
    * vtkCompositePolyDataMapper2 are); it reports an error and returns false
-   * otherwise. Attaching an attached actor warns and changes nothing. An actor
+   * otherwise. The mapper need not have an input yet: the actor is shaded once
+   * it has one. Attaching an attached actor warns and changes nothing. An actor
    * deleted while attached is forgotten; deleting the painter detaches all.
    */
   bool Attach(vtkActor* actor);
@@ -122,14 +132,12 @@ public:
 
   ///@{
   /**
-   * The point of each actor its distance is measured to:
-   * vtkToonDistanceMapping::BoundsCenter (default) or ::Origin.
+   * Where each actor's distance is measured to, and in which unit. Default: the centre
+   * of the actor's bounds, in world units. It may be shared with outlines and other
+   * painters; nullptr is refused with an error.
    */
-  vtkSetClampMacro(ReferencePoint,
-    int,
-    vtkToonDistanceMapping::BoundsCenter,
-    vtkToonDistanceMapping::Origin);
-  vtkGetMacro(ReferencePoint, int);
+  vtkToonDistanceReference* GetDistanceReference();
+  void SetDistanceReference(vtkToonDistanceReference* reference);
   ///@}
 
   ///@{
@@ -164,17 +172,19 @@ public:
 
   ///@{
   /**
-   * The camera distance and band count used for an actor in its last draw, in
-   * the given renderer (nullptr: the renderer it was last drawn in). Both are
-   * -1 when the actor has not been drawn since it was attached. The band count
-   * is an integer unless SmoothTransitions is on.
+   * The camera distance (in the reference's unit) and the band count the shader uses for
+   * an attached actor drawn by the renderer, computed now for the renderer's active camera.
+   * nullptr: the first renderer holding the actor (directly or through assemblies). Both are
+   * -1 for an actor that is not attached or is held by no renderer. The band count is an
+   * integer unless SmoothTransitions is on. A part of an assembly is placed as the draw
+   * places it, by the assemblies' matrices times its own.
    */
-  double GetLastDistance(vtkActor* actor, vtkRenderer* renderer = nullptr) const;
-  double GetLastBandCount(vtkActor* actor, vtkRenderer* renderer = nullptr) const;
+  double GetDistance(vtkActor* actor, vtkRenderer* renderer = nullptr);
+  double GetBandCount(vtkActor* actor, vtkRenderer* renderer = nullptr);
   ///@}
 
   /**
-   * The band count this painter gives an actor at this distance.
+   * The band count this painter gives an actor at this distance (in the reference's unit).
    */
   double ComputeBandCount(double distance) const;
 
@@ -195,18 +205,16 @@ private:
   void operator=(const vtkDistanceBinnedToonPainter&) = delete;
 
   friend class vtkToonPainterPass;
-  // Called by the pass when a mapper builds shaders and before each draw.
-  void InjectShaderCode(std::string& fragmentShader);
-  void SetDrawUniforms(vtkShaderProgram* program, vtkActor* actor);
-  vtkRenderer* FindRenderer(vtkActor* actor);
+  // Called by the pass when a mapper builds shaders and before each draw. InjectShaderCode
+  // returns whether it changed the shader.
+  bool InjectShaderCode(std::string& fragmentShader);
+  void SetDrawUniforms(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkActor* actor);
   void CoverHolders(vtkActor* actor);
-  void WatchRenderer(vtkRenderer* renderer);
   void OnActorDeleted(vtkObject* caller, unsigned long event, void* data);
   void OnActorModified(vtkObject* caller, unsigned long event, void* data);
-  void OnRendererEvent(vtkObject* caller, unsigned long event, void* data);
 
   vtkSmartPointer<vtkToonDistanceMapping> BandMapping;
-  int ReferencePoint = vtkToonDistanceMapping::BoundsCenter;
+  vtkSmartPointer<vtkToonDistanceReference> DistanceReference;
   bool SmoothTransitions = false;
   bool QuantizeSpecular = true;
   int SpecularBands = 1;

@@ -1,10 +1,8 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkToonDistanceMapping.h"
 
-#include "vtkCamera.h"
-#include "vtkMath.h"
-#include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
-#include "vtkProp3D.h"
 
 #include <algorithm>
 #include <cmath>
@@ -196,40 +194,6 @@ int vtkToonDistanceMapping::Quantize(double distance) const
     n = static_cast<int>(std::min(hi, std::max(lo, static_cast<double>(n))));
   }
   return n;
-}
-
-//------------------------------------------------------------------------------
-double vtkToonDistanceMapping::ComputeDistance(vtkProp3D* prop,
-  vtkCamera* camera,
-  int referencePoint)
-{
-  if (!prop || !camera)
-  {
-    return std::nan("");
-  }
-  double point[3];
-  const double* bounds = referencePoint == BoundsCenter ? prop->GetBounds() : nullptr;
-  if (bounds && vtkMath::AreBoundsInitialized(bounds) && std::isfinite(bounds[0]) &&
-    std::isfinite(bounds[1]) && std::isfinite(bounds[2]) && std::isfinite(bounds[3]) &&
-    std::isfinite(bounds[4]) && std::isfinite(bounds[5]))
-  {
-    for (int i = 0; i < 3; ++i)
-    {
-      point[i] = 0.5 * (bounds[2 * i] + bounds[2 * i + 1]);
-    }
-  }
-  else
-  {
-    const double origin[4] = { 0.0, 0.0, 0.0, 1.0 };
-    double world[4];
-    prop->GetMatrix()->MultiplyPoint(origin, world);
-    const double w = world[3] != 0.0 ? world[3] : 1.0;
-    for (int i = 0; i < 3; ++i)
-    {
-      point[i] = world[i] / w;
-    }
-  }
-  return std::sqrt(vtkMath::Distance2BetweenPoints(point, camera->GetPosition()));
 }
 
 //------------------------------------------------------------------------------

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkToonDistanceMapping
  * @brief   Maps a camera distance to a value clamped to [Minimum, Maximum].
@@ -20,15 +22,17 @@
  *
  * Quantize() rounds a mapped value to the nearest integer inside the clamp range:
  * the band count used when smooth transitions are off.
+ *
+ * Distances are in the unit of the vtkToonDistanceReference they are measured with (world
+ * units by default, or scene sizes), which also says where they are measured to.
+ * vtkDistanceBinnedToonPainter evaluates the same mapping in its fragment shader
+ * (glsl/vtkToonBandsDec.glsl mirrors Evaluate() and Quantize()).
  */
 #ifndef vtkToonDistanceMapping_h
 #define vtkToonDistanceMapping_h
 
 #include "ToonVTKRenderingToonModule.h" // For export macro
 #include "vtkObject.h"
-
-class vtkCamera;
-class vtkProp3D;
 
 class TOONVTKRENDERINGTOON_EXPORT vtkToonDistanceMapping : public vtkObject
 {
@@ -68,7 +72,7 @@ public:
   ///@{
   /**
    * Distances where the Linear and Logarithmic modes reach Maximum (near) and
-   * Minimum (far), in world units. Defaults 1 and 100. Both must be positive and
+   * Minimum (far), in the distance unit. Defaults 1 and 100. Both must be positive and
    * finite: zero, negative or non-finite values are refused with a warning, and
    * the old value stays.
    */
@@ -101,25 +105,6 @@ public:
    * [ceil(Minimum), floor(Maximum)] where that range holds an integer.
    */
   int Quantize(double distance) const;
-
-  /**
-   * Which point of a prop its camera distance is measured to.
-   * BoundsCenter (the default everywhere in ToonVTK) is the centre of the prop's
-   * world-space bounds; Origin is the world position of the prop's model origin,
-   * as in the original design.
-   */
-  enum ReferencePoints
-  {
-    BoundsCenter = 0,
-    Origin = 1
-  };
-
-  /**
-   * Distance in world units from the camera position to the prop's reference
-   * point. A prop whose bounds are empty or invalid falls back to Origin.
-   * Returns NaN when prop or camera is null; Evaluate() maps NaN to Minimum.
-   */
-  static double ComputeDistance(vtkProp3D* prop, vtkCamera* camera, int referencePoint);
 
   /**
    * Copies every setting from another mapping.

@@ -19,7 +19,7 @@ constexpr const char* KindNames[] = { "none", "silhouette", "hull" };
 //------------------------------------------------------------------------------
 const char* vtkToonOutline::GetKindAsString(int kind)
 {
-  return kind >= None && kind <= Hull ? KindNames[kind] : nullptr;
+  return kind >= NoOutline && kind <= Hull ? KindNames[kind] : nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -34,7 +34,7 @@ int vtkToonOutline::GetKindFromString(const char* name)
   {
     c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   }
-  for (int kind = None; kind <= Hull; ++kind)
+  for (int kind = NoOutline; kind <= Hull; ++kind)
   {
     if (lower == KindNames[kind])
     {
@@ -64,7 +64,7 @@ vtkSmartPointer<vtkToonOutlineActor> vtkToonOutline::AddOutline(vtkRenderer* ren
   int kind)
 {
   vtkObject* reporter = renderer ? static_cast<vtkObject*>(renderer) : shaded;
-  if (kind != None && kind != Silhouette && kind != Hull)
+  if (kind != NoOutline && kind != Silhouette && kind != Hull)
   {
     if (reporter)
     {
@@ -74,7 +74,7 @@ vtkSmartPointer<vtkToonOutlineActor> vtkToonOutline::AddOutline(vtkRenderer* ren
     }
     return nullptr;
   }
-  if (kind == None)
+  if (kind == NoOutline)
   {
     return nullptr;
   }

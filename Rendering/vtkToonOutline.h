@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkToonOutline
  * @brief   One call that gives an actor its outline: silhouette edges, inverted hull or none.
@@ -12,12 +14,9 @@
  * @endcode
  * AddOutline() makes a vtkToonSilhouetteActor or a vtkToonHullActor that follows the shaded
  * actor and adds it to the renderer next to it; both take the width mapping, colour and
- * reference point of vtkToonOutlineActor. Kind None adds nothing and returns nullptr, as does
+ * distance reference of vtkToonOutlineActor. Kind NoOutline adds nothing and returns nullptr, as does
  * a call with a null renderer or actor or an unknown kind (with an error on the renderer or
  * the actor, whichever there is).
- *
- * X11's headers define a macro named None; a file that includes them before this header can
- * write NoOutline instead of None.
  */
 #ifndef vtkToonOutline_h
 #define vtkToonOutline_h
@@ -30,12 +29,6 @@
 class vtkActor;
 class vtkRenderer;
 
-#ifdef None
-#pragma push_macro("None")
-#undef None
-#define TOONVTK_RESTORE_NONE
-#endif
-
 class TOONVTKRENDERINGTOON_EXPORT vtkToonOutline : public vtkObject
 {
 public:
@@ -43,13 +36,13 @@ public:
   vtkTypeMacro(vtkToonOutline, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// The outline kinds.
+  /// The outline kinds. (Not `None`: X11 defines a macro of that name, and VTK's Python
+  /// wrapping renames such a member.)
   enum Kinds
   {
-    None = 0,
+    NoOutline = 0,
     Silhouette = 1,
-    Hull = 2,
-    NoOutline = None
+    Hull = 2
   };
 
   /**
@@ -64,14 +57,14 @@ public:
   static int GetKindFromString(const char* name);
 
   /**
-   * A new outline actor of the kind (nullptr for None or an unknown kind), not yet
+   * A new outline actor of the kind (nullptr for NoOutline or an unknown kind), not yet
    * following any actor.
    */
   static vtkSmartPointer<vtkToonOutlineActor> MakeOutline(int kind);
 
   /**
    * Makes an outline of the kind for the shaded actor and adds it to the renderer. Returns
-   * it, or nullptr for None and for bad arguments (see the class description).
+   * it, or nullptr for NoOutline and for bad arguments (see the class description).
    */
   static vtkSmartPointer<vtkToonOutlineActor> AddOutline(vtkRenderer* renderer,
     vtkActor* shaded,
@@ -85,10 +78,5 @@ private:
   vtkToonOutline(const vtkToonOutline&) = delete;
   void operator=(const vtkToonOutline&) = delete;
 };
-
-#ifdef TOONVTK_RESTORE_NONE
-#pragma pop_macro("None")
-#undef TOONVTK_RESTORE_NONE
-#endif
 
 #endif

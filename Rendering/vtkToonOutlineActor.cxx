@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkToonOutlineActor.h"
 
 #include "vtkAlgorithmOutput.h"
@@ -56,6 +58,7 @@ struct vtkToonOutlineActor::Internals
 
   vtkWeakPointer<vtkActor> Shaded;
   vtkSmartPointer<vtkToonDistanceMapping> Mapping;
+  vtkSmartPointer<vtkToonDistanceReference> Reference;
   // The shaded actor's matrix, this actor's user matrix.
   vtkNew<vtkMatrix4x4> Followed;
 
@@ -120,6 +123,7 @@ vtkToonOutlineActor::vtkToonOutlineActor()
   internal.Mapping->SetModeToInverseDistance();
   internal.Mapping->SetK(DefaultWidthK);
   internal.Mapping->SetRange(DefaultMinimumWidth, DefaultMaximumWidth);
+  internal.Reference = vtkSmartPointer<vtkToonDistanceReference>::New();
 
   for (int association = 0; association < vtkDataObject::NUMBER_OF_ASSOCIATIONS; ++association)
   {
@@ -297,8 +301,8 @@ namespace
 {
 double ClampWidth(vtkObject* self, const char* what, double width)
 {
-  const double lo = vtkToonOutlineActor::LowestWidth;
-  const double hi = vtkToonOutlineActor::HighestWidth;
+  constexpr double lo = vtkToonOutlineActor::LowestWidth;
+  constexpr double hi = vtkToonOutlineActor::HighestWidth;
   if (!(width >= lo && width <= hi))
   {
     const double clamped = std::isnan(width) ? lo : std::min(hi, std::max(lo, width));
@@ -309,6 +313,27 @@ double ClampWidth(vtkObject* self, const char* what, double width)
   }
   return width;
 }
+}
+
+//------------------------------------------------------------------------------
+vtkToonDistanceReference* vtkToonOutlineActor::GetDistanceReference()
+{
+  return this->Internal->Reference;
+}
+
+//------------------------------------------------------------------------------
+void vtkToonOutlineActor::SetDistanceReference(vtkToonDistanceReference* reference)
+{
+  if (!reference)
+  {
+    vtkErrorMacro("SetDistanceReference: an outline needs a reference; nullptr refused.");
+    return;
+  }
+  if (reference != this->Internal->Reference)
+  {
+    this->Internal->Reference = reference;
+    this->Modified();
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -343,7 +368,7 @@ double vtkToonOutlineActor::ComputeWidth(double distance) const
   {
     return LowestWidth;
   }
-  return std::min(HighestWidth, std::max(LowestWidth, width));
+  return std::min<double>(HighestWidth, std::max<double>(LowestWidth, width));
 }
 
 //------------------------------------------------------------------------------
@@ -372,8 +397,7 @@ bool vtkToonOutlineActor::BeginDraw(vtkViewport* viewport)
     return false;
   }
   vtkCamera* camera = renderer->GetActiveCamera();
-  const double distance =
-    vtkToonDistanceMapping::ComputeDistance(shaded, camera, this->ReferencePoint);
+  const double distance = this->Internal->Reference->ComputeDistance(shaded, camera);
   const double width = this->ComputeWidth(distance);
   this->Internal->Record(renderer, std::isfinite(distance) ? distance : -1.0, width);
   return this->PrepareDraw(renderer, camera, width);
@@ -455,8 +479,7 @@ void vtkToonOutlineActor::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "WidthMapping:\n";
   internal.Mapping->PrintSelf(os, indent.GetNextIndent());
-  os << indent << "ReferencePoint: "
-     << (this->ReferencePoint == vtkToonDistanceMapping::Origin ? "Origin" : "BoundsCenter")
-     << "\n";
+  os << indent << "DistanceReference:\n";
+  internal.Reference->PrintSelf(os, indent.GetNextIndent());
   os << indent << "LastWidth: " << this->GetLastWidth() << "\n";
 }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkToonOutlineActor
  * @brief   Abstract actor that draws an ink outline of another actor, its width in pixels set by
@@ -18,8 +20,9 @@
  *   given instead (SetTopologyInputConnection()); it is only triangulated. These stages run
  *   when the surface changes, never when the camera moves.
  * - Its width in pixels is GetWidthMapping()->Evaluate(distance), the distance measured
- *   from the camera to the shaded actor's ReferencePoint, as the painter measures it: the
- *   same vtkToonDistanceMapping that turns distance into band counts, so near outlines are
+ *   from the camera to the shaded actor as GetDistanceReference() says: the same
+ *   vtkToonDistanceReference and vtkToonDistanceMapping classes the painter uses for band
+ *   counts (share the painter's reference to measure both alike), so near outlines are
  *   thick and far ones thin. The default mapping is 12 / d pixels clamped to [1, 4]. The
  *   width of the last draw in each renderer is kept (GetLastWidth()).
  * - It is drawn unlit in one colour (SetOutlineColor(), black by default) and is not
@@ -35,7 +38,8 @@
 
 #include "ToonVTKRenderingToonModule.h" // For export macro
 #include "vtkOpenGLActor.h"
-#include "vtkToonDistanceMapping.h" // For ReferencePoints
+#include "vtkToonDistanceMapping.h"   // For the width mapping
+#include "vtkToonDistanceReference.h" // For the reference
 
 #include <memory> // For std::unique_ptr
 
@@ -51,8 +55,11 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// The widths, in pixels, that SetMinimumWidth() and SetMaximumWidth() accept.
-  static constexpr double LowestWidth = 1.0;
-  static constexpr double HighestWidth = 64.0;
+  enum WidthLimits
+  {
+    LowestWidth = 1,
+    HighestWidth = 64
+  };
 
   ///@{
   /**
@@ -101,14 +108,13 @@ public:
 
   ///@{
   /**
-   * The point of the shaded actor its distance is measured to:
-   * vtkToonDistanceMapping::BoundsCenter (default) or ::Origin.
+   * Where the shaded actor's distance is measured to, and in which unit. Default: the
+   * centre of its bounds, in world units. Share the painter's
+   * (painter->GetDistanceReference()) so bands and widths follow one distance. nullptr is
+   * refused with an error.
    */
-  vtkSetClampMacro(ReferencePoint,
-    int,
-    vtkToonDistanceMapping::BoundsCenter,
-    vtkToonDistanceMapping::Origin);
-  vtkGetMacro(ReferencePoint, int);
+  vtkToonDistanceReference* GetDistanceReference();
+  void SetDistanceReference(vtkToonDistanceReference* reference);
   ///@}
 
   ///@{
@@ -185,8 +191,6 @@ protected:
    * own property type.
    */
   void InitializeOutlineProperty();
-
-  int ReferencePoint = vtkToonDistanceMapping::BoundsCenter;
 
 private:
   vtkToonOutlineActor(const vtkToonOutlineActor&) = delete;

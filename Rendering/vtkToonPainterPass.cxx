@@ -13,23 +13,22 @@ bool vtkToonPainterPass::PostReplaceShaderValues(std::string&,
   vtkAbstractMapper*,
   vtkProp* prop)
 {
-  if (this->Painter && prop == this->Actor)
+  if (this->Painter && prop == this->Actor && this->Painter->InjectShaderCode(fragmentShader))
   {
     this->CountShaderBuild();
-    this->Painter->InjectShaderCode(fragmentShader);
   }
   return true;
 }
 
 //------------------------------------------------------------------------------
 bool vtkToonPainterPass::SetShaderParameters(vtkShaderProgram* program,
-  vtkAbstractMapper*,
+  vtkAbstractMapper* mapper,
   vtkProp* prop,
   vtkOpenGLVertexArrayObject*)
 {
   if (this->Painter && this->Actor && prop == this->Actor && program)
   {
-    this->Painter->SetDrawUniforms(program, this->Actor);
+    this->Painter->SetDrawUniforms(program, mapper, this->Actor);
   }
   return true;
 }

@@ -4,9 +4,9 @@
  *
  * A vtkToonPropShaderPass: the painter puts one on each attached actor's
  * vtkOpenGLRenderPass::RenderPasses() key. When a mapper builds shader source for
- * the actor, the pass counts the build (GetShaderBuildCount()) and has the painter
- * add its banding code (to lit fragments only); before every draw it has the painter
- * set the band uniforms. It does nothing once Painter is nullptr.
+ * the actor, the pass has the painter add its banding code (to lit fragments only) and
+ * counts the builds it changed (GetShaderBuildCount()); before every draw it has the
+ * painter set the band uniforms: distance reference, mapping and band settings. It does nothing once Painter is nullptr.
  */
 #ifndef vtkToonPainterPass_h
 #define vtkToonPainterPass_h

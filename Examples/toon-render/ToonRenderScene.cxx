@@ -18,6 +18,7 @@
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkToonDistanceMapping.h"
+#include "vtkToonDistanceReference.h"
 #include "vtkToonOutline.h"
 #include "vtkToonOutlineActor.h"
 #include "vtkToonSurfaceFilter.h"
@@ -115,7 +116,18 @@ void Scene::Build(const std::vector<Input>& inputs)
   {
     this->SceneSize = 1.0;
   }
-  this->DistanceUnit = this->Opts.WorldUnits ? 1.0 : this->SceneSize;
+  // Distances in scene sizes: the mappings' K, near and far are given in this unit.
+  vtkToonDistanceReference* reference = this->Painter->GetDistanceReference();
+  if (this->Opts.WorldUnits)
+  {
+    reference->SetUnitToWorld();
+  }
+  else
+  {
+    reference->SetUnitToSceneSize();
+    reference->SetSceneSize(this->SceneSize);
+  }
+  this->DistanceUnit = reference->GetUnitLength(nullptr);
 
   Vector3 background = ParseColor("--background", this->Opts.Background);
   this->Renderer->SetBackground(background.data());
@@ -257,10 +269,10 @@ void Scene::SetUpBands()
     {
       mapping->SetModeToInverseDistance();
     }
-    mapping->SetNearDistance(o.Near * this->DistanceUnit);
-    mapping->SetFarDistance(o.Far * this->DistanceUnit);
+    mapping->SetNearDistance(o.Near);
+    mapping->SetFarDistance(o.Far);
   }
-  bands->SetK(o.K * this->DistanceUnit);
+  bands->SetK(o.K);
   if (o.Bands > 0)
   {
     bands->SetRange(o.Bands, o.Bands);
@@ -269,7 +281,7 @@ void Scene::SetUpBands()
   {
     bands->SetRange(o.MinBands, o.MaxBands);
   }
-  width->SetK(o.WidthK * this->DistanceUnit);
+  width->SetK(o.WidthK);
   width->SetRange(o.MinWidth, o.MaxWidth);
   for (auto& item : this->Items)
   {
@@ -292,6 +304,7 @@ void Scene::SetUpOutlines()
       item->Outline->SetTopologyInputConnection(
         item->Source.Surface->GetOutputPort(vtkToonSurfaceFilter::TopologySurfacePort));
       item->Outline->SetWidthMapping(this->WidthMapping);
+      item->Outline->SetDistanceReference(this->Painter->GetDistanceReference());
       item->Outline->SetOutlineColor(color.data());
     }
   }
@@ -312,16 +325,18 @@ std::vector<ActorState> Scene::GetActorStates() const
     state.Points = item->Source.Points;
     state.Triangles = item->Source.Surface->GetShadingSurface()->GetNumberOfPolys();
     state.Scale = item->Actor->GetScale()[0];
+    // The painter's numbers, in world units for the report.
     if (this->Painter->IsAttached(item->Actor))
     {
-      // What the painter used in the render, not a second computation of it.
-      state.Distance = this->Painter->GetLastDistance(item->Actor, this->Renderer);
-      state.Bands = this->Painter->GetLastBandCount(item->Actor, this->Renderer);
+      state.Distance =
+        this->Painter->GetDistance(item->Actor, this->Renderer) * this->DistanceUnit;
+      state.Bands = this->Painter->GetBandCount(item->Actor, this->Renderer);
     }
     else
     {
-      state.Distance = vtkToonDistanceMapping::ComputeDistance(
-        item->Actor, camera, this->Painter->GetReferencePoint());
+      state.Distance =
+        this->Painter->GetDistanceReference()->ComputeDistance(item->Actor, camera) *
+        this->DistanceUnit;
     }
     if (item->Outline)
     {

@@ -4,9 +4,10 @@
  * light, and the camera and the places of the actors (toonrender::Layout).
  *
  * The scene size is the largest input's bounding-box diagonal. The band mapping's K, near
- * and far distances and the line width's K are given in scene sizes (unless --world-units)
- * and turned into world units here, so the same options give the same picture for a model in
- * millimetres and one in kilometres.
+ * and far distances and the line width's K are given in scene sizes (unless --world-units):
+ * the painter's vtkToonDistanceReference, shared by every outline, measures distances in that
+ * unit, so the same options give the same picture for a model in millimetres and one in
+ * kilometres.
  *
  * All actors share one painter and so one band mapping: the band count differs between them
  * only through their distances. The line width has its own mapping, shared by all outlines,

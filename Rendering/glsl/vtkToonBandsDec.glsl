@@ -1,12 +1,83 @@
 // ToonVTK: cel-shading declarations (vtkDistanceBinnedToonPainter).
 // Inserted before main() of a lit vtkOpenGLPolyDataMapper fragment shader.
 
-// Band count of the diffuse light for this draw, >= 1. A fractional value
-// blends the two neighbouring integer band counts (smooth transitions).
-uniform float toonBands;
+// The band count comes from the distance of this draw, measured here with the draw's own
+// model-view matrix (MCVCMatrix, set by the mapper), so it is right for whichever renderer
+// or render pass draws. The mapping mirrors vtkToonDistanceMapping::Evaluate() and
+// Quantize() and vtkDistanceBinnedToonPainter::ComputeBandCount(); the painter sets:
+// the reference point in the coordinates of the draw's vertices (model coordinates with
+// the mapper's VBO shift and scale applied),
+uniform vec3 toonReferenceMC;
+// the world length of one distance unit (1, or the scene size),
+uniform float toonUnitLength;
+// the mapping: mode (0 K/d, 1 linear, 2 logarithmic), K, near and far distances, and its
+// clamp range [minimum, maximum],
+uniform int toonMappingMode;
+uniform vec3 toonMappingKNearFar;
+uniform vec2 toonMappingRange;
+// the painter's band-count limits, and 1 for smooth transitions (fractional band counts).
+uniform vec2 toonBandLimits;
+uniform int toonSmoothTransitions;
 // Band count of the specular highlight, >= 1, used when toonQuantizeSpecular is 1.
 uniform float toonSpecularBands;
 uniform int toonQuantizeSpecular;
+
+// vtkToonDistanceMapping::Evaluate(): the mapped value at distance d, clamped.
+float toonEvaluateMapping(float d)
+{
+  float lo = toonMappingRange.x;
+  float hi = toonMappingRange.y;
+  if (d <= 0.0)
+  {
+    return hi;
+  }
+  float value;
+  if (toonMappingMode == 0)
+  {
+    value = toonMappingKNearFar.x / d;
+  }
+  else
+  {
+    float nearD = toonMappingKNearFar.y;
+    float farD = toonMappingKNearFar.z;
+    float t; // 1 at the near distance, 0 at the far one
+    if (farD <= nearD)
+    {
+      t = d <= nearD ? 1.0 : 0.0;
+    }
+    else if (toonMappingMode == 1)
+    {
+      t = (farD - d) / (farD - nearD);
+    }
+    else
+    {
+      t = 1.0 - log(d / nearD) / log(farD / nearD);
+    }
+    value = lo + clamp(t, 0.0, 1.0) * (hi - lo);
+  }
+  return clamp(value, lo, hi);
+}
+
+// The band count of this draw (vtkDistanceBinnedToonPainter::ComputeBandCount()).
+float toonBandCount()
+{
+  vec4 reference = MCVCMatrix * vec4(toonReferenceMC, 1.0);
+  float d = length(reference.xyz / reference.w) / toonUnitLength;
+  float bands = toonEvaluateMapping(d);
+  if (toonSmoothTransitions == 0)
+  {
+    // vtkToonDistanceMapping::Quantize(): the nearest integer inside the clamp range.
+    bands = floor(bands + 0.5);
+    float lo = ceil(toonMappingRange.x);
+    float hi = floor(toonMappingRange.y);
+    if (lo <= hi)
+    {
+      bands = clamp(bands, lo, hi);
+    }
+  }
+  bands = clamp(bands, toonBandLimits.x, toonBandLimits.y);
+  return toonSmoothTransitions == 0 ? floor(bands + 0.5) : bands;
+}
 
 // Light level x in [0, 1] clamped into n bands; the bands' levels are
 // 1/n, 2/n, ..., 1 so that the darkest band still shows the object's colour.

@@ -3,7 +3,7 @@
   // `specular`; both are rescaled to their banded level, keeping their colour.
   {
     float toonLevel = toonLightLevel(diffuse, diffuseColor);
-    float toonBanded = toonBand(toonLevel, toonBands);
+    float toonBanded = toonBand(toonLevel, toonBandCount());
     vec3 toonDiffuse = toonLevel > 0.0001 ? diffuse * (toonBanded / toonLevel)
                                           : diffuseColor * toonBanded;
     vec3 toonSpecular = specular;

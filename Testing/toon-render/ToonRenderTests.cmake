@@ -172,8 +172,8 @@ toon_render_test(mapping-linear RENDER
   ARGS -o @OUT@ --size 480x300 --report json --band-mapping linear --near 1.5 --far 4.5
   CHECKS ${near_far}
     "bandMapping.mode == 'linear'" "the report says linear"
-    "bandMapping.near == distanceUnit*1.5" "--near 1.5 is 1.5 scene sizes"
-    "bandMapping.far == distanceUnit*4.5" "--far 4.5 is 4.5 scene sizes"
+    "bandMapping.near == 1.5" "--near 1.5 is 1.5 scene sizes (the mapping is in the distance unit)"
+    "bandMapping.far == 4.5" "--far 4.5 is 4.5 scene sizes (the mapping is in the distance unit)"
     "actors.0.bands == 8" "nearer than --near: --max-bands"
     "actors.1.bands == 2" "farther than --far: --min-bands")
 toon_render_test(mapping-log RENDER

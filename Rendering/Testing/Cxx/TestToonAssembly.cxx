@@ -43,9 +43,9 @@ int TestToonAssembly(int, char*[])
   const auto right =
     toontest::Levels(image, toontest::Region{ 150, 0, 300, 160 }, toontest::NotBackground(white));
   std::cout << "attached part: " << left.size() << " levels, distance "
-            << painter->GetLastDistance(banded) << "; other part: " << right.size() << " levels\n";
-  ok &= toontest::Check(painter->GetLastBandCount(banded) == 4, "the attached part was drawn");
-  ok &= toontest::Check(std::abs(painter->GetLastDistance(banded) - std::sqrt(1.44 + 64.0)) < 1e-6,
+            << painter->GetDistance(banded) << "; other part: " << right.size() << " levels\n";
+  ok &= toontest::Check(painter->GetBandCount(banded) == 4, "the attached part was drawn");
+  ok &= toontest::Check(std::abs(painter->GetDistance(banded) - std::sqrt(1.44 + 64.0)) < 1e-6,
     "its distance is measured to where the assembly puts it");
   ok &= toontest::Check(left.size() == 4, "the attached part shows 4 levels");
   ok &= toontest::Check(right.size() > 10, "the other part keeps VTK's smooth shading");
@@ -71,9 +71,9 @@ int TestToonAssembly(int, char*[])
   const auto earlyLevels =
     toontest::Levels(third, toontest::Region{ 0, 0, 150, 160 }, toontest::NotBackground(white));
   std::cout << "attached before joining an assembly: " << earlyLevels.size() << " levels, "
-            << first->GetLastBandCount(early) << " bands, " << first->GetShaderBuildCount()
+            << first->GetBandCount(early) << " bands, " << first->GetShaderBuildCount()
             << " shader builds\n";
-  ok &= toontest::Check(earlyLevels.size() == 4 && first->GetLastBandCount(early) == 4,
+  ok &= toontest::Check(earlyLevels.size() == 4 && first->GetBandCount(early) == 4,
     "a part attached before it joined its assembly is shaded on the first frame");
   ok &= toontest::Check(first->GetShaderBuildCount() == 1,
     "and its pass sits once on the shared keys: one shader build");

@@ -66,9 +66,9 @@ int TestToonBadInput(int, char*[])
   vtkNew<vtkActor> noInput;
   vtkNew<vtkPolyDataMapper> noInputMapper;
   noInput->SetMapper(noInputMapper);
-  ok &= toontest::Check(painter->Attach(noInput) && messages->GetWarning() &&
-      messages->GetWarningMessage().find("no input") != std::string::npos,
-    "a mapper without input attaches with a warning");
+  ok &= toontest::Check(painter->Attach(noInput) && !messages->GetWarning() &&
+      !messages->GetError(),
+    "a mapper without input attaches quietly (a host attaches before its data arrives)");
   messages->Clear();
 
   // Data sets of every awkward kind, all in one renderer.
@@ -110,12 +110,17 @@ int TestToonBadInput(int, char*[])
   }
   renderer->ResetCamera();
   window->Render();
-  ok &= toontest::Check(painter->GetLastBandCount(actors[0]) == -1,
-    "empty poly data is never drawn, so it has no band count (-1)");
-  ok &= toontest::Check(painter->GetLastBandCount(actors[1]) >= 2,
+  ok &= toontest::Check(painter->GetBandCount(actors[0]) >= 2,
+    "empty poly data has no bounds: its band count is measured to its origin");
+  vtkNew<vtkActor> unattached;
+  renderer->AddActor(unattached);
+  ok &= toontest::Check(painter->GetBandCount(unattached) == -1,
+    "an actor that is not attached has no band count (-1)");
+  renderer->RemoveActor(unattached);
+  ok &= toontest::Check(painter->GetBandCount(actors[1]) >= 2,
     "data without normals is drawn with a band count (VTK derives fragment normals)");
   ok &= toontest::Check(
-    painter->GetLastBandCount(actors[2]) >= 2 && painter->GetLastBandCount(actors[3]) >= 2,
+    painter->GetBandCount(actors[2]) >= 2 && painter->GetBandCount(actors[3]) >= 2,
     "points- and lines-only data are drawn, with a defined band count");
 
   // Parameters out of range are clamped with a warning.

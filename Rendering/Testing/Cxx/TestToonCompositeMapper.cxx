@@ -56,7 +56,7 @@ int TestToonCompositeMapper(int, char*[])
     toontest::Levels(image, toontest::Region{ 150, 0, 300, 160 }, toontest::NotBackground(white));
   std::cout << "left block " << left.size() << " levels, right block " << right.size()
             << " levels\n";
-  ok &= toontest::Check(painter->GetLastBandCount(actor) == 3, "the actor was drawn with 3 bands");
+  ok &= toontest::Check(painter->GetBandCount(actor) == 3, "the actor was drawn with 3 bands");
   ok &= toontest::Check(left.size() == 3 && right.size() == 3, "both blocks show 3 levels");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

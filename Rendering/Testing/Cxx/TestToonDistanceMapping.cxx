@@ -8,6 +8,7 @@
 #include "vtkPolyDataMapper.h"
 #include "vtkTestErrorObserver.h"
 #include "vtkToonDistanceMapping.h"
+#include "vtkToonDistanceReference.h"
 
 #include <cmath>
 #include <iostream>
@@ -105,7 +106,7 @@ int TestToonDistanceMapping(int, char*[])
   ok &= Expect(m->GetMinimum() == 3.0 && m->GetMaximum() == 9.0 && warnings->GetWarning(),
     "SetRange with crossed bounds swaps them, with a warning");
 
-  // Distances of a prop from a camera.
+  // Distances of a prop from a camera, as vtkToonDistanceReference measures them.
   vtkNew<vtkCubeSource> cube;
   cube->SetCenter(0.0, 0.0, 0.0);
   vtkNew<vtkPolyDataMapper> mapper;
@@ -115,33 +116,64 @@ int TestToonDistanceMapping(int, char*[])
   actor->SetPosition(3.0, 0.0, 4.0);
   vtkNew<vtkCamera> camera;
   camera->SetPosition(0.0, 0.0, 0.0);
-  ok &= Expect(Near(vtkToonDistanceMapping::ComputeDistance(
-                      actor, camera, vtkToonDistanceMapping::BoundsCenter),
-                 5.0,
-                 1e-9),
+  vtkNew<vtkToonDistanceReference> reference;
+  reference->AddObserver(vtkCommand::WarningEvent, warnings);
+  ok &= Expect(Near(reference->ComputeDistance(actor, camera), 5.0, 1e-9),
     "bounds-centre distance of a cube at (3,0,4) from the origin is 5");
   actor->SetScale(2.0);
   cube->SetCenter(1.0, 0.0, 0.0); // bounds centre now at (5,0,4), origin still (3,0,4)
-  ok &= Expect(
-    Near(vtkToonDistanceMapping::ComputeDistance(actor, camera, vtkToonDistanceMapping::Origin),
-      5.0,
-      1e-9),
+  reference->SetReferencePointToOrigin();
+  ok &= Expect(Near(reference->ComputeDistance(actor, camera), 5.0, 1e-9),
     "origin distance ignores where the geometry sits in model space");
-  ok &= Expect(Near(vtkToonDistanceMapping::ComputeDistance(
-                      actor, camera, vtkToonDistanceMapping::BoundsCenter),
-                 std::sqrt(41.0),
-                 1e-9),
+  reference->SetReferencePointToBoundsCenter();
+  ok &= Expect(Near(reference->ComputeDistance(actor, camera), std::sqrt(41.0), 1e-9),
     "bounds-centre distance follows the scaled geometry: sqrt(41)");
-  ok &= Expect(std::isnan(vtkToonDistanceMapping::ComputeDistance(
-                 actor, nullptr, vtkToonDistanceMapping::BoundsCenter)),
+  double model[3];
+  reference->GetModelPoint(actor, model);
+  ok &= Expect(Near(model[0], 1.0, 1e-12) && Near(model[1], 0.0, 1e-12) &&
+      Near(model[2], 0.0, 1e-12),
+    "the model-space reference point is the centre of the mapper's bounds");
+  ok &= Expect(std::isnan(reference->ComputeDistance(actor, nullptr)),
     "no camera gives NaN, which the mapping turns into Minimum");
+
+  // Scene-size units: the cube's diagonal is 2 * sqrt(3) in world units after the scale.
+  reference->SetUnitToSceneSize();
+  ok &= Expect(Near(reference->GetUnitLength(actor), 2.0 * std::sqrt(3.0), 1e-9),
+    "without a scene size the unit is the prop's own diagonal");
+  actor->SetOrientation(0.0, 45.0, 0.0);
+  ok &= Expect(Near(reference->GetUnitLength(actor), 2.0 * std::sqrt(3.0), 1e-9),
+    "a turned prop keeps its unit length");
+  actor->SetOrientation(0.0, 0.0, 0.0);
+  reference->SetSceneSize(0.5);
+  ok &= Expect(Near(reference->ComputeDistance(actor, camera), 2.0 * std::sqrt(41.0), 1e-9),
+    "distances in scene sizes are world distances divided by the scene size");
+
+  // Bounds set from outside: their centre is every prop's point, their diagonal the scene.
+  reference->SetSceneSize(0.0);
+  reference->SetBounds(-4.0, 4.0, 0.0, 0.0, 6.0, 12.0); // centre (0,0,9), diagonal 10
+  ok &= Expect(reference->HasBounds() &&
+      Near(reference->ComputeDistance(actor, camera), 9.0 / 10.0, 1e-9),
+    "outside bounds: distance to their centre, in units of their diagonal");
+  reference->GetModelPoint(actor, model); // (0,0,9) through the inverse of scale 2 at (3,0,4)
+  ok &= Expect(Near(model[0], -1.5, 1e-12) && Near(model[2], 2.5, 1e-12),
+    "outside bounds: the model-space point goes through the prop's inverse matrix");
+  warnings->Clear();
+  reference->SetBounds(1.0, -1.0, 0.0, 0.0, 0.0, 0.0);
+  ok &= Expect(warnings->GetWarning() && reference->HasBounds(),
+    "crossed bounds are refused with a warning, and the old ones stay");
+  warnings->Clear();
+  reference->SetSceneSize(-1.0);
+  ok &= Expect(warnings->GetWarning() && reference->GetSceneSize() == 0.0,
+    "a negative scene size is refused with a warning");
+  reference->ClearBounds();
+  reference->SetUnitToWorld();
+  ok &= Expect(!reference->HasBounds() &&
+      Near(reference->ComputeDistance(actor, camera), std::sqrt(41.0), 1e-9),
+    "ClearBounds goes back to the prop's own point");
 
   vtkNew<vtkActor> empty; // no mapper: empty bounds fall back to the origin
   empty->SetPosition(0.0, 6.0, 8.0);
-  ok &= Expect(Near(vtkToonDistanceMapping::ComputeDistance(
-                      empty, camera, vtkToonDistanceMapping::BoundsCenter),
-                 10.0,
-                 1e-9),
+  ok &= Expect(Near(reference->ComputeDistance(empty, camera), 10.0, 1e-9),
     "an actor without bounds falls back to its origin");
 
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;

@@ -43,16 +43,16 @@ int TestToonNearFar(int argc, char* argv[])
   const auto nearLevels = toontest::Levels(image, nearRegion, toontest::NotBackground(white));
   const auto farLevels = toontest::Levels(image, farRegion, toontest::NotBackground(white), 4);
 
-  std::cout << "near: distance " << painter->GetLastDistance(nearActor) << ", bands "
-            << painter->GetLastBandCount(nearActor) << ", levels " << nearLevels.size() << "\n"
-            << "far:  distance " << painter->GetLastDistance(farActor) << ", bands "
-            << painter->GetLastBandCount(farActor) << ", levels " << farLevels.size() << "\n";
+  std::cout << "near: distance " << painter->GetDistance(nearActor) << ", bands "
+            << painter->GetBandCount(nearActor) << ", levels " << nearLevels.size() << "\n"
+            << "far:  distance " << painter->GetDistance(farActor) << ", bands "
+            << painter->GetBandCount(farActor) << ", levels " << farLevels.size() << "\n";
 
   ok &=
-    toontest::Check(std::abs(painter->GetLastDistance(nearActor) - std::sqrt(1.69 + 36.0)) < 1e-6,
+    toontest::Check(std::abs(painter->GetDistance(nearActor) - std::sqrt(1.69 + 36.0)) < 1e-6,
       "the near actor's distance is measured to its bounds centre");
-  ok &= toontest::Check(painter->GetLastBandCount(nearActor) == 6, "K/d: 36 / 6.14 gives 6 bands");
-  ok &= toontest::Check(painter->GetLastBandCount(farActor) == 2, "K/d: 36 / 16.3 gives 2 bands");
+  ok &= toontest::Check(painter->GetBandCount(nearActor) == 6, "K/d: 36 / 6.14 gives 6 bands");
+  ok &= toontest::Check(painter->GetBandCount(farActor) == 2, "K/d: 36 / 16.3 gives 2 bands");
   ok &= toontest::Check(nearLevels.size() == 6, "the near sphere shows 6 shading levels");
   ok &= toontest::Check(farLevels.size() == 2, "the far sphere shows 2 shading levels");
   ok &= toontest::Check(nearLevels.size() > farLevels.size(), "near shows more levels than far");

@@ -14,6 +14,7 @@
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkToonDistanceMapping.h"
+#include "vtkToonDistanceReference.h"
 
 #include "vtkToonTestUtilities.h"
 
@@ -54,7 +55,7 @@ int TestToonNoRecompile(int, char*[])
     renderer->GetActiveCamera()->Dolly(0.9);
     renderer->ResetCameraClippingRange();
     window->Render();
-    bandCounts.push_back(painter->GetLastBandCount(actor));
+    bandCounts.push_back(painter->GetBandCount(actor));
   }
   const size_t levelsFar = levelsNow();
   ok &= toontest::Check(
@@ -78,11 +79,15 @@ int TestToonNoRecompile(int, char*[])
   painter->SetSpecularBands(3);
   painter->QuantizeSpecularOff();
   window->Render();
-  painter->SetReferencePoint(vtkToonDistanceMapping::Origin);
+  painter->GetDistanceReference()->SetReferencePointToOrigin();
+  window->Render();
+  painter->GetDistanceReference()->SetUnitToSceneSize();
+  window->Render();
+  painter->GetDistanceReference()->SetBounds(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0);
   window->Render();
 
   std::cout << "shader builds: " << builds << " after the first render, "
-            << painter->GetShaderBuildCount() << " after 17 more renders\n";
+            << painter->GetShaderBuildCount() << " after 19 more renders\n";
   ok &= toontest::Check(painter->GetShaderBuildCount() == builds,
     "camera moves and band parameter changes rebuilt no shader");
 

@@ -338,12 +338,12 @@ int TestToonOutlineBadInput(int, char*[])
     ok &= toontest::Check(
       vtkToonOutline::GetKindFromString("silhouette") == vtkToonOutline::Silhouette &&
         vtkToonOutline::GetKindFromString("HULL") == vtkToonOutline::Hull &&
-        vtkToonOutline::GetKindFromString("none") == vtkToonOutline::None &&
+        vtkToonOutline::GetKindFromString("none") == vtkToonOutline::NoOutline &&
         vtkToonOutline::GetKindFromString("bogus") == -1 &&
         vtkToonOutline::GetKindFromString(nullptr) == -1,
       "kinds from strings: silhouette, hull, none; -1 for anything else");
     bool roundTrip = true;
-    for (int kind = vtkToonOutline::None; kind <= vtkToonOutline::Hull; ++kind)
+    for (int kind = vtkToonOutline::NoOutline; kind <= vtkToonOutline::Hull; ++kind)
     {
       roundTrip &= vtkToonOutline::GetKindFromString(vtkToonOutline::GetKindAsString(kind)) == kind;
     }
@@ -357,7 +357,7 @@ int TestToonOutlineBadInput(int, char*[])
     actor->SetMapper(mapper);
     actor->AddObserver(vtkCommand::ErrorEvent, messages);
     ok &= toontest::Check(
-      vtkToonOutline::AddOutline(renderer, actor, vtkToonOutline::None) == nullptr &&
+      vtkToonOutline::AddOutline(renderer, actor, vtkToonOutline::NoOutline) == nullptr &&
         renderer->GetViewProps()->GetNumberOfItems() == 0,
       "AddOutline(none) adds nothing and returns nullptr");
     ok &= quiet("AddOutline(none): no error");

@@ -163,9 +163,9 @@ int TestToonOutlineTwoRenderers(int, char*[])
     cubeWidths[side] = cubeOutline->GetLastWidth(renderer);
     torusWidths[side] = torusOutline->GetLastWidth(renderer);
     const double cubeExpected = cubeOutline->ComputeWidth(
-      vtkToonDistanceMapping::ComputeDistance(cube, camera, vtkToonDistanceMapping::BoundsCenter));
+      cubeOutline->GetDistanceReference()->ComputeDistance(cube, camera));
     const double torusExpected = torusOutline->ComputeWidth(
-      vtkToonDistanceMapping::ComputeDistance(torus, camera, vtkToonDistanceMapping::BoundsCenter));
+      torusOutline->GetDistanceReference()->ComputeDistance(torus, camera));
     const double cubeCoverage = ViewportCoverage(window, renderer, cube, outline);
     const double torusCoverage = ViewportCoverage(window, renderer, torus, outline);
     std::cout << "  " << sides[side] << ": cube width " << cubeWidths[side] << " px, torus width "

@@ -61,7 +61,7 @@ int TestToonSmoothTransitions(int, char*[])
       renderer->GetActiveCamera()->SetViewAngle(2.0 * std::atan(1.2 / d) * 180.0 / M_PI);
       renderer->ResetCameraClippingRange();
       toontest::Image image = toontest::Capture(window);
-      bands.push_back(painter->GetLastBandCount(actor));
+      bands.push_back(painter->GetBandCount(actor));
       if (step > 0)
       {
         largest = std::max(largest, Difference(previous, image));

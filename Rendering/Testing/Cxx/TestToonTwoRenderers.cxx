@@ -47,13 +47,13 @@ int TestToonTwoRenderers(int argc, char* argv[])
     toontest::ScreenRegion(farRenderer, actor->GetBounds()),
     toontest::NotBackground(white),
     4);
-  const double nearBands = painter->GetLastBandCount(actor, nearRenderer);
-  const double farBands = painter->GetLastBandCount(actor, farRenderer);
+  const double nearBands = painter->GetBandCount(actor, nearRenderer);
+  const double farBands = painter->GetBandCount(actor, farRenderer);
   std::cout << "near renderer: " << nearBands << " bands, " << nearLevels.size() << " levels\n"
             << "far renderer:  " << farBands << " bands, " << farLevels.size() << " levels\n";
 
-  ok &= toontest::Check(painter->GetLastDistance(actor, nearRenderer) == 5.0 &&
-      painter->GetLastDistance(actor, farRenderer) == 15.0,
+  ok &= toontest::Check(painter->GetDistance(actor, nearRenderer) == 5.0 &&
+      painter->GetDistance(actor, farRenderer) == 15.0,
     "each renderer measures the distance from its own camera (5 and 15)");
   ok &= toontest::Check(nearBands == 7 && farBands == 2, "36/5 gives 7 bands, 36/15 gives 2");
   ok &= toontest::Check(nearLevels.size() == 7, "the near view shows 7 levels");
@@ -73,10 +73,10 @@ int TestToonTwoRenderers(int argc, char* argv[])
   farRenderer->AddActor(other);
   nearRenderer->AddActor(other);
   window->Render();
-  std::cout << "first frame, added far first: near " << fresh->GetLastBandCount(other, nearRenderer)
-            << " bands, far " << fresh->GetLastBandCount(other, farRenderer) << " bands\n";
-  ok &= toontest::Check(fresh->GetLastBandCount(other, nearRenderer) == 7 &&
-      fresh->GetLastBandCount(other, farRenderer) == 2,
+  std::cout << "first frame, added far first: near " << fresh->GetBandCount(other, nearRenderer)
+            << " bands, far " << fresh->GetBandCount(other, farRenderer) << " bands\n";
+  ok &= toontest::Check(fresh->GetBandCount(other, nearRenderer) == 7 &&
+      fresh->GetBandCount(other, farRenderer) == 2,
     "on the first frame each renderer already uses its own camera (7 and 2 bands)");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

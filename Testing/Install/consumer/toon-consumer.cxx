@@ -38,7 +38,7 @@ int main()
   window->SetOffScreenRendering(1);
   window->AddRenderer(renderer);
   window->Render();
-  const double bands = painter->GetLastBandCount(actor);
-  std::cout << "distance " << painter->GetLastDistance(actor) << ", bands " << bands << "\n";
+  const double bands = painter->GetBandCount(actor);
+  std::cout << "distance " << painter->GetDistance(actor) << ", bands " << bands << "\n";
   return bands >= 2 && bands <= 8 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
