@@ -29,7 +29,11 @@ set(toonvtk_vtk_components
   InteractionStyle
   RenderingCore RenderingOpenGL2 RenderingUI
   TestingCore TestingRendering)
-find_package(VTK 9.1 REQUIRED COMPONENTS ${toonvtk_vtk_components})
+# Python and WrappingPythonCore: for the toonvtk package (VTK's find of Python comes with
+# them).
+find_package(VTK 9.1 REQUIRED
+  COMPONENTS          ${toonvtk_vtk_components}
+  OPTIONAL_COMPONENTS Python WrappingPythonCore)
 include(ToonVTKOpenGLBackend)
 
 option(TOONVTK_BUILD_EXAMPLES "Build toon-render and the other examples" ON)
@@ -63,6 +67,20 @@ if (BUILD_TESTING)
 endif ()
 
 include(ToonVTKPackage)
+
+# Python: VTK's wrapping of both modules, as the package `toonvtk` (Wrapping/Python).
+if (VTK_WRAP_PYTHON AND TARGET VTK::Python)
+  set(toonvtk_can_wrap_python ON)
+else ()
+  set(toonvtk_can_wrap_python OFF)
+endif ()
+option(TOONVTK_WRAP_PYTHON "Build the toonvtk Python package" "${toonvtk_can_wrap_python}")
+if (TOONVTK_WRAP_PYTHON)
+  if (NOT toonvtk_can_wrap_python)
+    message(FATAL_ERROR "TOONVTK_WRAP_PYTHON needs a VTK built with Python wrapping.")
+  endif ()
+  add_subdirectory(Wrapping/Python)
+endif ()
 
 if (TOONVTK_BUILD_EXAMPLES)
   add_subdirectory(Examples)

@@ -59,7 +59,7 @@ vtkSmartPointer<vtkToonOutlineActor> vtkToonOutline::MakeOutline(int kind)
 }
 
 //------------------------------------------------------------------------------
-vtkSmartPointer<vtkToonOutlineActor> vtkToonOutline::AddOutline(vtkRenderer* renderer,
+vtkToonOutlineActor* vtkToonOutline::AddOutline(vtkRenderer* renderer,
   vtkActor* shaded,
   int kind)
 {
@@ -90,7 +90,7 @@ vtkSmartPointer<vtkToonOutlineActor> vtkToonOutline::AddOutline(vtkRenderer* ren
   }
   vtkSmartPointer<vtkToonOutlineActor> outline = MakeOutline(kind);
   outline->SetShadedActor(shaded);
-  renderer->AddActor(outline);
+  renderer->AddActor(outline); // the renderer keeps it
   return outline;
 }
 

@@ -7,16 +7,15 @@
  * The outline kinds by name, for command-line tools (`--outline silhouette|hull|none`):
  * @code
  * int kind = vtkToonOutline::GetKindFromString(argument); // -1 when unknown
- * vtkSmartPointer<vtkToonOutlineActor> outline =
- *   vtkToonOutline::AddOutline(renderer, shadedActor, kind);
+ * vtkToonOutlineActor* outline = vtkToonOutline::AddOutline(renderer, shadedActor, kind);
  * renderWindow->Render();
  * double width = outline ? outline->GetLastWidth(renderer) : 0.0;
  * @endcode
  * AddOutline() makes a vtkToonSilhouetteActor or a vtkToonHullActor that follows the shaded
  * actor and adds it to the renderer next to it; both take the width mapping, colour and
- * distance reference of vtkToonOutlineActor. Kind NoOutline adds nothing and returns nullptr, as does
- * a call with a null renderer or actor or an unknown kind (with an error on the renderer or
- * the actor, whichever there is).
+ * distance reference of vtkToonOutlineActor. Kind NoOutline adds nothing and returns
+ * nullptr, as does a call with a null renderer or actor or an unknown kind (with an error on
+ * the renderer or the actor, whichever there is).
  */
 #ifndef vtkToonOutline_h
 #define vtkToonOutline_h
@@ -56,19 +55,21 @@ public:
    */
   static int GetKindFromString(const char* name);
 
+#ifndef __VTK_WRAP__
   /**
    * A new outline actor of the kind (nullptr for NoOutline or an unknown kind), not yet
-   * following any actor.
+   * following any actor. (C++ only; from Python, make a vtkToonSilhouetteActor or a
+   * vtkToonHullActor, or call AddOutline().)
    */
   static vtkSmartPointer<vtkToonOutlineActor> MakeOutline(int kind);
+#endif
 
   /**
-   * Makes an outline of the kind for the shaded actor and adds it to the renderer. Returns
-   * it, or nullptr for NoOutline and for bad arguments (see the class description).
+   * Makes an outline of the kind for the shaded actor and adds it to the renderer, which
+   * keeps it. Returns it, or nullptr for NoOutline and for bad arguments (see the class
+   * description).
    */
-  static vtkSmartPointer<vtkToonOutlineActor> AddOutline(vtkRenderer* renderer,
-    vtkActor* shaded,
-    int kind);
+  static vtkToonOutlineActor* AddOutline(vtkRenderer* renderer, vtkActor* shaded, int kind);
 
 protected:
   vtkToonOutline() = default;

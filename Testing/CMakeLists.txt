@@ -1,4 +1,7 @@
-# Project-wide tests: the installed package, the command-line tool.
+# Project-wide tests: the Python package, the installed package, the command-line tool.
+if (TOONVTK_WRAP_PYTHON)
+  add_subdirectory(Python)
+endif ()
 add_subdirectory(Install)
 if (TARGET toon-render)
   add_subdirectory(toon-render)

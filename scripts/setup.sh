@@ -14,6 +14,8 @@ packages="
   xvfb
   xauth
   libgl1-mesa-dri
+  python3-vtk9
+  python3-numpy
 "
 
 missing=""

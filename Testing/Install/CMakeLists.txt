@@ -5,6 +5,7 @@ add_test(NAME ToonVTK-InstalledPackage
     "-DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer"
     "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/InstalledPackage"
     "-DGENERATOR=${CMAKE_GENERATOR}"
+    "-DPYTHON=$<$<BOOL:${TOONVTK_WRAP_PYTHON}>:${TOONVTK_PYTHON_EXECUTABLE}>"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/TestInstalledPackage.cmake")
 set_tests_properties(ToonVTK-InstalledPackage PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERROR: ")

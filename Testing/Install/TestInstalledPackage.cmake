@@ -1,6 +1,8 @@
 # Installs this build into a scratch prefix, then configures, builds and runs
 # a separate project that finds it with find_package(ToonVTK).
-# Arguments: -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DGENERATOR=...
+# With -DPYTHON=..., also imports the installed toonvtk package (from its dist-packages
+# folder under the prefix, with no library path set: the modules find the libraries by RPATH).
+# Arguments: -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DGENERATOR=... [-DPYTHON=...]
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 
@@ -17,3 +19,10 @@ run("${CMAKE_COMMAND}" -S "${SOURCE_DIR}" -B "${WORK_DIR}/build" -G "${GENERATOR
   "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix" -DCMAKE_BUILD_TYPE=Release)
 run("${CMAKE_COMMAND}" --build "${WORK_DIR}/build")
 run("${WORK_DIR}/build/toon-consumer")
+
+if (PYTHON)
+  run("${CMAKE_COMMAND}" -E env --unset=LD_LIBRARY_PATH
+    "PYTHONPATH=${WORK_DIR}/prefix/lib/python3/dist-packages"
+    "${PYTHON}" -c
+    "import toonvtk\nprint('installed toonvtk:', toonvtk.__file__, toonvtk.vtkDistanceBinnedToonPainter().GetClassName())")
+endif ()

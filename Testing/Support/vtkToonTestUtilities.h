@@ -27,6 +27,7 @@
 #include "vtkToonRenderEnvironment.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
+#include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
 #include <array>
@@ -198,6 +199,12 @@ inline bool CompareWithBaseline(int argc,
   if (!testing->IsValidImageSpecified())
   {
     std::cerr << "No baseline image given (-V)." << std::endl;
+    return false;
+  }
+  // vtkTesting writes the picture as the baseline, and passes, when the file is missing.
+  if (!vtksys::SystemTools::FileExists(testing->GetValidImageFileName(), true))
+  {
+    std::cerr << "No baseline image " << testing->GetValidImageFileName() << std::endl;
     return false;
   }
   testing->SetRenderWindow(window);
