@@ -1,0 +1,5 @@
+vtk_module_add_module(ToonVTK::ParaViewToon
+  CLASSES vtkToonSurfaceRepresentation)
+
+paraview_add_server_manager_xmls(
+  XMLS ToonSurfaceRepresentation.xml)

@@ -1,0 +1,523 @@
+#include "vtkToonSurfaceRepresentation.h"
+
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDistanceBinnedToonPainter.h"
+#include "vtkInformation.h"
+#include "vtkMapper.h"
+#include "vtkMath.h"
+#include "vtkMultiProcessController.h"
+#include "vtkObjectFactory.h"
+#include "vtkPVLODActor.h"
+#include "vtkPVRenderView.h"
+#include "vtkPolyData.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkToonDistanceMapping.h"
+#include "vtkToonOutline.h"
+#include "vtkToonOutlineActor.h"
+#include "vtkToonSurfaceFilter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace
+{
+// vtkPVLODActor draws through an internal actor (its "device"), and the mappers see that one:
+// the painter must be attached to it. This subclass only makes the device reachable.
+class vtkToonLODActor : public vtkPVLODActor
+{
+public:
+  static vtkToonLODActor* New();
+  vtkTypeMacro(vtkToonLODActor, vtkPVLODActor);
+  vtkActor* GetDevice() { return this->Device; }
+
+protected:
+  vtkToonLODActor() = default;
+  ~vtkToonLODActor() override = default;
+
+private:
+  vtkToonLODActor(const vtkToonLODActor&) = delete;
+  void operator=(const vtkToonLODActor&) = delete;
+};
+vtkStandardNewMacro(vtkToonLODActor);
+
+constexpr int LowestBands = 1;
+constexpr int HighestBands = 64;
+constexpr int LowestSpecularBands = 1;
+constexpr int HighestSpecularBands = 16;
+constexpr double LowestWidth = 1.0;
+constexpr double HighestWidth = 64.0;
+
+// Counts of what the data holds, over all leaves of a composite.
+struct DataCounts
+{
+  vtkIdType Points = 0;
+  vtkIdType Cells = 0;
+  vtkIdType SurfaceCells = 0;
+};
+
+void AddCounts(vtkDataObject* leaf, DataCounts& counts)
+{
+  if (auto* ds = vtkDataSet::SafeDownCast(leaf))
+  {
+    counts.Points += ds->GetNumberOfPoints();
+    counts.Cells += ds->GetNumberOfCells();
+    if (auto* pd = vtkPolyData::SafeDownCast(ds))
+    {
+      counts.SurfaceCells += pd->GetNumberOfPolys() + pd->GetNumberOfStrips();
+    }
+  }
+}
+
+DataCounts CountData(vtkDataObject* data)
+{
+  DataCounts counts;
+  if (auto* composite = vtkCompositeDataSet::SafeDownCast(data))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(composite->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      AddCounts(it->GetCurrentDataObject(), counts);
+    }
+  }
+  else
+  {
+    AddCounts(data, counts);
+  }
+  return counts;
+}
+
+double BoundsDiagonal(vtkDataObject* data)
+{
+  double bounds[6];
+  vtkMath::UninitializeBounds(bounds);
+  if (auto* composite = vtkCompositeDataSet::SafeDownCast(data))
+  {
+    composite->GetBounds(bounds);
+  }
+  else if (auto* ds = vtkDataSet::SafeDownCast(data))
+  {
+    ds->GetBounds(bounds);
+  }
+  if (!vtkMath::AreBoundsInitialized(bounds))
+  {
+    return 0.0;
+  }
+  const double d[3] = { bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4] };
+  return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+}
+
+bool IsFirstRank()
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  return !controller || controller->GetLocalProcessId() == 0;
+}
+}
+
+vtkStandardNewMacro(vtkToonSurfaceRepresentation);
+
+//------------------------------------------------------------------------------
+vtkToonSurfaceRepresentation::vtkToonSurfaceRepresentation()
+{
+  // Replace the actor made by the superclass with one whose device the painter can reach,
+  // then let SetupDefaults() wire it as it wired the old one (Embossing replaces its
+  // mappers the same way).
+  this->Actor->Delete();
+  this->Actor = vtkToonLODActor::New();
+  this->SetupDefaults();
+
+  // The device draws with the actor's property keys (vtkPVLODActor::Render hands them on),
+  // so the painter's pass, put on the device's keys, must be put on those.
+  vtkActor* device = static_cast<vtkToonLODActor*>(this->Actor)->GetDevice();
+  device->SetPropertyKeys(this->Actor->GetPropertyKeys());
+  device->SetMapper(this->Mapper);
+
+  this->WidthMapping->SetRange(this->MinimumOutlineWidth, this->MaximumOutlineWidth);
+  this->TopologyFilter->SetInputDataObject(vtkSmartPointer<vtkPolyData>::New());
+  this->UpdateOutline();
+}
+
+//------------------------------------------------------------------------------
+vtkToonSurfaceRepresentation::~vtkToonSurfaceRepresentation()
+{
+  this->Painter->DetachAll();
+}
+
+//------------------------------------------------------------------------------
+vtkDistanceBinnedToonPainter* vtkToonSurfaceRepresentation::GetPainter()
+{
+  return this->Painter;
+}
+
+//------------------------------------------------------------------------------
+bool vtkToonSurfaceRepresentation::AddToView(vtkView* view)
+{
+  if (auto* rview = vtkPVRenderView::SafeDownCast(view))
+  {
+    this->Renderer = rview->GetRenderer();
+    // The painter finds the renderer drawing an actor among the actor's consumers; the
+    // device is in no renderer, so it is made a consumer of the view's.
+    static_cast<vtkToonLODActor*>(this->Actor)->GetDevice()->AddConsumer(this->Renderer);
+    if (this->Outline)
+    {
+      this->Renderer->AddActor(this->Outline);
+    }
+  }
+  return this->Superclass::AddToView(view);
+}
+
+//------------------------------------------------------------------------------
+bool vtkToonSurfaceRepresentation::RemoveFromView(vtkView* view)
+{
+  auto* rview = vtkPVRenderView::SafeDownCast(view);
+  if (rview && rview->GetRenderer() == this->Renderer)
+  {
+    if (this->Outline)
+    {
+      this->Renderer->RemoveActor(this->Outline);
+    }
+    static_cast<vtkToonLODActor*>(this->Actor)->GetDevice()->RemoveConsumer(this->Renderer);
+    this->Renderer = nullptr;
+  }
+  return this->Superclass::RemoveFromView(view);
+}
+
+//------------------------------------------------------------------------------
+int vtkToonSurfaceRepresentation::ProcessViewRequest(
+  vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  if (!this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo))
+  {
+    return 0;
+  }
+  if (request_type == vtkPVView::REQUEST_RENDER())
+  {
+    // The superclass has just given the mapper the data delivered to this process: that is
+    // what is drawn, so that is what the outline and the scene size follow.
+    this->UpdateRenderedData(this->Mapper->GetInputDataObject(0, 0));
+    this->UpdateDistanceMappings();
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSurfaceRepresentation::UpdateRenderedData(vtkDataObject* data)
+{
+  vtkActor* device = static_cast<vtkToonLODActor*>(this->Actor)->GetDevice();
+  if (data && !this->Painter->IsAttached(device))
+  {
+    device->SetMapper(this->Mapper);
+    this->Painter->Attach(device);
+  }
+  if (data == this->RenderedData && (!data || data->GetMTime() == this->RenderedDataTime))
+  {
+    return;
+  }
+  this->RenderedData = data;
+  this->RenderedDataTime = data ? data->GetMTime() : 0;
+
+  this->SceneSize = BoundsDiagonal(data);
+  if (data)
+  {
+    this->TopologyFilter->SetInputDataObject(data);
+  }
+  else
+  {
+    this->TopologyFilter->SetInputDataObject(vtkSmartPointer<vtkPolyData>::New());
+  }
+
+  // One message per data change, on the first rank only: other ranks often hold empty
+  // pieces of data that is not empty.
+  const DataCounts counts = CountData(data);
+  if (!IsFirstRank())
+  {
+    return;
+  }
+  if (counts.Points == 0)
+  {
+    vtkWarningMacro("Toon Surface: the data set is empty (no points); nothing to cel shade.");
+  }
+  else if (counts.SurfaceCells == 0)
+  {
+    vtkWarningMacro("Toon Surface: the data has no polygons ("
+      << counts.Points << " points, " << counts.Cells
+      << " vertex or line cells); it is drawn as Surface draws it, without bands or outline.");
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSurfaceRepresentation::UpdateDistanceMappings()
+{
+  // The only place distances are scaled: scene sizes unless WorldUnits.
+  const double unit = this->WorldUnits || !(this->SceneSize > 0.0) ? 1.0 : this->SceneSize;
+  vtkToonDistanceMapping* bands = this->Painter->GetBandMapping();
+  for (vtkToonDistanceMapping* mapping : { bands, this->WidthMapping.Get() })
+  {
+    mapping->SetMode(this->BandMappingMode);
+    mapping->SetNearDistance(this->BandNear * unit);
+    mapping->SetFarDistance(this->BandFar * unit);
+  }
+  bands->SetK(this->BandK * unit);
+  if (this->FixedBands > 0)
+  {
+    bands->SetRange(this->FixedBands, this->FixedBands);
+  }
+  else
+  {
+    bands->SetRange(this->MinimumBands, std::max(this->MinimumBands, this->MaximumBands));
+  }
+  this->WidthMapping->SetK(this->OutlineWidthK * unit);
+  this->WidthMapping->SetRange(
+    this->MinimumOutlineWidth, std::max(this->MinimumOutlineWidth, this->MaximumOutlineWidth));
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSurfaceRepresentation::UpdateOutline()
+{
+  if (this->Outline)
+  {
+    if (this->Renderer)
+    {
+      this->Renderer->RemoveActor(this->Outline);
+    }
+    this->Outline = nullptr;
+  }
+  this->Outline = vtkToonOutline::MakeOutline(this->OutlineKind);
+  if (!this->Outline)
+  {
+    return;
+  }
+  this->Outline->SetShadedActor(this->Actor);
+  this->Outline->SetTopologyInputConnection(
+    this->TopologyFilter->GetOutputPort(vtkToonSurfaceFilter::TopologySurfacePort));
+  this->Outline->SetWidthMapping(this->WidthMapping);
+  this->Outline->SetOutlineColor(this->OutlineColor);
+  if (this->Renderer)
+  {
+    this->Renderer->AddActor(this->Outline);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSurfaceRepresentation::SetBandMappingMode(int mode)
+{
+  if (mode < vtkToonDistanceMapping::InverseDistance || mode > vtkToonDistanceMapping::Logarithmic)
+  {
+    vtkWarningMacro("Toon Surface: unknown band mapping "
+      << mode << "; use 0 (K/d), 1 (linear) or 2 (log). The band mapping stays "
+      << this->Painter->GetBandMapping()->GetModeAsString() << ".");
+    return;
+  }
+  if (mode != this->BandMappingMode)
+  {
+    this->BandMappingMode = mode;
+    this->Modified();
+  }
+}
+
+namespace
+{
+// A positive finite distance setting, or a warning and the old value.
+bool CheckPositive(vtkObject* self, const char* name, double value)
+{
+  if (std::isfinite(value) && value > 0.0)
+  {
+    return true;
+  }
+  std::ostringstream message;
+  message << "Toon Surface: " << name << " must be a positive number, not " << value
+          << "; the old value stays.";
+  vtkGenericWarningMacro(<< self->GetClassName() << " (" << self << "): " << message.str());
+  return false;
+}
+
+// value clamped to [low, high], with a warning when it was outside.
+template <typename T>
+T Clamp(vtkObject* self, const char* name, T value, T low, T high)
+{
+  if (value >= low && value <= high)
+  {
+    return value;
+  }
+  const T clamped = std::min(std::max(value, low), high);
+  vtkGenericWarningMacro(<< self->GetClassName() << " (" << self << "): Toon Surface: " << name
+                         << " " << value << " is outside [" << low << ", " << high
+                         << "]; using " << clamped << ".");
+  return clamped;
+}
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSurfaceRepresentation::SetBandK(double k)
+{
+  if (CheckPositive(this, "Band K", k) && k != this->BandK)
+  {
+    this->BandK = k;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSurfaceRepresentation::SetBandNear(double d)
+{
+  if (CheckPositive(this, "Band Near", d) && d != this->BandNear)
+  {
+    this->BandNear = d;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSurfaceRepresentation::SetBandFar(double d)
+{
+  if (CheckPositive(this, "Band Far", d) && d != this->BandFar)
+  {
+    this->BandFar = d;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSurfaceRepresentation::SetMinimumBands(int bands)
+{
+  this->MinimumBands = Clamp(this, "Minimum Bands", bands, LowestBands, HighestBands);
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSurfaceRepresentation::SetMaximumBands(int bands)
+{
+  this->MaximumBands = Clamp(this, "Maximum Bands", bands, LowestBands, HighestBands);
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSurfaceRepresentation::SetFixedBands(int bands)
+{
+  this->FixedBands = bands == 0 ? 0 : Clamp(this, "Fixed Bands", bands, 0, HighestBands);
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSurfaceRepresentation::SetSpecularBands(int bands)
+{
+  this->Painter->SetSpecularBands(
+    Clamp(this, "Specular Bands", bands, LowestSpecularBands, HighestSpecularBands));
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSurfaceRepresentation::SetQuantizeSpecular(int quantize)
+{
+  this->Painter->SetQuantizeSpecular(quantize != 0);
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSurfaceRepresentation::SetSmoothTransitions(int smooth)
+{
+  this->Painter->SetSmoothTransitions(smooth != 0);
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSurfaceRepresentation::SetOutlineKind(int kind)
+{
+  if (!vtkToonOutline::GetKindAsString(kind))
+  {
+    vtkWarningMacro("Toon Surface: unknown outline kind "
+      << kind << "; use 0 (none), 1 (silhouette) or 2 (hull). The outline stays "
+      << vtkToonOutline::GetKindAsString(this->OutlineKind) << ".");
+    return;
+  }
+  if (kind != this->OutlineKind)
+  {
+    this->OutlineKind = kind;
+    this->UpdateOutline();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSurfaceRepresentation::SetOutlineWidthK(double k)
+{
+  if (CheckPositive(this, "Outline Width K", k) && k != this->OutlineWidthK)
+  {
+    this->OutlineWidthK = k;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSurfaceRepresentation::SetMinimumOutlineWidth(double width)
+{
+  this->MinimumOutlineWidth =
+    Clamp(this, "Minimum Outline Width", width, LowestWidth, HighestWidth);
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSurfaceRepresentation::SetMaximumOutlineWidth(double width)
+{
+  this->MaximumOutlineWidth =
+    Clamp(this, "Maximum Outline Width", width, LowestWidth, HighestWidth);
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSurfaceRepresentation::SetOutlineColor(double r, double g, double b)
+{
+  this->OutlineColor[0] = r;
+  this->OutlineColor[1] = g;
+  this->OutlineColor[2] = b;
+  if (this->Outline)
+  {
+    this->Outline->SetOutlineColor(this->OutlineColor);
+  }
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSurfaceRepresentation::SetWorldUnits(int worldUnits)
+{
+  this->WorldUnits = worldUnits != 0;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+double vtkToonSurfaceRepresentation::GetBandCount()
+{
+  vtkActor* device = static_cast<vtkToonLODActor*>(this->Actor)->GetDevice();
+  return this->Painter->GetLastBandCount(device, this->Renderer);
+}
+
+//------------------------------------------------------------------------------
+double vtkToonSurfaceRepresentation::GetOutlineWidth()
+{
+  const double width = this->Outline ? this->Outline->GetLastWidth(this->Renderer) : 0.0;
+  return width > 0.0 ? width : 0.0;
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSurfaceRepresentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "BandMappingMode: " << this->BandMappingMode << "\n";
+  os << indent << "BandK: " << this->BandK << "\n";
+  os << indent << "BandNear: " << this->BandNear << "\n";
+  os << indent << "BandFar: " << this->BandFar << "\n";
+  os << indent << "MinimumBands: " << this->MinimumBands << "\n";
+  os << indent << "MaximumBands: " << this->MaximumBands << "\n";
+  os << indent << "FixedBands: " << this->FixedBands << "\n";
+  os << indent << "OutlineKind: " << this->OutlineKind << "\n";
+  os << indent << "OutlineWidthK: " << this->OutlineWidthK << "\n";
+  os << indent << "MinimumOutlineWidth: " << this->MinimumOutlineWidth << "\n";
+  os << indent << "MaximumOutlineWidth: " << this->MaximumOutlineWidth << "\n";
+  os << indent << "OutlineColor: " << this->OutlineColor[0] << " " << this->OutlineColor[1]
+     << " " << this->OutlineColor[2] << "\n";
+  os << indent << "WorldUnits: " << this->WorldUnits << "\n";
+  os << indent << "SceneSize: " << this->SceneSize << "\n";
+}

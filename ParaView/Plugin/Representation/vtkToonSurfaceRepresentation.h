@@ -1,0 +1,195 @@
+/**
+ * @class   vtkToonSurfaceRepresentation
+ * @brief   ParaView's "Toon Surface": the Surface representation, cel shaded, with an outline.
+ *
+ * Everything "Surface" does is kept (this is a vtkGeometryRepresentationWithFaces, and the
+ * proxy shares SurfaceRepresentation's properties): colouring by point or cell arrays through
+ * ParaView's colour maps, opacity, block colours, selection, LOD while interacting. On top:
+ *
+ * - a vtkDistanceBinnedToonPainter on the actor: the light is clamped into N bands, N from the
+ *   distance between the camera and the centre of the actor's bounds, through the band
+ *   mapping (BandMappingMode: K / d, linear or logarithmic; BandK, BandNear, BandFar;
+ *   clamped to [MinimumBands, MaximumBands]), or FixedBands bands whatever the distance;
+ *   SpecularBands levels of highlight; SmoothTransitions blends neighbouring band counts;
+ * - an outline actor (OutlineKind: vtkToonOutline::Silhouette, Hull, or None for no outline)
+ *   whose width in pixels follows its own mapping (OutlineWidthK with the band mapping's mode,
+ *   near and far; clamped to [MinimumOutlineWidth, MaximumOutlineWidth]), in OutlineColor.
+ *   Its surface is port 1 (TopologySurfacePort) of a vtkToonSurfaceFilter run on the geometry
+ *   delivered to this process for rendering (the mapper's input), so the outline follows
+ *   exactly what is drawn. ParaView's own geometry, with its block structure, is what the
+ *   actor draws; the ToonVTK filter only feeds the outline.
+ *
+ * Distances are in scene sizes unless WorldUnits is on: BandK, BandNear, BandFar and
+ * OutlineWidthK are multiplied by the bounds diagonal of the rendered data, so the defaults
+ * look the same on data in millimetres and in kilometres (toon-render's rule). The scene size
+ * is the local data's (one process); with several ranks each has its own until the bounds
+ * are reduced over all ranks.
+ *
+ * GetBandCount() and GetOutlineWidth() give the values the last render used (-1 and 0 before
+ * the first render, and without an outline for the width); the proxy exposes them as
+ * information properties.
+ *
+ * Degenerate data: an empty data set, or one with points and lines only, is drawn as
+ * "Surface" draws it (no bands where VTK does not light, an empty outline), with one warning
+ * per data change naming what is missing. Out-of-range settings are clamped with a warning.
+ */
+#ifndef vtkToonSurfaceRepresentation_h
+#define vtkToonSurfaceRepresentation_h
+
+#include "ToonVTKParaViewToonModule.h" // For export macro
+#include "vtkGeometryRepresentationWithFaces.h"
+#include "vtkNew.h"          // For vtkNew
+#include "vtkSmartPointer.h" // For vtkSmartPointer
+#include "vtkWeakPointer.h"  // For vtkWeakPointer
+
+class vtkDistanceBinnedToonPainter;
+class vtkRenderer;
+class vtkToonDistanceMapping;
+class vtkToonOutlineActor;
+class vtkToonSurfaceFilter;
+
+class TOONVTKPARAVIEWTOON_EXPORT vtkToonSurfaceRepresentation
+  : public vtkGeometryRepresentationWithFaces
+{
+public:
+  static vtkToonSurfaceRepresentation* New();
+  vtkTypeMacro(vtkToonSurfaceRepresentation, vtkGeometryRepresentationWithFaces);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  int ProcessViewRequest(vtkInformationRequestKey* request_type,
+    vtkInformation* inInfo,
+    vtkInformation* outInfo) override;
+
+  ///@{
+  /**
+   * The band mapping's mode: vtkToonDistanceMapping::InverseDistance (0, K / d, the default),
+   * Linear (1) or Logarithmic (2). The outline width uses the same mode. Other values are
+   * refused with a warning that lists the valid ones.
+   */
+  void SetBandMappingMode(int mode);
+  int GetBandMappingMode() const { return this->BandMappingMode; }
+  ///@}
+
+  ///@{
+  /**
+   * K of K / d (default 10.5: 8 bands up to 1.3 scene sizes away, 2 beyond 4.2), and the
+   * distances where linear and log give MaximumBands (BandNear, default 1.5) and
+   * MinimumBands (BandFar, default 4.5). In scene sizes, or world units with WorldUnits.
+   * Must be positive; other values are refused with a warning.
+   */
+  void SetBandK(double k);
+  void SetBandNear(double d);
+  void SetBandFar(double d);
+  ///@}
+
+  ///@{
+  /**
+   * The band count's range, 1 to 64 (defaults 2 and 8), and a fixed count that overrides the
+   * mapping (default 0: from the distance).
+   */
+  void SetMinimumBands(int bands);
+  void SetMaximumBands(int bands);
+  void SetFixedBands(int bands);
+  ///@}
+
+  ///@{
+  /**
+   * The painter's highlight: SpecularBands levels (1 to 16, default 1: a hard spot), or
+   * VTK's smooth highlight with QuantizeSpecular off; and its SmoothTransitions (default
+   * off). The highlight shows where the surface has Specular above 0 (Properties >
+   * Lighting).
+   */
+  void SetSpecularBands(int bands);
+  void SetQuantizeSpecular(int quantize);
+  void SetSmoothTransitions(int smooth);
+  ///@}
+
+  ///@{
+  /**
+   * The outline: vtkToonOutline::Silhouette (1, the default), Hull (2) or None (0). Other
+   * values are refused with a warning.
+   */
+  void SetOutlineKind(int kind);
+  int GetOutlineKind() const { return this->OutlineKind; }
+  ///@}
+
+  ///@{
+  /**
+   * The outline width mapping: K in pixels at distance 1 (default 5, scene sizes unless
+   * WorldUnits), clamped to [MinimumOutlineWidth, MaximumOutlineWidth] (defaults 1 and 4,
+   * each 1 to 64 pixels); and the outline colour (default black).
+   */
+  void SetOutlineWidthK(double k);
+  void SetMinimumOutlineWidth(double width);
+  void SetMaximumOutlineWidth(double width);
+  void SetOutlineColor(double r, double g, double b);
+  ///@}
+
+  ///@{
+  /**
+   * Distances (BandK, BandNear, BandFar, OutlineWidthK) in world units instead of scene
+   * sizes. Default off.
+   */
+  void SetWorldUnits(int worldUnits);
+  ///@}
+
+  ///@{
+  /**
+   * What the last render used: the band count (-1 before the first render), the outline
+   * width in pixels (0 without an outline or before its first draw) and the scene size,
+   * the rendered data's bounds diagonal (0 for empty data).
+   */
+  double GetBandCount();
+  double GetOutlineWidth();
+  double GetSceneSize() const { return this->SceneSize; }
+  ///@}
+
+  /**
+   * The painter, for tests and C++ callers; its mappings are overwritten from this
+   * representation's settings before every render.
+   */
+  vtkDistanceBinnedToonPainter* GetPainter();
+
+protected:
+  vtkToonSurfaceRepresentation();
+  ~vtkToonSurfaceRepresentation() override;
+
+  bool AddToView(vtkView* view) override;
+  bool RemoveFromView(vtkView* view) override;
+
+private:
+  vtkToonSurfaceRepresentation(const vtkToonSurfaceRepresentation&) = delete;
+  void operator=(const vtkToonSurfaceRepresentation&) = delete;
+
+  // The rendered data changed: feed the outline, measure the scene, warn about what cannot
+  // be cel shaded.
+  void UpdateRenderedData(vtkDataObject* data);
+  // Settings and scene size into the painter's and the outline's mappings.
+  void UpdateDistanceMappings();
+  void UpdateOutline();
+
+  vtkNew<vtkDistanceBinnedToonPainter> Painter;
+  vtkNew<vtkToonDistanceMapping> WidthMapping;
+  vtkNew<vtkToonSurfaceFilter> TopologyFilter;
+  vtkSmartPointer<vtkToonOutlineActor> Outline;
+  vtkWeakPointer<vtkRenderer> Renderer;
+  vtkWeakPointer<vtkDataObject> RenderedData;
+  vtkMTimeType RenderedDataTime = 0;
+
+  int BandMappingMode = 0;
+  double BandK = 10.5;
+  double BandNear = 1.5;
+  double BandFar = 4.5;
+  int MinimumBands = 2;
+  int MaximumBands = 8;
+  int FixedBands = 0;
+  int OutlineKind = 1;
+  double OutlineWidthK = 5.0;
+  double MinimumOutlineWidth = 1.0;
+  double MaximumOutlineWidth = 4.0;
+  double OutlineColor[3] = { 0.0, 0.0, 0.0 };
+  bool WorldUnits = false;
+  double SceneSize = 0.0;
+};
+
+#endif
