@@ -14,6 +14,10 @@ packages="
   xvfb
   xauth
   libgl1-mesa-dri
+  paraview
+  paraview-dev
+  python3-dev
+  python3-numpy
 "
 
 missing=""

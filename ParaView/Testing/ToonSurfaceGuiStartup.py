@@ -1,0 +1,37 @@
+"""Startup script for the ParaView GUI test (paraview --script=THIS --exit).
+
+The ToonVTK plugin is loaded by ParaView itself from PV_PLUGIN_PATH. Shows a sphere, switches
+it to "Toon Surface" in the GUI's render view, and writes the view's picture and the band
+count the representation reports to $TOONVTK_GUI_OUTPUT.
+"""
+import json
+import os
+
+from paraview.simple import *  # noqa: F401,F403
+
+out = os.environ["TOONVTK_GUI_OUTPUT"]
+sphere = Sphere(ThetaResolution=64, PhiResolution=64)
+view = GetActiveViewOrCreate("RenderView")
+view.OrientationAxesVisibility = 0
+view.UseColorPaletteForBackground = 0
+view.Background = [1, 1, 1]
+view.UseLight = 0
+light = AddLight(view=view)
+light.Coords = "Camera"
+light.Position = [-1.0, 1.0, 0.4]
+light.FocalPoint = [0.0, 0.0, 0.0]
+rep = Show(sphere, view)
+available = list(rep.GetProperty("Representation").Available)
+rep.Representation = "Toon Surface"
+rep.DiffuseColor = [0.95, 0.55, 0.22]
+view.ResetCamera()
+Render(view)
+SaveScreenshot(os.path.join(out, "ToonSurfaceGui.png"), view, ImageResolution=[400, 300])
+rep.SMProxy.UpdatePropertyInformation()
+result = {
+    "representations": available,
+    "bands": rep.SMProxy.GetProperty("ToonBandCount").GetElement(0),
+    "outlineWidth": rep.SMProxy.GetProperty("ToonOutlineWidth").GetElement(0),
+}
+with open(os.path.join(out, "gui.json"), "w") as f:
+    json.dump(result, f)
