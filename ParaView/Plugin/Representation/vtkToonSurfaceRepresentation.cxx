@@ -6,6 +6,7 @@
 #include "vtkInformation.h"
 #include "vtkMapper.h"
 #include "vtkMath.h"
+#include "vtkMatrix4x4.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVLODActor.h"
@@ -14,6 +15,7 @@
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkToonDistanceMapping.h"
+#include "vtkToonDistanceReference.h"
 #include "vtkToonOutline.h"
 #include "vtkToonOutlineActor.h"
 #include "vtkToonSurfaceFilter.h"
@@ -90,9 +92,9 @@ DataCounts CountData(vtkDataObject* data)
   return counts;
 }
 
-double BoundsDiagonal(vtkDataObject* data)
+// The data's bounds; false when it has none (empty, or no data).
+bool DataBounds(vtkDataObject* data, double bounds[6])
 {
-  double bounds[6];
   vtkMath::UninitializeBounds(bounds);
   if (auto* composite = vtkCompositeDataSet::SafeDownCast(data))
   {
@@ -102,11 +104,35 @@ double BoundsDiagonal(vtkDataObject* data)
   {
     ds->GetBounds(bounds);
   }
-  if (!vtkMath::AreBoundsInitialized(bounds))
+  return vtkMath::AreBoundsInitialized(bounds) != 0;
+}
+
+// The bounds of the box `in` once placed by the matrix.
+void TransformBounds(const double in[6], vtkMatrix4x4* matrix, double out[6])
+{
+  vtkMath::UninitializeBounds(out);
+  for (int corner = 0; corner < 8; ++corner)
   {
-    return 0.0;
+    double p[4] = { in[corner & 1 ? 1 : 0], in[corner & 2 ? 3 : 2], in[corner & 4 ? 5 : 4], 1.0 };
+    matrix->MultiplyPoint(p, p);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const double v = p[axis] / p[3];
+      if (corner == 0 || v < out[2 * axis])
+      {
+        out[2 * axis] = v;
+      }
+      if (corner == 0 || v > out[2 * axis + 1])
+      {
+        out[2 * axis + 1] = v;
+      }
+    }
   }
-  const double d[3] = { bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4] };
+}
+
+double Diagonal(const double b[6])
+{
+  const double d[3] = { b[1] - b[0], b[3] - b[2], b[5] - b[4] };
   return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
 }
 
@@ -135,6 +161,8 @@ vtkToonSurfaceRepresentation::vtkToonSurfaceRepresentation()
   device->SetPropertyKeys(this->Actor->GetPropertyKeys());
   device->SetMapper(this->Mapper);
 
+  this->Painter->SetDistanceReference(this->Reference);
+  this->Reference->SetUnitToSceneSize();
   this->WidthMapping->SetRange(this->MinimumOutlineWidth, this->MaximumOutlineWidth);
   this->TopologyFilter->SetInputDataObject(vtkSmartPointer<vtkPolyData>::New());
   this->UpdateOutline();
@@ -158,9 +186,6 @@ bool vtkToonSurfaceRepresentation::AddToView(vtkView* view)
   if (auto* rview = vtkPVRenderView::SafeDownCast(view))
   {
     this->Renderer = rview->GetRenderer();
-    // The painter finds the renderer drawing an actor among the actor's consumers; the
-    // device is in no renderer, so it is made a consumer of the view's.
-    static_cast<vtkToonLODActor*>(this->Actor)->GetDevice()->AddConsumer(this->Renderer);
     if (this->Outline)
     {
       this->Renderer->AddActor(this->Outline);
@@ -179,7 +204,6 @@ bool vtkToonSurfaceRepresentation::RemoveFromView(vtkView* view)
     {
       this->Renderer->RemoveActor(this->Outline);
     }
-    static_cast<vtkToonLODActor*>(this->Actor)->GetDevice()->RemoveConsumer(this->Renderer);
     this->Renderer = nullptr;
   }
   return this->Superclass::RemoveFromView(view);
@@ -196,8 +220,9 @@ int vtkToonSurfaceRepresentation::ProcessViewRequest(
   if (request_type == vtkPVView::REQUEST_RENDER())
   {
     // The superclass has just given the mapper the data delivered to this process: that is
-    // what is drawn, so that is what the outline and the scene size follow.
+    // what is drawn, so that is what the outline and the distance reference follow.
     this->UpdateRenderedData(this->Mapper->GetInputDataObject(0, 0));
+    this->UpdateDistanceReference();
     this->UpdateDistanceMappings();
   }
   return 1;
@@ -219,7 +244,7 @@ void vtkToonSurfaceRepresentation::UpdateRenderedData(vtkDataObject* data)
   this->RenderedData = data;
   this->RenderedDataTime = data ? data->GetMTime() : 0;
 
-  this->SceneSize = BoundsDiagonal(data);
+  this->HasDataBounds = DataBounds(data, this->DataBoundsModel);
   if (data)
   {
     this->TopologyFilter->SetInputDataObject(data);
@@ -249,18 +274,48 @@ void vtkToonSurfaceRepresentation::UpdateRenderedData(vtkDataObject* data)
 }
 
 //------------------------------------------------------------------------------
+void vtkToonSurfaceRepresentation::UpdateDistanceReference()
+{
+  // The one place distances are defined: measured to the centre of the rendered data's
+  // bounds, placed as the actor places them (Translation, Scale, Orientation), in scene
+  // sizes (that box's diagonal) unless WorldUnits. Under MPI these are this rank's bounds;
+  // an all-reduce of them belongs here.
+  if (this->HasDataBounds)
+  {
+    vtkNew<vtkMatrix4x4> matrix;
+    this->Actor->GetMatrix(matrix);
+    double world[6];
+    TransformBounds(this->DataBoundsModel, matrix, world);
+    this->Reference->SetBounds(world);
+    this->SceneSize = Diagonal(world);
+  }
+  else
+  {
+    this->Reference->ClearBounds();
+    this->SceneSize = 0.0;
+  }
+  if (this->WorldUnits)
+  {
+    this->Reference->SetUnitToWorld();
+  }
+  else
+  {
+    this->Reference->SetUnitToSceneSize();
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkToonSurfaceRepresentation::UpdateDistanceMappings()
 {
-  // The only place distances are scaled: scene sizes unless WorldUnits.
-  const double unit = this->WorldUnits || !(this->SceneSize > 0.0) ? 1.0 : this->SceneSize;
+  // K, near and far are in the reference's unit: the mappings take them as they are.
   vtkToonDistanceMapping* bands = this->Painter->GetBandMapping();
   for (vtkToonDistanceMapping* mapping : { bands, this->WidthMapping.Get() })
   {
     mapping->SetMode(this->BandMappingMode);
-    mapping->SetNearDistance(this->BandNear * unit);
-    mapping->SetFarDistance(this->BandFar * unit);
+    mapping->SetNearDistance(this->BandNear);
+    mapping->SetFarDistance(this->BandFar);
   }
-  bands->SetK(this->BandK * unit);
+  bands->SetK(this->BandK);
   if (this->FixedBands > 0)
   {
     bands->SetRange(this->FixedBands, this->FixedBands);
@@ -269,7 +324,7 @@ void vtkToonSurfaceRepresentation::UpdateDistanceMappings()
   {
     bands->SetRange(this->MinimumBands, std::max(this->MinimumBands, this->MaximumBands));
   }
-  this->WidthMapping->SetK(this->OutlineWidthK * unit);
+  this->WidthMapping->SetK(this->OutlineWidthK);
   this->WidthMapping->SetRange(
     this->MinimumOutlineWidth, std::max(this->MinimumOutlineWidth, this->MaximumOutlineWidth));
 }
@@ -294,6 +349,7 @@ void vtkToonSurfaceRepresentation::UpdateOutline()
   this->Outline->SetTopologyInputConnection(
     this->TopologyFilter->GetOutputPort(vtkToonSurfaceFilter::TopologySurfacePort));
   this->Outline->SetWidthMapping(this->WidthMapping);
+  this->Outline->SetDistanceReference(this->Reference);
   this->Outline->SetOutlineColor(this->OutlineColor);
   if (this->Renderer)
   {
@@ -491,7 +547,7 @@ void vtkToonSurfaceRepresentation::SetWorldUnits(int worldUnits)
 double vtkToonSurfaceRepresentation::GetBandCount()
 {
   vtkActor* device = static_cast<vtkToonLODActor*>(this->Actor)->GetDevice();
-  return this->Painter->GetLastBandCount(device, this->Renderer);
+  return this->Renderer ? this->Painter->GetBandCount(device, this->Renderer) : -1.0;
 }
 
 //------------------------------------------------------------------------------

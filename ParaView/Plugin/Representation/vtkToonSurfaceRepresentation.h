@@ -19,15 +19,15 @@
  *   exactly what is drawn. ParaView's own geometry, with its block structure, is what the
  *   actor draws; the ToonVTK filter only feeds the outline.
  *
- * Distances are in scene sizes unless WorldUnits is on: BandK, BandNear, BandFar and
- * OutlineWidthK are multiplied by the bounds diagonal of the rendered data, so the defaults
- * look the same on data in millimetres and in kilometres (toon-render's rule). The scene size
- * is the local data's (one process); with several ranks each has its own until the bounds
+ * Distances: painter and outline share one vtkToonDistanceReference, whose bounds are the
+ * rendered data's bounds placed by the actor's matrix: every distance is measured to their
+ * centre, in scene sizes (their diagonal) unless WorldUnits is on, so BandK, BandNear, BandFar
+ * and OutlineWidthK look the same on data in millimetres and in kilometres (toon-render's
+ * rule). The bounds are this process's data; with several ranks each has its own until they
  * are reduced over all ranks.
  *
- * GetBandCount() and GetOutlineWidth() give the values the last render used (-1 and 0 before
- * the first render, and without an outline for the width); the proxy exposes them as
- * information properties.
+ * GetBandCount() (for the view's camera now), GetOutlineWidth() (of the last draw) and
+ * GetSceneSize() are exposed by the proxy as information properties.
  *
  * Degenerate data: an empty data set, or one with points and lines only, is drawn as
  * "Surface" draws it (no bands where VTK does not light, an empty outline), with one warning
@@ -45,6 +45,7 @@
 class vtkDistanceBinnedToonPainter;
 class vtkRenderer;
 class vtkToonDistanceMapping;
+class vtkToonDistanceReference;
 class vtkToonOutlineActor;
 class vtkToonSurfaceFilter;
 
@@ -135,9 +136,10 @@ public:
 
   ///@{
   /**
-   * What the last render used: the band count (-1 before the first render), the outline
-   * width in pixels (0 without an outline or before its first draw) and the scene size,
-   * the rendered data's bounds diagonal (0 for empty data).
+   * The band count for the view's camera now (-1 before the representation is in a view),
+   * the outline width in pixels of its last draw (0 without an outline or before its first
+   * draw), and the scene size of the last render, the rendered data's bounds diagonal
+   * (0 for empty data).
    */
   double GetBandCount();
   double GetOutlineWidth();
@@ -164,12 +166,15 @@ private:
   // The rendered data changed: feed the outline, measure the scene, warn about what cannot
   // be cel shaded.
   void UpdateRenderedData(vtkDataObject* data);
-  // Settings and scene size into the painter's and the outline's mappings.
+  // The data's bounds and the unit into the distance reference shared by painter and
+  // outline; the settings into their mappings.
+  void UpdateDistanceReference();
   void UpdateDistanceMappings();
   void UpdateOutline();
 
   vtkNew<vtkDistanceBinnedToonPainter> Painter;
   vtkNew<vtkToonDistanceMapping> WidthMapping;
+  vtkNew<vtkToonDistanceReference> Reference;
   vtkNew<vtkToonSurfaceFilter> TopologyFilter;
   vtkSmartPointer<vtkToonOutlineActor> Outline;
   vtkWeakPointer<vtkRenderer> Renderer;
@@ -190,6 +195,8 @@ private:
   double OutlineColor[3] = { 0.0, 0.0, 0.0 };
   bool WorldUnits = false;
   double SceneSize = 0.0;
+  bool HasDataBounds = false;
+  double DataBoundsModel[6] = { 1.0, -1.0, 1.0, -1.0, 1.0, -1.0 };
 };
 
 #endif
