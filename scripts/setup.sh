@@ -15,6 +15,9 @@ packages="
   xauth
   libgl1-mesa-dri
   python3-vtk9
+  paraview
+  paraview-dev
+  python3-dev
   python3-numpy
 "
 
