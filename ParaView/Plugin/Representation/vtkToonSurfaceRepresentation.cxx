@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkToonSurfaceRepresentation.h"
 
 #include "vtkCompositeDataIterator.h"
@@ -45,12 +47,13 @@ private:
 };
 vtkStandardNewMacro(vtkToonLODActor);
 
-constexpr int LowestBands = 1;
-constexpr int HighestBands = 64;
-constexpr int LowestSpecularBands = 1;
-constexpr int HighestSpecularBands = 16;
-constexpr double LowestWidth = 1.0;
-constexpr double HighestWidth = 64.0;
+// The library's limits, which the XML's ranges repeat for the Properties panel.
+constexpr int LowestBands = vtkDistanceBinnedToonPainter::MinimumBandCount;
+constexpr int HighestBands = vtkDistanceBinnedToonPainter::MaximumBandCount;
+constexpr int LowestSpecularBands = vtkDistanceBinnedToonPainter::MinimumSpecularBands;
+constexpr int HighestSpecularBands = vtkDistanceBinnedToonPainter::MaximumSpecularBands;
+constexpr double LowestWidth = vtkToonOutlineActor::LowestWidth;
+constexpr double HighestWidth = vtkToonOutlineActor::HighestWidth;
 
 // Counts of what the data holds, over all leaves of a composite.
 struct DataCounts
