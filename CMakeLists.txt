@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 cmake_minimum_required(VERSION 3.12...3.25)
 # C is enabled as well: VTK's exported VTK::mpi target needs it (see README).
 project(ToonVTK VERSION 0.1.0 LANGUAGES C CXX)

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkTeapotSource
  * @brief   The Utah teapot: Martin Newell's 32 bicubic Bezier patches, tessellated into

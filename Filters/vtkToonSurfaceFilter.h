@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkToonSurfaceFilter
  * @brief   Turns any data set or composite of data sets into a shading surface and a topology

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 cmake_minimum_required(VERSION 3.12...3.25)
 # The ParaView 5.11 plugin "ToonVTK": a "Toon Surface" representation. Built
 # against ParaView's bundled VTK 9.2 from the same module sources as the main

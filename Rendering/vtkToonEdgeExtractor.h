@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkToonEdgeExtractor
  * @brief   Abstract stage that turns a surface and a view into the line segments of its outline.

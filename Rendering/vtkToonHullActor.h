@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkToonHullActor
  * @brief   Outline actor that draws an inverted hull: its shaded actor's surface extruded on

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkToonLineWidthProperty
  * @brief   The property of vtkToonSilhouetteActor (private): a line width set per draw

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkToonPolyDataSilhouetteExtractor
  * @brief   The default edge extractor: silhouettes from vtkPolyDataSilhouette, creases and

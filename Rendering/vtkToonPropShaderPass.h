@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkToonPropShaderPass
  * @brief   Base of the per-prop shader hooks of ToonVTK's painter and outline actors (private).

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkToonSilhouetteActor
  * @brief   Outline actor that draws the silhouette, crease and border edges of its shaded actor

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkToonSilhouetteLineSplitter
  * @brief   vtkToonSilhouetteActor's split of its extractor's lines (private): the silhouette

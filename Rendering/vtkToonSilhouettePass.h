@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkToonSilhouettePass
  * @brief   The per-actor shader hook of vtkToonSilhouetteActor (private): moves its silhouette

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Project-wide tests: the Python package, the installed package, the command-line tool.
 if (TOONVTK_WRAP_PYTHON)
   add_subdirectory(Python)

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs the CMake package so that other projects can
 #   find_package(ToonVTK REQUIRED)
 #   target_link_libraries(app PRIVATE ToonVTK::RenderingToon)

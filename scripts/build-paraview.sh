@@ -1,4 +1,6 @@
 #!/bin/sh
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Configures and builds the ParaView 5.11 plugin (ParaView/) in
 # ${TOONVTK_PARAVIEW_BUILD_DIR:-build-paraview}, against Debian's paraview-dev.
 #

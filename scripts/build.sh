@@ -1,4 +1,6 @@
 #!/bin/sh
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Configures and builds ToonVTK in ${TOONVTK_BUILD_DIR:-build}.
 set -eu
 top=$(cd "$(dirname "$0")/.." && pwd)

@@ -1,4 +1,6 @@
 #!/bin/sh
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Compiles every library and tool source (syntax only) against VTK 9.2, the VTK
 # that ParaView 5.11 bundles, without installing ParaView: python3-paraview and
 # python3-vtk9 (which libvtk9-dev needs) cannot be installed together. Downloads

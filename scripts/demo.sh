@@ -1,4 +1,6 @@
 #!/bin/sh
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Fresh machine to picture: installs what is missing, builds, and renders the
 # built-in scene (the same teapot near and far) to toon-demo.png.
 set -eu

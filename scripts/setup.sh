@@ -1,4 +1,6 @@
 #!/bin/sh
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs the Debian 12 packages ToonVTK needs, only those that are missing.
 # Runs apt-get as root (directly, or through sudo when not root).
 set -eu

@@ -1,4 +1,6 @@
 #!/bin/sh
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Fresh machine to green tests: installs what is missing, builds, and runs the
 # whole test suite (rendering tests under Xvfb when this VTK renders through X).
 set -eu

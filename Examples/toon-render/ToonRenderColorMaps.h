@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * The colour maps of toon-render's --colormap. Each is a 256-colour vtkLookupTable, built
  * either from a vtkColorTransferFunction through a few control points (viridis, coolwarm,

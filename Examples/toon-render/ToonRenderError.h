@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * toonrender::Error: a problem that ends toon-render with one line on stderr,
  * "toon-render: error: <what>", and a non-zero exit code: Usage (2) for a bad

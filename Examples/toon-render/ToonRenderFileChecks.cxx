@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "ToonRenderFileChecks.h"
 
 #include <vtksys/SystemTools.hxx>

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * toonrender::Loader: turns a file name (or the built-in scene) into toonrender::Input, the
  * surfaces toon-render draws, or into a toonrender::Error that names the file and the problem.

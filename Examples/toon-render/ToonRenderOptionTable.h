@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * toonrender::OptionTable(): every command-line option of toon-render, in the order --help
  * lists them: how it is written, what it does, how its value is read into Options, and how

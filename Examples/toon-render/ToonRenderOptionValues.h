@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * The value parsers of toon-render's options: each reads one option's value or throws a
  * toonrender::Error (exit code Usage) of the form "<option> '<value>': <what is wrong>".

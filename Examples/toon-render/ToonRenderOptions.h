@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * toonrender::Options: everything toon-render's command line can set, with its defaults, and
  * ParseOptions(), which fills it or throws a toonrender::Error (exit code Usage) naming the

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * toonrender::Progress: progress lines on stderr for the steps of toon-render that can take
  * long (reading a file, extracting its surface, rendering), and silence for the ones that do

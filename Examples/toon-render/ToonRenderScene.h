@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * toonrender::Scene: the renderer toon-render draws: one actor per input with its mapper,
  * colours, band count (vtkDistanceBinnedToonPainter) and outline (vtkToonOutline), one

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // toon-render: any dataset file to a cel-shaded picture.
 //
 // The steps, each in its own files: the command line (ToonRenderOptions, with its table and

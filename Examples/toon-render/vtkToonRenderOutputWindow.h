@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkToonRenderOutputWindow
  * @brief   Collects VTK's error and warning messages so that toon-render can report each

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The plugin wraps three modules: its representation (Representation/) and the
 # two ToonVTK modules, built here from their unchanged sources. Only the
 # representation is client-server wrapped; the others are its dependencies.

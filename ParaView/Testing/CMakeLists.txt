@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The plugin's tests: pvbatch scripts, and the ParaView GUI with a startup script, all under
 # Xvfb when no display is open. They use the python3-paraview files that
 # scripts/build-paraview.sh unpacks into the build folder (through PYTHONPATH).

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Checks what the ParaView GUI test wrote (pvbatch CheckToonSurfaceGui.py OUTPUT BASELINES)."""
 import json
 import os

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 """pvbatch test of the Toon Surface representation.
 
 pvbatch TestToonSurface.py PLUGIN BASELINE_DIR OUTPUT_DIR

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 """pvbatch test: what Toon Surface does with bad input.
 
 pvbatch TestToonSurfaceBadInput.py PLUGIN OUTPUT_DIR

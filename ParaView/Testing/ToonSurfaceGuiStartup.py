@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Startup script for the ParaView GUI test (paraview --script=THIS --exit).
 
 The ToonVTK plugin is loaded by ParaView itself from PV_PLUGIN_PATH. Shows a sphere, switches

@@ -1,4 +1,6 @@
 #!/bin/sh
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The ParaView GUI test: starts paraview (the plugin found through PV_PLUGIN_PATH) with a
 # startup script that switches a data set to Toon Surface and saves a screenshot, then
 # checks that picture with pvbatch.

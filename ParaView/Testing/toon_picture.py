@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Picture checks shared by the plugin's tests (run inside pvbatch or pvpython).
 
 Pictures are read with VTK's PNG reader and handled as numpy arrays of shape

@@ -1,2 +1,4 @@
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 add_subdirectory(Cxx)
 add_subdirectory(Benchmarks)

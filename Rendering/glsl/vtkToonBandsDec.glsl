@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // ToonVTK: cel-shading declarations (vtkDistanceBinnedToonPainter).
 // Inserted before main() of a lit vtkOpenGLPolyDataMapper fragment shader.
 

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
   // ToonVTK: cel shading (vtkDistanceBinnedToonPainter). Runs after VTK's own
   // lighting, which left the summed light of all lights in `diffuse` and
   // `specular`; both are rescaled to their banded level, keeping their colour.

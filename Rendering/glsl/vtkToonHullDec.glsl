@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // ToonVTK: inverted-hull outline declarations (vtkToonHullActor).
 // Inserted into the vertex shader of the hull's vtkOpenGLPolyDataMapper.
 

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
   // ToonVTK: inverted hull (vtkToonHullActor). gl_Position is the vertex in clip
   // coordinates. Move it on screen, along the normal as projected there, by
   // toonHullThickness pixels: the hull is as thick near as far, in pixels, and the

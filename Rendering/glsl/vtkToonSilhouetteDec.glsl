@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // ToonVTK: silhouette-line shift declarations (vtkToonSilhouetteActor).
 // Inserted into the vertex shader of the mapper that draws the silhouette lines, which are
 // segments on points of their own (see vtkToonSilhouetteLineSplitter).

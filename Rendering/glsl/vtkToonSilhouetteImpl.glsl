@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
   // ToonVTK: silhouette lines off the object (vtkToonSilhouetteActor). gl_Position is the
   // vertex in clip coordinates. Move the segment on screen, square to itself and away from
   // the object, by half its thickness, so that the inner edge of the wide line lies on the

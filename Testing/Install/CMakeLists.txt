@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 # find_package(ToonVTK) from an installed tree works for another project.
 add_test(NAME ToonVTK-InstalledPackage
   COMMAND "${CMAKE_COMMAND}"

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs this build into a scratch prefix, then configures, builds and runs
 # a separate project that finds it with find_package(ToonVTK).
 # With -DPYTHON=..., also imports the installed toonvtk package (from its dist-packages

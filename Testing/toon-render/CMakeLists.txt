@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Tests of toon-render: every input format, the options, the report and the bad inputs.
 #
 # ToonRenderMakeTestData writes the input files (a fixture every test needs);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Writes the small files the toon-render tests read, into the folder given as the only
 // argument: one good file per format toon-render reads, each written by VTK's own writer
 // (OFF by hand: VTK has no OFF writer), and the bad files of the error tests.

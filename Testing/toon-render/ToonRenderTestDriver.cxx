@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Runs toon-render once and checks what it did, each check printed in words.
 //
 //   ToonRenderTestDriver --toon-render EXE [checks] -- [toon-render arguments]

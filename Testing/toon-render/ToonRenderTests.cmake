@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The toon-render tests; toon_render_test() is in CMakeLists.txt. Pictures are small
 # (320x240 unless a test needs more) to keep the baselines small.
 

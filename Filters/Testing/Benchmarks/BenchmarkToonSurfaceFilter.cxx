@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkToonSurfaceFilter against what plain VTK does for one shading surface
 // (vtkDataSetSurfaceFilter + vtkPolyDataNormals) on the same sphere, and their ratio.
 //

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The surface filter's time against plain VTK's on the same input, as a ratio. Built only when
 # Google Benchmark is found; run by hand (bin/BenchmarkToonSurfaceFilter), never as a test.
 find_package(benchmark QUIET)

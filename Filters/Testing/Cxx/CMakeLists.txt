@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Tests of the data-side classes; none of them renders, all check numbers.
 vtk_add_test_cxx(ToonVTKFiltersCxxTests tests
   NO_VALID

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkOFFReader on well-formed files: plain OFF, colours per vertex and per face, normals,
 // comments and blank lines, counts on the header line, quads, CRLF line ends, CanReadFile.
 

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkOFFReader on malformed files: each one gives exactly one error that names the file and
 // the line, an empty output, and a failed update.
 

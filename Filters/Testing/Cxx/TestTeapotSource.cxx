@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkTeapotSource: Newell's 32 patches, the teapot's bounds computed from its control points,
 // outward normals and winding, seams merged so that only the real openings are borders.
 

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkToonSurfaceFilter on closed poly data: the shading surface keeps hard edges, the topology
 // surface is one closed piece with averaged normals, and the settings do what they say.
 

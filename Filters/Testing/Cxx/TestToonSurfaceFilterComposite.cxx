@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkToonSurfaceFilter on composite data: the leaves' surfaces are appended into one poly data
 // per output, with the leaf index in the cell array "BlockId".
 

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkToonSurfaceFilter on every kind of data set: images and grids give their closed outer
 // surface with the data arrays passed through; points, lines and empty data give defined
 // outputs; inputs that are not data sets are refused with an error naming their type.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * Helpers shared by the Filters tests: a failure counter that says what went wrong, a count
  * of the errors a vtkTest::ErrorObserver caught, and files written to the test's temporary

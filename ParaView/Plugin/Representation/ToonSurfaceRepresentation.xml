@@ -1,3 +1,5 @@
+<!-- SPDX-FileCopyrightText: Copyright (c) ToonVTK developers -->
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <!-- The ToonVTK plugin's server-manager XML: the "Toon Surface" representation.
      ToonSurfaceRepresentation is SurfaceRepresentation (every property of "Surface" is
      shared) with the cel-shading properties below; the extensions add it to the

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkToonSurfaceRepresentation
  * @brief   ParaView's "Toon Surface": the Surface representation, cel shaded, with an outline.

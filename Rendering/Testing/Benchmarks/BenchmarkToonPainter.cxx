@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Frame time of a cel-shaded actor against the same actor with plain VTK
 // shading, in one run, printed as a table and as ratios (toon / plain).
 //

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Speed of cel shading against plain VTK shading, measured in the same run.
 # Not a test: run it by hand (see the README's Benchmarks section).
 find_package(benchmark QUIET)

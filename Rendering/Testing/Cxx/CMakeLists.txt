@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 vtk_add_test_cxx(ToonVTKRenderingCxxTests tests
   TestToonDistanceMapping.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonNearFar.cxx,NO_DATA

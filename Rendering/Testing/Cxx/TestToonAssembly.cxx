@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Parts of a vtkAssembly are cel shaded too. VTK hands an assembly's property
 // keys to its parts before drawing them, so the painter puts its pass on the
 // assembly as well, and finds the renderer through the assembly. Two parts, one

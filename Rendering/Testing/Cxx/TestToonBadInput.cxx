@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Bad input gets a clear message and no crash: no actor, no mapper, a mapper
 // that is not an OpenGL poly-data mapper, no input, empty poly data, data
 // without normals, points- and lines-only data, band parameters out of range,

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The painter works on a vtkCompositePolyDataMapper2 too: a multiblock of two
 // spheres drawn by one actor; 3 bands forced. Each block shows 3 levels.
 #include "vtkActor.h"

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Numeric checks of vtkToonDistanceMapping: the band counts K/d gives at chosen
 // distances, the linear and logarithmic ramps, and every edge case (distance 0,
 // NaN, infinity, crossed ranges, bad parameters) giving a defined value.

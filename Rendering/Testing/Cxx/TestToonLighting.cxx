@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Banding works with every light set-up and interpolation: a white sphere under
 // a vtkLightKit (several lights of different colours), drawn flat, Gouraud and
 // Phong side by side, 4 bands forced. Plain VTK shading shows hundreds of grey

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The original design's demonstration: the same model near and far. With
 // K / d = 36 / d the near sphere (d = 6.1) gets 6 bands and the far one
 // (d = 16.3) gets 2. The numeric check counts the distinct shading levels in

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Moving the camera or changing any band parameter changes uniform values
 // only and never rebuilds a shader.
 //

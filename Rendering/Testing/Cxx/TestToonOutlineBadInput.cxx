@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Bad input gives defined output and no crash, for both outline kinds. Expected errors and
 // warnings are caught with vtkTest::ErrorObserver and checked; anything else would reach the
 // output and fail the test. The checks, in words:

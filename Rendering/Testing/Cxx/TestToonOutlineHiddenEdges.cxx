@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Hidden edges stay hidden. A cube seen face-on: its front square is silhouette, its back
 // square and the four edges running back are creases behind the front face. Behind the cube
 // stands a sphere whose silhouette passes behind it. The checks, in words:

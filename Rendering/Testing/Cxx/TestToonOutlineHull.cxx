@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Inverted-hull outlines on three closed shapes: a cube (hard edges and corners, split
 // points), a torus (concave inside, seams where its source duplicates points) and an
 // L-shaped block extruded from a polygon (a concave corner, hard edges, triangle strips on

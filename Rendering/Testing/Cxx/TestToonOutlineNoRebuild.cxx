@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Moving the camera and changing widths neither rebuilds shaders nor re-runs the
 // view-independent pipeline stages.
 //

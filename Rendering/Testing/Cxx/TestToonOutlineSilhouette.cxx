@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Silhouette-edge outlines on three shapes: a capped cylinder and a cube, whose sources split
 // their points (and normals) at the sharp edges, and a sphere with a slice cut away, which
 // has open borders. The checks, in words:

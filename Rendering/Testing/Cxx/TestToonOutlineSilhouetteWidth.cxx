@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Silhouette lines show their whole width, outside the object. Two spheres, near and far, get
 // silhouette-actor outlines, and a plane facing the camera gets its border outlined. The
 // mapping is K / d with K = 40. The checks, in words:

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The original design's test piece: the Bezier-patch teapot, where edge adjacency failed and a
 // scaled inverted hull left a gap by the spout. It goes through vtkToonSurfaceFilter: port 0
 // (normals split at sharp edges) is shaded with the painter, port 1 (points merged, averaged

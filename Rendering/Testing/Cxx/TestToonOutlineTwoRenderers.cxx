@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // One outline actor shown in two renderers follows each renderer's camera, with no wiring:
 // the same torus with the same silhouette actor and the same cube with the same hull actor
 // are in a left and a right renderer, seen from the front and near on the left and from

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Line width follows camera distance, as the mapping predicts. Two planes facing the camera,
 // one near and one far, get silhouette-actor outlines (their borders); two spheres, near
 // and far, get hull outlines. The mapping is K / d with K = 24. The checks, in words:

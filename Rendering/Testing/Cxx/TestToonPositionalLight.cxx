@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Banding works with VTK's positional-light shader (lighting complexity 3): a
 // spot light and a point light beside the sphere. Plain shading shows many
 // brightness levels; banded shading at most 4 (the forced band count).

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // A colour-mapped dataset shows banded light over its colour map, and opacity
 // is kept. The sphere's cells carry 0 on the left half and 1 on the right,
 // mapped to red and blue by a lookup table; 5 bands are forced (Minimum =

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // With SmoothTransitions on, the band count is fractional and the picture
 // changes gradually while the camera moves; with it off, the picture pops when
 // the band count steps from 7 to 6. Measured as the largest change of mean pixel

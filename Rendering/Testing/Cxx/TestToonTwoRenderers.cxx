@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The same actor in two renderers whose cameras stand at different distances
 // gets its own band count in each: 36 / 5 gives 7 bands on the left, 36 / 15
 // gives 2 on the right. The numeric check counts the levels in each viewport.

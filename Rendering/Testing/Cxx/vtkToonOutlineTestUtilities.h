@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * Helpers for the outline tests (header only, not installed), on top of
  * vtkToonTestUtilities.h:

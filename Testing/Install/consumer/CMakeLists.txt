@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 # A project outside ToonVTK that uses the installed package, as a user would.
 cmake_minimum_required(VERSION 3.12...3.25)
 project(ToonVTKConsumer LANGUAGES C CXX)

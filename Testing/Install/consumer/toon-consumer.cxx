@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The README's minimal pipeline, built against the installed ToonVTK.
 #include <vtkActor.h>
 #include <vtkDistanceBinnedToonPainter.h>
