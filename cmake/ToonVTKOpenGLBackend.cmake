@@ -12,7 +12,8 @@ Finds out how the VTK in use opens an OpenGL context, from its
 
 It also writes `${CMAKE_BINARY_DIR}/toon-run`, a launcher that runs a command
 where it can render: as is when VTK renders without X or a display is open,
-under `xvfb-run -a` otherwise. The README's commands and `.ci/run` use it.
+under `xvfb-run -a` otherwise. The README's commands use it, and every rendering test's
+command starts with it (`TOONVTK_TEST_LAUNCHER`), so plain `ctest` renders too.
 #]==]
 
 set(_toonvtk_gl_header "")
@@ -55,5 +56,7 @@ else ()
 endif ()
 message(STATUS "ToonVTK: VTK renders through ${TOONVTK_OPENGL_BACKEND} (needs an X display: ${TOONVTK_NEEDS_X_DISPLAY})")
 
+# Every rendering test runs through it (TOONVTK_TEST_LAUNCHER), so plain `ctest` renders.
+set(TOONVTK_TEST_LAUNCHER "${CMAKE_BINARY_DIR}/toon-run")
 configure_file("${CMAKE_CURRENT_LIST_DIR}/toon-run.in" "${CMAKE_BINARY_DIR}/toon-run"
   @ONLY FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)

@@ -9,7 +9,8 @@ build=${TOONVTK_BUILD_DIR:-$top/build}
 "$top/scripts/setup.sh"
 "$top/scripts/build.sh"
 cd "$build"
-"$build/toon-run" ctest --output-on-failure -j "${TOONVTK_TEST_JOBS:-2}"
+# Each rendering test runs through toon-run (Xvfb where VTK needs X): plain ctest renders.
+ctest --output-on-failure -j "${TOONVTK_TEST_JOBS:-2}"
 # The ParaView plugin: built against ParaView 5.11's VTK 9.2 in build-paraview/,
 # its tests run one at a time (each starts its own Xvfb).
 "$top/scripts/build-paraview.sh"

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # find_package(ToonVTK) from an installed tree works for another project.
 add_test(NAME ToonVTK-InstalledPackage
-  COMMAND "${CMAKE_COMMAND}"
+  COMMAND "${TOONVTK_TEST_LAUNCHER}" "${CMAKE_COMMAND}"
     "-DBUILD_DIR=${CMAKE_BINARY_DIR}"
     "-DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer"
     "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/InstalledPackage"

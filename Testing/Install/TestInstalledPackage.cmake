@@ -14,6 +14,7 @@ function (run)
   if (NOT result EQUAL 0)
     message(FATAL_ERROR "failed (${result}): ${ARGN}\n${err}")
   endif ()
+  set(run_output "${out}" PARENT_SCOPE)
 endfunction ()
 
 run("${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${WORK_DIR}/prefix")
@@ -21,6 +22,11 @@ run("${CMAKE_COMMAND}" -S "${SOURCE_DIR}" -B "${WORK_DIR}/build" -G "${GENERATOR
   "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix" -DCMAKE_BUILD_TYPE=Release)
 run("${CMAKE_COMMAND}" --build "${WORK_DIR}/build")
 run("${WORK_DIR}/build/toon-consumer")
+# The consumer renders where it can (the test runs through toon-run); not rendering is a
+# failure unless rendering tests may skip.
+if (NOT run_output MATCHES "bands [0-9]" AND NOT "$ENV{TOONVTK_ALLOW_SKIP}" STREQUAL "1")
+  message(FATAL_ERROR "the installed consumer did not render: ${run_output}")
+endif ()
 
 if (PYTHON)
   run("${CMAKE_COMMAND}" -E env --unset=LD_LIBRARY_PATH

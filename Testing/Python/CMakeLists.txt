@@ -29,7 +29,7 @@ file(MAKE_DIRECTORY "${toonvtk_python_temp}")
 # name, script, arguments...
 function (toonvtk_add_python_test name script)
   add_test(NAME "ToonVTK-Python-${name}"
-    COMMAND "${TOONVTK_PYTHON_EXECUTABLE}" "${script}" ${ARGN}
+    COMMAND "${TOONVTK_TEST_LAUNCHER}" "${TOONVTK_PYTHON_EXECUTABLE}" "${script}" ${ARGN}
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties("ToonVTK-Python-${name}" PROPERTIES
     ENVIRONMENT "${toonvtk_python_test_env}"

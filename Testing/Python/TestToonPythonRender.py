@@ -21,13 +21,11 @@ from vtkmodules.vtkRenderingCore import (
     vtkRenderer,
 )
 
-from toonvtk import vtkDistanceBinnedToonPainter, vtkToonOutline, vtkToonRenderEnvironment
+from toonvtk import vtkDistanceBinnedToonPainter, vtkToonOutline
 
 import toontest
 
-if not vtkToonRenderEnvironment.CanRender():
-    print("Skipped:", vtkToonRenderEnvironment.GetCannotRenderReason())
-    sys.exit(toontest.SKIP)
+toontest.require_rendering()
 baseline, temporary = sys.argv[1], sys.argv[2]
 check = toontest.Checks()
 

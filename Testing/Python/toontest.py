@@ -15,6 +15,24 @@ from vtkmodules.vtkTestingRendering import vtkTesting
 SKIP = 125  # ctest's SKIP_RETURN_CODE for the rendering tests
 
 
+def require_rendering():
+    """Returns when this process can render. Otherwise: with TOONVTK_ALLOW_SKIP=1, prints
+    "Skipped: <why>" and exits with SKIP; without it, fails saying how to get a display
+    (ctest runs every rendering test through build/toon-run, which starts Xvfb)."""
+    from toonvtk import vtkToonRenderEnvironment
+
+    if vtkToonRenderEnvironment.CanRender():
+        return
+    reason = vtkToonRenderEnvironment.GetCannotRenderReason()
+    if os.environ.get("TOONVTK_ALLOW_SKIP") == "1":
+        print("Skipped:", reason)
+        sys.exit(SKIP)
+    print("FAILED: this rendering test cannot render: " + reason + "\nRun it through "
+          "build/toon-run (ctest does), install Xvfb (scripts/setup.sh installs it), or set "
+          "TOONVTK_ALLOW_SKIP=1 to skip the rendering tests.")
+    sys.exit(1)
+
+
 def capture(window):
     """The window's pixels as an (height, width, 3) uint8 array, bottom row first."""
     window.Render()

@@ -45,16 +45,34 @@ namespace toontest
 {
 constexpr int SkipReturnCode = 125; // VTK_SKIP_RETURN_CODE in vtkTesting.h
 
-/// Returns true (and prints why) when this process cannot render.
+/// The environment variable that lets rendering tests skip where nothing can render.
+constexpr const char* AllowSkipVariable = "TOONVTK_ALLOW_SKIP";
+
+/**
+ * False when this process can render. When it cannot: with TOONVTK_ALLOW_SKIP=1 set, prints
+ * "Skipped: <why>" and returns true (the test then returns SkipReturnCode); without it, the
+ * test fails here, saying how to get a display, so that a suite which tested nothing never
+ * looks green. ctest runs every rendering test through build/toon-run, which starts Xvfb
+ * where VTK needs X and no display is open.
+ */
 inline bool SkipWithoutDisplay()
 {
   const std::string reason = vtkToonRenderEnvironment::GetCannotRenderReason();
-  if (!reason.empty())
+  if (reason.empty())
+  {
+    return false;
+  }
+  const char* allow = std::getenv(AllowSkipVariable);
+  if (allow && std::string(allow) == "1")
   {
     std::cout << "Skipped: " << reason << std::endl;
     return true;
   }
-  return false;
+  std::cout << "FAILED: this rendering test cannot render: " << reason
+            << "\nRun it through build/toon-run (ctest does), install Xvfb "
+               "(scripts/setup.sh installs it), or set "
+            << AllowSkipVariable << "=1 to skip the rendering tests." << std::endl;
+  std::exit(EXIT_FAILURE);
 }
 
 using RGB = std::array<unsigned char, 3>;

@@ -5,8 +5,9 @@
 # ToonRenderMakeTestData writes the input files (a fixture every test needs);
 # ToonRenderTestDriver runs toon-render once and checks its exit code, its stderr, its
 # --report json values and measurements of its picture, and compares the picture with a
-# baseline in Testing/Data/Baseline (vtkTesting). Tests that render report themselves
-# skipped (exit code 125) when no OpenGL context can be had.
+# baseline in Testing/Data/Baseline (vtkTesting). Tests that render run through toon-run;
+# where no OpenGL context can be had at all they fail, or report themselves skipped (exit
+# code 125) with TOONVTK_ALLOW_SKIP=1.
 
 add_executable(ToonRenderMakeTestData ToonRenderMakeTestData.cxx)
 target_link_libraries(ToonRenderMakeTestData
@@ -108,8 +109,14 @@ function (toon_render_test name)
   foreach (text IN LISTS arg_STDERR)
     list(APPEND driver_args --stderr-has "${text}")
   endforeach ()
+  # Through toon-run, which opens a display where VTK needs one; not the tests that check
+  # what happens without a display (ENVIRONMENT DISPLAY=).
+  set(launcher "${TOONVTK_TEST_LAUNCHER}")
+  if ("DISPLAY=" IN_LIST arg_ENVIRONMENT)
+    set(launcher)
+  endif ()
   add_test(NAME toon-render-${name}
-    COMMAND ToonRenderTestDriver ${driver_args} -- ${arg_ARGS})
+    COMMAND ${launcher} $<TARGET_FILE:ToonRenderTestDriver> ${driver_args} -- ${arg_ARGS})
   set_tests_properties(toon-render-${name} PROPERTIES
     FIXTURES_REQUIRED toon-render-data
     SKIP_RETURN_CODE 125

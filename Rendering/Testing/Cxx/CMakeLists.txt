@@ -1,5 +1,8 @@
 # SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
 # SPDX-License-Identifier: BSD-3-Clause
+# Each test runs through toon-run, which opens a display where VTK needs one: VTK's own
+# hook for a command before the test (it puts mpiexec there in MPI builds).
+set(_vtk_test_cxx_pre_args "${TOONVTK_TEST_LAUNCHER}")
 vtk_add_test_cxx(ToonVTKRenderingCxxTests tests
   TestToonDistanceMapping.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonNearFar.cxx,NO_DATA
