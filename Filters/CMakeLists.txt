@@ -1,7 +1,9 @@
 set(classes
   vtkOFFReader
   vtkTeapotSource
+  vtkToonRemoveDuplicateFaces
   vtkToonSurfaceFilter)
 
 vtk_module_add_module(ToonVTK::FiltersToon
-  CLASSES ${classes})
+  CLASSES ${classes}
+  PRIVATE_HEADERS vtkToonFaceHash.h)

@@ -1,28 +1,40 @@
 #include "vtkToonSurfaceFilter.h"
 
 #include "vtkAppendPolyData.h"
+#include "vtkCell.h"
+#include "vtkCell3D.h"
 #include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
+#include "vtkCellTypes.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetSurfaceFilter.h"
+#include "vtkGenericCell.h"
 #include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticCleanPolyData.h"
+#include "vtkToonFaceHash.h"
+#include "vtkToonRemoveDuplicateFaces.h"
 #include "vtkTriangleFilter.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
+#include <array>
 #include <numeric>
 #include <vector>
 
@@ -110,10 +122,43 @@ bool CollapsesWhenMerged(vtkPoints* points, const vtkIdType* ids)
 }
 
 /**
- * triangles with each triangle wound as the matching triangle of merged, which is triangles
- * after exact merging (vtkStaticCleanPolyData keeps the order of the triangles and drops only
- * those that collapse) and after vtkPolyDataNormals made its winding consistent. Triangles
- * that the merge dropped keep their winding. Returns triangles itself when nothing turns.
+ * match[i]: the triangle of merged that triangle i of triangles became, or -1 where the merge
+ * dropped it. merged is triangles after exact merging: vtkStaticCleanPolyData keeps the order
+ * of the triangles and drops only those that collapse. False (with a warning) when merged
+ * does not fit that description.
+ */
+bool MatchMerged(vtkPolyData* triangles, vtkPolyData* merged, std::vector<vtkIdType>& match)
+{
+  vtkCellArray* polys = triangles->GetPolys();
+  const vtkIdType count = polys->GetNumberOfCells();
+  const vtkIdType mergedCount = merged->GetPolys()->GetNumberOfCells();
+  match.resize(count);
+  if (mergedCount == count)
+  {
+    std::iota(match.begin(), match.end(), 0);
+    return true;
+  }
+  vtkPoints* points = triangles->GetPoints();
+  vtkNew<vtkIdList> scratch;
+  vtkIdType next = 0;
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    polys->GetCellAtId(i, scratch);
+    match[i] = CollapsesWhenMerged(points, scratch->GetPointer(0)) ? -1 : next++;
+  }
+  if (next != mergedCount)
+  {
+    vtkGenericWarningMacro("The merged surface does not match the triangles ("
+      << mergedCount << " merged, " << next << " expected); the winding is left as it is.");
+    return false;
+  }
+  return true;
+}
+
+/**
+ * triangles with each triangle wound as the matching triangle of merged (see MatchMerged()),
+ * after vtkPolyDataNormals made merged's winding consistent. Triangles that the merge dropped
+ * keep their winding. Returns triangles itself when nothing turns.
  */
 vtkSmartPointer<vtkPolyData> WoundLike(vtkPolyData* triangles, vtkPolyData* merged)
 {
@@ -122,29 +167,11 @@ vtkSmartPointer<vtkPolyData> WoundLike(vtkPolyData* triangles, vtkPolyData* merg
   vtkPoints* points = triangles->GetPoints();
   vtkPoints* mergedPoints = merged->GetPoints();
   const vtkIdType count = polys->GetNumberOfCells();
-  const vtkIdType mergedCount = mergedPolys->GetNumberOfCells();
 
-  // match[i]: the merged triangle that triangle i became, or -1 where it was dropped.
-  std::vector<vtkIdType> match(count);
-  if (mergedCount == count)
+  std::vector<vtkIdType> match;
+  if (!MatchMerged(triangles, merged, match))
   {
-    std::iota(match.begin(), match.end(), 0);
-  }
-  else
-  {
-    vtkNew<vtkIdList> scratch;
-    vtkIdType next = 0;
-    for (vtkIdType i = 0; i < count; ++i)
-    {
-      polys->GetCellAtId(i, scratch);
-      match[i] = CollapsesWhenMerged(points, scratch->GetPointer(0)) ? -1 : next++;
-    }
-    if (next != mergedCount)
-    {
-      vtkGenericWarningMacro("The merged surface does not match the triangles ("
-        << mergedCount << " merged, " << next << " expected); the winding is left as it is.");
-      return triangles;
-    }
+    return triangles;
   }
 
   // turn[i]: triangle i is wound against its merged triangle. The merged triangle has the same
@@ -200,6 +227,420 @@ vtkSmartPointer<vtkPolyData> WoundLike(vtkPolyData* triangles, vtkPolyData* merg
   oriented->ShallowCopy(triangles);
   oriented->SetPolys(turned);
   return oriented;
+}
+
+/**
+ * A surface on geometry's points and point data with the given polygons and strips, its cell
+ * data copied from cellSource at cellIds (one id per polygon, then one per strip).
+ */
+vtkSmartPointer<vtkPolyData> NewSurface(vtkPolyData* geometry,
+  vtkCellArray* polys,
+  vtkCellArray* strips,
+  vtkCellData* cellSource,
+  vtkIdList* cellIds)
+{
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  surface->SetPoints(geometry->GetPoints());
+  surface->GetPointData()->ShallowCopy(geometry->GetPointData());
+  surface->SetPolys(polys);
+  if (strips && strips->GetNumberOfCells() > 0)
+  {
+    surface->SetStrips(strips);
+  }
+  vtkNew<vtkIdList> to;
+  to->SetNumberOfIds(cellIds->GetNumberOfIds());
+  std::iota(to->begin(), to->end(), 0);
+  vtkCellData* cells = surface->GetCellData();
+  cells->CopyAllocate(cellSource, cellIds->GetNumberOfIds());
+  cells->CopyData(cellSource, cellIds, to);
+  return surface;
+}
+
+/**
+ * The polygons i of polys with keep[i] set, in order; ids[k] gets the cell-data id of the k-th
+ * kept one (firstId + i).
+ */
+vtkSmartPointer<vtkCellArray> KeepCells(
+  vtkCellArray* polys, const std::vector<unsigned char>& keep, vtkIdType firstId, vtkIdList* ids)
+{
+  auto kept = vtkSmartPointer<vtkCellArray>::New();
+  kept->AllocateEstimate(polys->GetNumberOfCells(), 3);
+  vtkNew<vtkIdList> scratch;
+  for (vtkIdType i = 0; i < polys->GetNumberOfCells(); ++i)
+  {
+    if (keep[i])
+    {
+      polys->GetCellAtId(i, scratch);
+      kept->InsertNextCell(scratch);
+      ids->InsertNextId(firstId + i);
+    }
+  }
+  return kept;
+}
+
+/**
+ * surface without the points that no cell uses (the points of dropped vertices, lines and
+ * interior faces), its cells renumbered; surface itself when every point is used.
+ */
+vtkSmartPointer<vtkPolyData> WithoutUnusedPoints(vtkPolyData* surface)
+{
+  const vtkIdType count = surface->GetNumberOfPoints();
+  std::vector<vtkIdType> renumber(count, -1);
+  vtkCellArray* arrays[4] = { surface->GetVerts(), surface->GetLines(), surface->GetPolys(),
+    surface->GetStrips() };
+  for (vtkCellArray* cells : arrays)
+  {
+    if (!cells)
+    {
+      continue;
+    }
+    auto iter = vtk::TakeSmartPointer(cells->NewIterator());
+    for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
+    {
+      vtkIdType npts;
+      const vtkIdType* pts;
+      iter->GetCurrentCell(npts, pts);
+      for (vtkIdType k = 0; k < npts; ++k)
+      {
+        renumber[pts[k]] = 0;
+      }
+    }
+  }
+  vtkNew<vtkIdList> from;
+  for (vtkIdType p = 0; p < count; ++p)
+  {
+    if (renumber[p] == 0)
+    {
+      renumber[p] = from->GetNumberOfIds();
+      from->InsertNextId(p);
+    }
+  }
+  const vtkIdType used = from->GetNumberOfIds();
+  if (used == count)
+  {
+    return surface;
+  }
+  vtkNew<vtkIdList> to;
+  to->SetNumberOfIds(used);
+  std::iota(to->begin(), to->end(), 0);
+  auto compact = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataType(surface->GetPoints()->GetDataType());
+  points->SetNumberOfPoints(used);
+  for (vtkIdType p = 0; p < used; ++p)
+  {
+    points->SetPoint(p, surface->GetPoints()->GetPoint(from->GetId(p)));
+  }
+  compact->SetPoints(points);
+  compact->GetPointData()->CopyAllocate(surface->GetPointData(), used);
+  compact->GetPointData()->CopyData(surface->GetPointData(), from, to);
+  vtkSmartPointer<vtkCellArray> renumbered[4];
+  std::vector<vtkIdType> ids;
+  for (int a = 0; a < 4; ++a)
+  {
+    renumbered[a] = vtkSmartPointer<vtkCellArray>::New();
+    if (!arrays[a])
+    {
+      continue;
+    }
+    renumbered[a]->AllocateExact(
+      arrays[a]->GetNumberOfCells(), arrays[a]->GetNumberOfConnectivityIds());
+    auto iter = vtk::TakeSmartPointer(arrays[a]->NewIterator());
+    for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
+    {
+      vtkIdType npts;
+      const vtkIdType* pts;
+      iter->GetCurrentCell(npts, pts);
+      ids.resize(npts);
+      for (vtkIdType k = 0; k < npts; ++k)
+      {
+        ids[k] = renumber[pts[k]];
+      }
+      renumbered[a]->InsertNextCell(npts, ids.data());
+    }
+  }
+  compact->SetVerts(renumbered[0]);
+  compact->SetLines(renumbered[1]);
+  compact->SetPolys(renumbered[2]);
+  compact->SetStrips(renumbered[3]);
+  compact->GetCellData()->ShallowCopy(surface->GetCellData());
+  return compact;
+}
+
+/**
+ * surface without its vertex and line cells when it has polygons or strips: curves and
+ * corners are not surfaces. A surface with neither polygons nor strips (points or lines only)
+ * is returned as it is.
+ */
+vtkSmartPointer<vtkPolyData> SurfaceCellsOnly(vtkPolyData* surface)
+{
+  const vtkIdType before = surface->GetNumberOfVerts() + surface->GetNumberOfLines();
+  if (before == 0 || surface->GetNumberOfPolys() + surface->GetNumberOfStrips() == 0)
+  {
+    return surface;
+  }
+  vtkNew<vtkIdList> ids;
+  ids->SetNumberOfIds(surface->GetNumberOfCells() - before);
+  std::iota(ids->begin(), ids->end(), before);
+  return WithoutUnusedPoints(
+    NewSurface(surface, surface->GetPolys(), surface->GetStrips(), surface->GetCellData(), ids));
+}
+
+/**
+ * The polygons of merged (and the matching ones of triangles, see MatchMerged()) without the
+ * copies of faces that appear twice after merging; false when there are none.
+ */
+bool RemoveDuplicates(vtkSmartPointer<vtkPolyData>& triangles, vtkSmartPointer<vtkPolyData>& merged)
+{
+  std::vector<unsigned char> duplicate;
+  if (vtkToonRemoveDuplicateFaces::MarkDuplicates(
+        merged->GetPolys(), merged->GetNumberOfPoints(), duplicate) == 0)
+  {
+    return false;
+  }
+  std::vector<vtkIdType> match;
+  if (!MatchMerged(triangles, merged, match))
+  {
+    return false;
+  }
+  std::vector<unsigned char> keep(match.size());
+  for (size_t i = 0; i < match.size(); ++i)
+  {
+    keep[i] = match[i] < 0 || !duplicate[match[i]];
+  }
+  for (auto& flag : duplicate)
+  {
+    flag = !flag;
+  }
+  // Both hold polygons only here (SurfaceCellsOnly() and triangulation ran), so a polygon's
+  // index is its cell-data index.
+  vtkNew<vtkIdList> triangleIds;
+  vtkSmartPointer<vtkCellArray> keptTriangles =
+    KeepCells(triangles->GetPolys(), keep, 0, triangleIds);
+  vtkNew<vtkIdList> mergedIds;
+  vtkSmartPointer<vtkCellArray> keptMerged = KeepCells(merged->GetPolys(), duplicate, 0, mergedIds);
+  triangles = NewSurface(triangles, keptTriangles, nullptr, triangles->GetCellData(), triangleIds);
+  merged = NewSurface(merged, keptMerged, nullptr, merged->GetCellData(), mergedIds);
+  return true;
+}
+
+// Names of the id arrays that the mixed-dimension path asks vtkDataSetSurfaceFilter for;
+// removed before anything leaves the filter.
+constexpr const char* CellIdsName = "vtkToonSurfaceFilterCellIds";
+constexpr const char* PointIdsName = "vtkToonSurfaceFilterPointIds";
+
+/// What a 2D cell of a mixed-dimension grid is.
+enum SurfaceCellClass : unsigned char
+{
+  NotSurfaceCell = 0, // not a 2D cell
+  FreeSurface,        // a face of no 3D cell: a shell, a baffle
+  OnBoundaryFace,     // the copy of a boundary face of one 3D cell: merged into that face
+  InteriorFace        // a face shared by two or more 3D cells (or a nonlinear boundary copy)
+};
+
+/**
+ * The surface of a grid that holds 3D cells and 2D cells together, or nullptr when it does not
+ * (then vtkDataSetSurfaceFilter alone is right). See the class documentation for the rules.
+ */
+vtkSmartPointer<vtkPolyData> MixedDimensionSurface(vtkUnstructuredGrid* grid)
+{
+  // The dimension of each cell type present, from one prototype cell per type.
+  vtkNew<vtkCellTypes> types;
+  grid->GetCellTypes(types);
+  std::array<signed char, VTK_NUMBER_OF_CELL_TYPES> dimension;
+  dimension.fill(-1);
+  std::array<vtkSmartPointer<vtkCell>, VTK_NUMBER_OF_CELL_TYPES> prototype;
+  bool has3D = false;
+  bool has2D = false;
+  for (vtkIdType t = 0; t < types->GetNumberOfTypes(); ++t)
+  {
+    const unsigned char type = types->GetCellType(t);
+    prototype[type] = vtkSmartPointer<vtkCell>::Take(vtkGenericCell::InstantiateCell(type));
+    dimension[type] = static_cast<signed char>(prototype[type]->GetCellDimension());
+    has3D |= dimension[type] == 3;
+    has2D |= dimension[type] == 2;
+  }
+  if (!has3D || !has2D)
+  {
+    return nullptr;
+  }
+
+  // Every face of every 3D cell. Linear cells (not polyhedra) use their type's face table;
+  // the others build their faces.
+  const vtkIdType cellCount = grid->GetNumberOfCells();
+  vtkToonFaceHash faces;
+  vtkNew<vtkGenericCell> generic;
+  std::vector<vtkIdType> ids;
+  for (vtkIdType c = 0; c < cellCount; ++c)
+  {
+    const unsigned char type = static_cast<unsigned char>(grid->GetCellType(c));
+    if (dimension[type] != 3)
+    {
+      continue;
+    }
+    auto cell3D = vtkCell3D::SafeDownCast(prototype[type]);
+    if (cell3D && vtkCellTypes::IsLinear(type) && type != VTK_POLYHEDRON &&
+      type != VTK_CONVEX_POINT_SET)
+    {
+      vtkIdType npts;
+      const vtkIdType* pts;
+      grid->GetCellPoints(c, npts, pts);
+      for (int f = 0; f < cell3D->GetNumberOfFaces(); ++f)
+      {
+        const vtkIdType* local;
+        const vtkIdType n = cell3D->GetFacePoints(f, local);
+        ids.resize(n);
+        for (vtkIdType k = 0; k < n; ++k)
+        {
+          ids[k] = pts[local[k]];
+        }
+        faces.Add(n, ids.data());
+      }
+    }
+    else
+    {
+      grid->GetCell(c, generic);
+      for (int f = 0; f < generic->GetNumberOfFaces(); ++f)
+      {
+        vtkIdList* facePoints = generic->GetFace(f)->GetPointIds();
+        faces.Add(facePoints->GetNumberOfIds(), facePoints->GetPointer(0));
+      }
+    }
+  }
+  faces.Build(grid->GetNumberOfPoints());
+  // uses[f] for the first of each set of equal faces: how many 3D cells have it (capped).
+  std::vector<unsigned char> uses(faces.GetNumberOfFaces(), 0);
+  for (vtkIdType f = 0; f < faces.GetNumberOfFaces(); ++f)
+  {
+    unsigned char& count = uses[faces.FirstEqual(f)];
+    count = count < 2 ? count + 1 : 2;
+  }
+
+  // Each 2D cell against the 3D faces; cover[f] is the first linear 2D cell lying on boundary
+  // face f, whose cell data that face takes.
+  std::vector<unsigned char> kind(cellCount, NotSurfaceCell);
+  std::vector<vtkIdType> cover(faces.GetNumberOfFaces(), -1);
+  for (vtkIdType c = 0; c < cellCount; ++c)
+  {
+    const unsigned char type = static_cast<unsigned char>(grid->GetCellType(c));
+    if (dimension[type] != 2)
+    {
+      continue;
+    }
+    vtkIdType npts;
+    const vtkIdType* pts;
+    grid->GetCellPoints(c, npts, pts);
+    const vtkIdType f = faces.Find(npts, pts, ids);
+    if (f < 0)
+    {
+      kind[c] = FreeSurface;
+    }
+    else if (uses[f] == 1 && vtkCellTypes::IsLinear(type))
+    {
+      kind[c] = OnBoundaryFace;
+      cover[f] = cover[f] < 0 ? c : cover[f];
+    }
+    else
+    {
+      // Interior, or a nonlinear copy of a boundary face: vtkDataSetSurfaceFilter tessellates
+      // nonlinear faces, so the 3D cell's tessellated face stays and the copy goes.
+      kind[c] = InteriorFace;
+    }
+  }
+
+  vtkNew<vtkDataSetSurfaceFilter> extract;
+  extract->SetInputData(grid);
+  extract->PassThroughCellIdsOn();
+  extract->PassThroughPointIdsOn();
+  extract->SetOriginalCellIdsName(CellIdsName);
+  extract->SetOriginalPointIdsName(PointIdsName);
+  extract->Update();
+  vtkPolyData* extracted = extract->GetOutput();
+  auto cellIds =
+    vtkIdTypeArray::SafeDownCast(extracted->GetCellData()->GetArray(CellIdsName));
+  auto pointIds =
+    vtkIdTypeArray::SafeDownCast(extracted->GetPointData()->GetArray(PointIdsName));
+  if (!cellIds || !pointIds)
+  {
+    vtkGenericWarningMacro("vtkDataSetSurfaceFilter gave no original ids; the 2D cells of the "
+                           "mixed-dimension grid are kept as they are.");
+    return nullptr;
+  }
+
+  // source[i]: the grid cell whose data polygon i takes, or -1 where the polygon goes. A 3D
+  // face takes the data of a 2D cell on it; the 2D cells merged into faces, interior 2D cells
+  // and the vertices and lines go.
+  vtkCellArray* polys = extracted->GetPolys();
+  const vtkIdType before = extracted->GetNumberOfVerts() + extracted->GetNumberOfLines();
+  const vtkIdType polyCount = polys->GetNumberOfCells();
+  std::vector<vtkIdType> source(polyCount, -1);
+  vtkSMPTools::For(0,
+    polyCount,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      vtkNew<vtkIdList> scratch;
+      std::vector<vtkIdType> original;
+      std::vector<vtkIdType> sorted;
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const vtkIdType c = cellIds->GetValue(before + i);
+        const unsigned char type = static_cast<unsigned char>(grid->GetCellType(c));
+        if (dimension[type] == 2)
+        {
+          source[i] = kind[c] == FreeSurface ? c : -1;
+        }
+        else if (dimension[type] == 3)
+        {
+          polys->GetCellAtId(i, scratch);
+          original.resize(scratch->GetNumberOfIds());
+          for (vtkIdType k = 0; k < scratch->GetNumberOfIds(); ++k)
+          {
+            original[k] = pointIds->GetValue(scratch->GetId(k));
+          }
+          const vtkIdType f =
+            faces.Find(static_cast<vtkIdType>(original.size()), original.data(), sorted);
+          source[i] = f >= 0 && cover[f] >= 0 ? cover[f] : c;
+        }
+      }
+    });
+
+  vtkNew<vtkIdList> dataIds;
+  dataIds->Allocate(polyCount + extracted->GetNumberOfStrips());
+  std::vector<unsigned char> keep(polyCount);
+  for (vtkIdType i = 0; i < polyCount; ++i)
+  {
+    keep[i] = source[i] >= 0;
+  }
+  vtkNew<vtkIdList> unused;
+  vtkSmartPointer<vtkCellArray> keptPolys = KeepCells(polys, keep, 0, unused);
+  for (vtkIdType i = 0; i < polyCount; ++i)
+  {
+    if (keep[i])
+    {
+      dataIds->InsertNextId(source[i]);
+    }
+  }
+  // Strips come from 2D strip cells only; a strip is kept unless it is an interior copy.
+  vtkCellArray* strips = extracted->GetStrips();
+  std::vector<unsigned char> keepStrip(strips->GetNumberOfCells());
+  for (vtkIdType i = 0; i < strips->GetNumberOfCells(); ++i)
+  {
+    const vtkIdType c = cellIds->GetValue(before + polyCount + i);
+    keepStrip[i] = kind[c] != InteriorFace && kind[c] != OnBoundaryFace;
+  }
+  vtkSmartPointer<vtkCellArray> keptStrips = KeepCells(strips, keepStrip, 0, unused);
+  for (vtkIdType i = 0; i < strips->GetNumberOfCells(); ++i)
+  {
+    if (keepStrip[i])
+    {
+      dataIds->InsertNextId(cellIds->GetValue(before + polyCount + i));
+    }
+  }
+
+  vtkSmartPointer<vtkPolyData> surface =
+    NewSurface(extracted, keptPolys, keptStrips, grid->GetCellData(), dataIds);
+  surface->GetPointData()->RemoveArray(PointIdsName);
+  return WithoutUnusedPoints(surface);
 }
 }
 
@@ -334,11 +775,21 @@ void vtkToonSurfaceFilter::ProcessLeaf(vtkDataSet* input,
   vtkSmartPointer<vtkPolyData> surface = vtkPolyData::SafeDownCast(copy);
   if (!surface)
   {
+    // A grid of volume cells with 2D cells on their faces (a mesher's export) needs the
+    // 2D cells compared with the faces; a grid of one dimension goes straight through.
+    if (auto grid = vtkUnstructuredGrid::SafeDownCast(copy))
+    {
+      surface = MixedDimensionSurface(grid);
+    }
+  }
+  if (!surface)
+  {
     vtkNew<vtkDataSetSurfaceFilter> extract;
     extract->SetInputData(copy);
     extract->Update();
     surface = extract->GetOutput();
   }
+  surface = SurfaceCellsOnly(surface);
 
   // Polygons and strips to triangles; vertices and lines are kept. Input that already is only
   // triangles, single vertices and two-point lines is what vtkTriangleFilter would give back.
@@ -365,18 +816,23 @@ void vtkToonSurfaceFilter::ProcessLeaf(vtkDataSet* input,
   merge->ConvertPolysToLinesOff();
   merge->ConvertStripsToPolysOff();
   merge->Update();
+  vtkSmartPointer<vtkPolyData> merged = merge->GetOutput();
 
   if (!hasTriangles)
   {
     shading->ShallowCopy(triangles);
-    topology->ShallowCopy(merge->GetOutput());
+    topology->ShallowCopy(merged);
     return;
   }
+
+  // Coincident copies of one face (two boundary-condition sets on one triangle, a surface
+  // exported twice) become one, in both outputs, before anything counts faces per edge.
+  RemoveDuplicates(triangles, merged);
 
   // The winding is made consistent once, on the merged surface, where it can pass from a
   // triangle to its neighbours even when the input gives each triangle points of its own.
   vtkNew<vtkPolyDataNormals> averaged;
-  averaged->SetInputConnection(merge->GetOutputPort());
+  averaged->SetInputData(merged);
   averaged->SplittingOff();
   averaged->ConsistencyOn();
   averaged->SetAutoOrientNormals(this->AutoOrientNormals);

@@ -13,8 +13,33 @@
  * are cut into triangles (vtkTriangleFilter), and the leaves' results are appended into one
  * vtkPolyData per output. For composite input, an int cell array "BlockId" holds the leaf's
  * index: its position in a depth-first walk over all leaves of the tree, empty leaves counted,
- * so the ids do not change when one block is empty. Vertices and lines are kept, so points-only
- * and lines-only data pass through (they get no normals).
+ * so the ids do not change when one block is empty.
+ *
+ * Vertices and lines are not surfaces. A leaf that has polygons, strips, 2D or 3D cells loses
+ * its vertex and line cells (the curves and corners of a finite-element export), and the points
+ * that only they used, in both outputs. A leaf with nothing but vertices and lines keeps them,
+ * so points-only and lines-only data pass through (they get no normals).
+ *
+ * Grids of several dimensions (vtkUnstructuredGrid holding 3D cells and 2D cells, as a
+ * mesher's export holds volume cells and the triangles of their boundaries):
+ * - A 2D cell with the same points as a face of exactly one 3D cell (in any order or winding)
+ *   is that boundary face: the face appears once, with the 3D cell's points and winding (so its
+ *   triangulation is the one the grid without the 2D cell gets) and the 2D cell's cell data,
+ *   since boundary-condition arrays live there. Arrays that only the 3D cells carry meaningful
+ *   values for (a material id) read the 2D cell's value on such faces. When several 2D cells
+ *   lie on one face, the first one's data is taken.
+ * - A 2D cell on a face that two or more 3D cells share (an interface stored between two
+ *   material regions) is interior and is left out: it is not a surface.
+ * - A 2D cell that is a face of no 3D cell (a shell, a baffle, a surface-only part) is kept as
+ *   a surface.
+ * - Nonlinear cells: a nonlinear 2D cell on a nonlinear boundary face is left out and the 3D
+ *   cell's face, tessellated by vtkDataSetSurfaceFilter, keeps the 3D cell's data.
+ * A grid of one dimension takes vtkDataSetSurfaceFilter's path alone and costs nothing more.
+ *
+ * Coincident copies of one face that remain after merging (two 2D cells on one face, poly data
+ * that holds a surface twice) become one, the first copy with its cell data, in both outputs
+ * (vtkToonRemoveDuplicateFaces::MarkDuplicates()), so that no edge is used by a face and its
+ * copy: an edge of the topology surface used by three or more faces has three distinct faces.
  *
  * Output port 0 (ShadingSurfacePort), the shading surface: the triangles with point normals
  * from vtkPolyDataNormals, split at FeatureAngle when Splitting is on, so hard edges stay hard.

@@ -6,5 +6,8 @@ vtk_add_test_cxx(ToonVTKFiltersCxxTests tests
   TestTeapotSource.cxx
   TestToonSurfaceFilter.cxx
   TestToonSurfaceFilterComposite.cxx
-  TestToonSurfaceFilterInputs.cxx)
+  TestToonSurfaceFilterInputs.cxx
+  TestToonSurfaceFilterMixedDimensions.cxx)
 vtk_test_cxx_executable(ToonVTKFiltersCxxTests tests)
+target_include_directories(ToonVTKFiltersCxxTests
+  PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Support")
