@@ -22,8 +22,9 @@ vtkToonRemoveDuplicateFaces::vtkToonRemoveDuplicateFaces() = default;
 vtkToonRemoveDuplicateFaces::~vtkToonRemoveDuplicateFaces() = default;
 
 //------------------------------------------------------------------------------
-vtkIdType vtkToonRemoveDuplicateFaces::MarkDuplicates(
-  vtkCellArray* polygons, vtkIdType numberOfPoints, std::vector<unsigned char>& duplicate)
+vtkIdType vtkToonRemoveDuplicateFaces::MarkDuplicates(vtkCellArray* polygons,
+  vtkIdType numberOfPoints,
+  std::vector<unsigned char>& duplicate)
 {
   duplicate.assign(polygons ? polygons->GetNumberOfCells() : 0, 0);
   if (!polygons || polygons->GetNumberOfCells() < 2 || numberOfPoints <= 0)

@@ -47,8 +47,9 @@ public:
    * earlier polygon (any order), 0 otherwise, and returns how many were marked. Ids must lie in
    * [0, numberOfPoints). duplicate is resized to the number of polygons.
    */
-  static vtkIdType MarkDuplicates(
-    vtkCellArray* polygons, vtkIdType numberOfPoints, std::vector<unsigned char>& duplicate);
+  static vtkIdType MarkDuplicates(vtkCellArray* polygons,
+    vtkIdType numberOfPoints,
+    std::vector<unsigned char>& duplicate);
 
 protected:
   vtkToonRemoveDuplicateFaces();

@@ -1,5 +1,6 @@
 #include "vtkToonSurfaceFilter.h"
 
+#include "vtkAbstractArray.h"
 #include "vtkAppendPolyData.h"
 #include "vtkCell.h"
 #include "vtkCell3D.h"
@@ -260,8 +261,10 @@ vtkSmartPointer<vtkPolyData> NewSurface(vtkPolyData* geometry,
  * The polygons i of polys with keep[i] set, in order; ids[k] gets the cell-data id of the k-th
  * kept one (firstId + i).
  */
-vtkSmartPointer<vtkCellArray> KeepCells(
-  vtkCellArray* polys, const std::vector<unsigned char>& keep, vtkIdType firstId, vtkIdList* ids)
+vtkSmartPointer<vtkCellArray> KeepCells(vtkCellArray* polys,
+  const std::vector<unsigned char>& keep,
+  vtkIdType firstId,
+  vtkIdList* ids)
 {
   auto kept = vtkSmartPointer<vtkCellArray>::New();
   kept->AllocateEstimate(polys->GetNumberOfCells(), 3);
@@ -286,8 +289,9 @@ vtkSmartPointer<vtkPolyData> WithoutUnusedPoints(vtkPolyData* surface)
 {
   const vtkIdType count = surface->GetNumberOfPoints();
   std::vector<vtkIdType> renumber(count, -1);
-  vtkCellArray* arrays[4] = { surface->GetVerts(), surface->GetLines(), surface->GetPolys(),
-    surface->GetStrips() };
+  vtkCellArray* arrays[4] = {
+    surface->GetVerts(), surface->GetLines(), surface->GetPolys(), surface->GetStrips()
+  };
   for (vtkCellArray* cells : arrays)
   {
     if (!cells)
@@ -548,49 +552,83 @@ vtkSmartPointer<vtkPolyData> MixedDimensionSurface(vtkUnstructuredGrid* grid)
     }
   }
 
+  // The grid that vtkDataSetSurfaceFilter sees: the 3D cells and the free 2D cells, in their
+  // order, on all the grid's points. Without the copies it gives the surface, point numbering
+  // and cell order included, that the grid without them gives.
+  vtkNew<vtkIdList> kept;
+  kept->Allocate(cellCount);
+  for (vtkIdType c = 0; c < cellCount; ++c)
+  {
+    const unsigned char type = static_cast<unsigned char>(grid->GetCellType(c));
+    if (dimension[type] == 3 || kind[c] == FreeSurface)
+    {
+      kept->InsertNextId(c);
+    }
+  }
+  vtkNew<vtkUnstructuredGrid> subset;
+  subset->SetPoints(grid->GetPoints());
+  subset->GetPointData()->ShallowCopy(grid->GetPointData());
+  subset->AllocateEstimate(kept->GetNumberOfIds(), 4);
+  vtkNew<vtkIdList> cellPoints;
+  for (vtkIdType k = 0; k < kept->GetNumberOfIds(); ++k)
+  {
+    const vtkIdType c = kept->GetId(k);
+    const int type = grid->GetCellType(c);
+    if (type == VTK_POLYHEDRON)
+    {
+      grid->GetFaceStream(c, cellPoints);
+      subset->InsertNextCell(type, cellPoints);
+    }
+    else
+    {
+      grid->GetCellPoints(c, cellPoints);
+      subset->InsertNextCell(type, cellPoints);
+    }
+  }
+  vtkNew<vtkIdList> to;
+  to->SetNumberOfIds(kept->GetNumberOfIds());
+  std::iota(to->begin(), to->end(), 0);
+  subset->GetCellData()->CopyAllocate(grid->GetCellData(), kept->GetNumberOfIds());
+  subset->GetCellData()->CopyData(grid->GetCellData(), kept, to);
+
+  const bool anyCovered =
+    std::any_of(cover.begin(), cover.end(), [](vtkIdType c) { return c >= 0; });
   vtkNew<vtkDataSetSurfaceFilter> extract;
-  extract->SetInputData(grid);
-  extract->PassThroughCellIdsOn();
-  extract->PassThroughPointIdsOn();
+  extract->SetInputData(subset);
+  extract->SetPassThroughCellIds(anyCovered);
+  extract->SetPassThroughPointIds(anyCovered);
   extract->SetOriginalCellIdsName(CellIdsName);
   extract->SetOriginalPointIdsName(PointIdsName);
   extract->Update();
-  vtkPolyData* extracted = extract->GetOutput();
-  auto cellIds =
-    vtkIdTypeArray::SafeDownCast(extracted->GetCellData()->GetArray(CellIdsName));
-  auto pointIds =
-    vtkIdTypeArray::SafeDownCast(extracted->GetPointData()->GetArray(PointIdsName));
-  if (!cellIds || !pointIds)
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  surface->ShallowCopy(extract->GetOutput());
+  if (!anyCovered)
   {
-    vtkGenericWarningMacro("vtkDataSetSurfaceFilter gave no original ids; the 2D cells of the "
-                           "mixed-dimension grid are kept as they are.");
-    return nullptr;
+    return surface;
   }
 
-  // source[i]: the grid cell whose data polygon i takes, or -1 where the polygon goes. A 3D
-  // face takes the data of a 2D cell on it; the 2D cells merged into faces, interior 2D cells
-  // and the vertices and lines go.
-  vtkCellArray* polys = extracted->GetPolys();
-  const vtkIdType before = extracted->GetNumberOfVerts() + extracted->GetNumberOfLines();
-  const vtkIdType polyCount = polys->GetNumberOfCells();
-  std::vector<vtkIdType> source(polyCount, -1);
-  vtkSMPTools::For(0,
-    polyCount,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      vtkNew<vtkIdList> scratch;
-      std::vector<vtkIdType> original;
-      std::vector<vtkIdType> sorted;
-      for (vtkIdType i = begin; i < end; ++i)
+  // The boundary faces that 2D cells lie on take those cells' data.
+  auto cellIds = vtkIdTypeArray::SafeDownCast(surface->GetCellData()->GetArray(CellIdsName));
+  auto pointIds = vtkIdTypeArray::SafeDownCast(surface->GetPointData()->GetArray(PointIdsName));
+  if (cellIds && pointIds)
+  {
+    vtkCellArray* polys = surface->GetPolys();
+    const vtkIdType before = surface->GetNumberOfVerts() + surface->GetNumberOfLines();
+    std::vector<vtkIdType> source(polys->GetNumberOfCells(), -1);
+    vtkSMPTools::For(0,
+      polys->GetNumberOfCells(),
+      [&](vtkIdType begin, vtkIdType end)
       {
-        const vtkIdType c = cellIds->GetValue(before + i);
-        const unsigned char type = static_cast<unsigned char>(grid->GetCellType(c));
-        if (dimension[type] == 2)
+        vtkNew<vtkIdList> scratch;
+        std::vector<vtkIdType> original;
+        std::vector<vtkIdType> sorted;
+        for (vtkIdType i = begin; i < end; ++i)
         {
-          source[i] = kind[c] == FreeSurface ? c : -1;
-        }
-        else if (dimension[type] == 3)
-        {
+          const vtkIdType c = kept->GetId(cellIds->GetValue(before + i));
+          if (dimension[static_cast<unsigned char>(grid->GetCellType(c))] != 3)
+          {
+            continue;
+          }
           polys->GetCellAtId(i, scratch);
           original.resize(scratch->GetNumberOfIds());
           for (vtkIdType k = 0; k < scratch->GetNumberOfIds(); ++k)
@@ -599,48 +637,36 @@ vtkSmartPointer<vtkPolyData> MixedDimensionSurface(vtkUnstructuredGrid* grid)
           }
           const vtkIdType f =
             faces.Find(static_cast<vtkIdType>(original.size()), original.data(), sorted);
-          source[i] = f >= 0 && cover[f] >= 0 ? cover[f] : c;
+          source[i] = f >= 0 ? cover[f] : -1;
+        }
+      });
+    vtkCellData* outCells = surface->GetCellData();
+    vtkCellData* inCells = grid->GetCellData();
+    for (int a = 0; a < outCells->GetNumberOfArrays(); ++a)
+    {
+      vtkAbstractArray* out = outCells->GetAbstractArray(a);
+      vtkAbstractArray* in = out->GetName() ? inCells->GetAbstractArray(out->GetName()) : nullptr;
+      if (!in || in->GetNumberOfComponents() != out->GetNumberOfComponents())
+      {
+        continue;
+      }
+      // A deep copy first: the output's arrays may be shared with the input's.
+      vtkSmartPointer<vtkAbstractArray> copy =
+        vtkSmartPointer<vtkAbstractArray>::Take(out->NewInstance());
+      copy->DeepCopy(out);
+      for (vtkIdType i = 0; i < static_cast<vtkIdType>(source.size()); ++i)
+      {
+        if (source[i] >= 0)
+        {
+          copy->SetTuple(before + i, source[i], in);
         }
       }
-    });
-
-  vtkNew<vtkIdList> dataIds;
-  dataIds->Allocate(polyCount + extracted->GetNumberOfStrips());
-  std::vector<unsigned char> keep(polyCount);
-  for (vtkIdType i = 0; i < polyCount; ++i)
-  {
-    keep[i] = source[i] >= 0;
-  }
-  vtkNew<vtkIdList> unused;
-  vtkSmartPointer<vtkCellArray> keptPolys = KeepCells(polys, keep, 0, unused);
-  for (vtkIdType i = 0; i < polyCount; ++i)
-  {
-    if (keep[i])
-    {
-      dataIds->InsertNextId(source[i]);
+      outCells->AddArray(copy);
     }
   }
-  // Strips come from 2D strip cells only; a strip is kept unless it is an interior copy.
-  vtkCellArray* strips = extracted->GetStrips();
-  std::vector<unsigned char> keepStrip(strips->GetNumberOfCells());
-  for (vtkIdType i = 0; i < strips->GetNumberOfCells(); ++i)
-  {
-    const vtkIdType c = cellIds->GetValue(before + polyCount + i);
-    keepStrip[i] = kind[c] != InteriorFace && kind[c] != OnBoundaryFace;
-  }
-  vtkSmartPointer<vtkCellArray> keptStrips = KeepCells(strips, keepStrip, 0, unused);
-  for (vtkIdType i = 0; i < strips->GetNumberOfCells(); ++i)
-  {
-    if (keepStrip[i])
-    {
-      dataIds->InsertNextId(cellIds->GetValue(before + polyCount + i));
-    }
-  }
-
-  vtkSmartPointer<vtkPolyData> surface =
-    NewSurface(extracted, keptPolys, keptStrips, grid->GetCellData(), dataIds);
+  surface->GetCellData()->RemoveArray(CellIdsName);
   surface->GetPointData()->RemoveArray(PointIdsName);
-  return WithoutUnusedPoints(surface);
+  return surface;
 }
 }
 

@@ -13,6 +13,7 @@
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticCleanPolyData.h"
+#include "vtkToonRemoveDuplicateFaces.h"
 #include "vtkTriangleFilter.h"
 #include "vtkTrivialProducer.h"
 #include "vtkWeakPointer.h"
@@ -60,10 +61,11 @@ struct vtkToonOutlineActor::Internals
   vtkNew<vtkMatrix4x4> Followed;
 
   // Topology stages: drop arrays, triangulate, merge coincident points (skipped for a
-  // topology input, which is merged already).
+  // topology input, which is merged already), remove coincident copies of a face.
   vtkNew<vtkPassSelectedArrays> DropArrays;
   vtkNew<vtkTriangleFilter> Triangulate;
   vtkNew<vtkStaticCleanPolyData> Merge;
+  vtkNew<vtkToonRemoveDuplicateFaces> Unique;
   vtkSmartPointer<vtkAlgorithmOutput> TopologyInput;
   vtkSmartPointer<vtkTrivialProducer> TopologyProducer;
   bool WarnedNotPolyData = false;
@@ -209,8 +211,14 @@ void vtkToonOutlineActor::SetTopologyInputData(vtkPolyData* surface)
 vtkAlgorithmOutput* vtkToonOutlineActor::GetTopologyPort()
 {
   Internals& internal = *this->Internal;
-  return internal.TopologyInput ? internal.Triangulate->GetOutputPort()
-                                : internal.Merge->GetOutputPort();
+  vtkAlgorithmOutput* merged = internal.TopologyInput ? internal.Triangulate->GetOutputPort()
+                                                      : internal.Merge->GetOutputPort();
+  if (internal.Unique->GetNumberOfInputConnections(0) == 0 ||
+    internal.Unique->GetInputConnection(0, 0) != merged)
+  {
+    internal.Unique->SetInputConnection(merged);
+  }
+  return internal.Unique->GetOutputPort();
 }
 
 //------------------------------------------------------------------------------

@@ -15,8 +15,11 @@
  *   triangles) and merged on coordinates alone (vtkStaticCleanPolyData, tolerance 0), so a
  *   surface whose normals were split at sharp edges shows no false borders there. A
  *   topology surface computed elsewhere, such as port 1 of vtkToonSurfaceFilter, can be
- *   given instead (SetTopologyInputConnection()); it is only triangulated. These stages run
- *   when the surface changes, never when the camera moves.
+ *   given instead (SetTopologyInputConnection()); it is only triangulated. Either way,
+ *   coincident copies of a face (same points, any winding) are then removed
+ *   (vtkToonRemoveDuplicateFaces, a shallow copy when there are none), so that an edge is
+ *   non-manifold only where three or more distinct faces meet. These stages run when the
+ *   surface changes, never when the camera moves.
  * - Its width in pixels is GetWidthMapping()->Evaluate(distance), the distance measured
  *   from the camera to the shaded actor's ReferencePoint, as the painter measures it: the
  *   same vtkToonDistanceMapping that turns distance into band counts, so near outlines are

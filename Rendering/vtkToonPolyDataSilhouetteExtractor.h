@@ -18,6 +18,11 @@
  *   number of cameras. vtkToonSilhouetteActor keeps each renderer's lines itself, so a
  *   still camera runs nothing.
  *
+ * Polygons are counted as given: an edge of three or more polygons is non-manifold, so a
+ * face and its coincident copy would make their edges non-manifold. The outline actors'
+ * topology stage (vtkToonOutlineActor) and vtkToonSurfaceFilter remove such copies before
+ * this stage; an extractor used on its own needs input without them.
+ *
  * Degenerate polygons have no normal: they are never on a silhouette or a crease, and they
  * count as neighbours, so that their edges are not borders either.
  */

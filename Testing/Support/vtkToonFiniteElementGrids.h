@@ -132,14 +132,15 @@ inline vtkSmartPointer<vtkUnstructuredGrid> MakeBlock(Cells cells, const Block& 
         {
           c[b] = block.Point(i + (b & 1), j + (b >> 1 & 1), k + (b >> 2 & 1));
         }
-        const bool hex = cells == Cells::Hexahedra ||
-          (cells == Cells::HexahedraAndWedges && (i + j) % 2 == 0);
+        const bool hex =
+          cells == Cells::Hexahedra || (cells == Cells::HexahedraAndWedges && (i + j) % 2 == 0);
         if (cells == Cells::Tetrahedra)
         {
           // Kuhn's six tetrahedra along the diagonal from corner 0 to corner 7: the face
           // diagonals agree between neighbouring cubes, so the mesh is conforming.
-          const int axes[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 },
-            { 2, 0, 1 }, { 2, 1, 0 } };
+          const int axes[6][3] = {
+            { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 }, { 2, 1, 0 }
+          };
           for (const auto& a : axes)
           {
             vtkIdType t[4] = { c[0], c[1 << a[0]], c[(1 << a[0]) | (1 << a[1])], c[7] };
@@ -152,20 +153,15 @@ inline vtkSmartPointer<vtkUnstructuredGrid> MakeBlock(Cells cells, const Block& 
         }
         else if (hex)
         {
-          detail::Insert(grid,
-            VTK_HEXAHEDRON,
-            { c[0], c[1], c[3], c[2], c[4], c[5], c[7], c[6] },
-            material,
-            0);
+          detail::Insert(
+            grid, VTK_HEXAHEDRON, { c[0], c[1], c[3], c[2], c[4], c[5], c[7], c[6] }, material, 0);
         }
         else
         {
           // Two wedges, the square split along its (0, 3) diagonal; the base triangle is
           // wound so that its normal points away from the top one.
-          detail::Insert(
-            grid, VTK_WEDGE, { c[0], c[3], c[1], c[4], c[7], c[5] }, material, 0);
-          detail::Insert(
-            grid, VTK_WEDGE, { c[0], c[2], c[3], c[4], c[6], c[7] }, material, 0);
+          detail::Insert(grid, VTK_WEDGE, { c[0], c[3], c[1], c[4], c[7], c[5] }, material, 0);
+          detail::Insert(grid, VTK_WEDGE, { c[0], c[2], c[3], c[4], c[6], c[7] }, material, 0);
         }
       }
     }
@@ -228,11 +224,8 @@ inline vtkIdType AddFaceCells(vtkUnstructuredGrid* grid, bool boundary, bool int
     std::vector<vtkIdType> ids = use.Points;
     std::rotate(ids.begin(), ids.begin() + 1, ids.end());
     std::reverse(ids.begin(), ids.end());
-    detail::Insert(grid,
-      ids.size() == 3 ? VTK_TRIANGLE : VTK_QUAD,
-      ids,
-      0,
-      onBoundary ? 1 + use.Axis : 10);
+    detail::Insert(
+      grid, ids.size() == 3 ? VTK_TRIANGLE : VTK_QUAD, ids, 0, onBoundary ? 1 + use.Axis : 10);
     ++added;
   }
   return added;
@@ -262,8 +255,8 @@ inline vtkIdType AddCurvesAndCorners(vtkUnstructuredGrid* grid, const Block& blo
   return added;
 }
 
-/// A flat plate of n x n unit quads in the plane x = x0, from (y, z) = (0, 0), with points of
-/// its own. Returns the number of quads.
+/// A flat plate of n x n unit quads in the plane z = 1.5, from (x, y) = (x0, 0), with points
+/// of its own. Returns the number of quads.
 inline vtkIdType AddShell(vtkUnstructuredGrid* grid, double x0, int n)
 {
   vtkPoints* points = grid->GetPoints();
@@ -272,7 +265,7 @@ inline vtkIdType AddShell(vtkUnstructuredGrid* grid, double x0, int n)
   {
     for (int j = 0; j <= n; ++j)
     {
-      points->InsertNextPoint(x0, j, k);
+      points->InsertNextPoint(x0 + j, k, 1.5);
     }
   }
   auto id = [&](int j, int k) { return first + j + (n + 1) * k; };

@@ -126,13 +126,13 @@ void TestBlocks(toon_test::Status& status)
 {
   // 4 x 3 x 3 cubes: 2 (12 + 12 + 9) = 66 boundary squares, 132 triangles, and
   // 5 x 4 x 4 - 3 x 2 x 2 = 68 boundary points.
-  for (Cells cells : { Cells::Tetrahedra, Cells::Hexahedra, Cells::Wedges,
-         Cells::HexahedraAndWedges })
+  for (Cells cells :
+    { Cells::Tetrahedra, Cells::Hexahedra, Cells::Wedges, Cells::HexahedraAndWedges })
   {
     const std::string name = cells == Cells::Tetrahedra ? "tetrahedra"
-      : cells == Cells::Hexahedra                      ? "hexahedra"
-      : cells == Cells::Wedges                         ? "wedges"
-                                                       : "hexahedra and wedges";
+      : cells == Cells::Hexahedra                       ? "hexahedra"
+      : cells == Cells::Wedges                          ? "wedges"
+                                                        : "hexahedra and wedges";
     auto volume = toonfem::MakeBlock(cells);
     const Surfaces reference = Run(volume);
     status.Equal(reference.TopologyTriangles, 132, name + " alone: topology triangles");
