@@ -20,6 +20,8 @@ target_link_libraries(ToonRenderMakeTestData
     VTK::IOPLY
     VTK::IOXML
     VTK::vtksys)
+target_include_directories(ToonRenderMakeTestData
+  PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Support")
 
 add_executable(ToonRenderTestDriver ToonRenderTestDriver.cxx)
 target_link_libraries(ToonRenderTestDriver

@@ -14,6 +14,10 @@
 //   cylinder.ply   vtkPLYWriter (binary), a cylinder with per-vertex colours
 //   sphere.obj     vtkOBJWriter, a sphere with normals
 //   icosahedron.off  by hand, the 12 vertices and 20 faces of vtkPlatonicSolidSource
+//   fem.vtk        vtkUnstructuredGridWriter (ASCII), a finite-element export: tetrahedra of
+//                  two materials, their boundary triangles, the interface triangles, lines
+//                  along edges and vertices at corners (vtkToonFiniteElementGrids.h)
+//   fem-volume.vtk the same tetrahedra alone, the reference fem.vtk must look like
 //
 // Bad files: truncated.vtp (ASCII XML cut in half), truncated.vtk (cut in half),
 // truncated.stl (a binary STL whose header counts more triangles than follow), corrupt.ply
@@ -21,6 +25,8 @@
 // garbage.vtu (bytes that are not XML), wrongtype.vtp (image data in a .vtp), empty.vtp and
 // empty.vtk (no points), points.vtp (points and vertex cells only), lines.vtp (lines only),
 // model.xyz (an unknown extension) and nothing.stl (0 bytes).
+#include "vtkToonFiniteElementGrids.h"
+
 #include "vtkCell.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -53,6 +59,7 @@
 #include "vtkTriangleFilter.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkUnstructuredGridWriter.h"
 #include "vtkXMLImageDataWriter.h"
 #include "vtkXMLMultiBlockDataWriter.h"
 #include "vtkXMLPolyDataWriter.h"
@@ -340,6 +347,16 @@ void WriteGoodFiles()
     off += "\n";
   }
   WriteText("icosahedron.off", off);
+
+  vtkNew<vtkUnstructuredGridWriter> fem;
+  auto exported = toonfem::MakeBlock(toonfem::Cells::Tetrahedra);
+  toonfem::AddFaceCells(exported, true, true);
+  toonfem::AddCurvesAndCorners(exported);
+  fem->SetInputData(exported);
+  Write(fem.Get(), "fem.vtk");
+  vtkNew<vtkUnstructuredGridWriter> femVolume;
+  femVolume->SetInputData(toonfem::MakeBlock(toonfem::Cells::Tetrahedra));
+  Write(femVolume.Get(), "fem-volume.vtk");
 }
 
 void WriteBadFiles()

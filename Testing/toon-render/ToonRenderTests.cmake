@@ -60,6 +60,23 @@ toon_render_test(vtk-grid RENDER BASELINE
   CHECKS ${one_actor}
     "actors.0.dataType == 'vtkUnstructuredGrid'" "the legacy binary file holds an unstructured grid"
     "actors.0.levels >= actors.0.bands" "the ball shows every band")
+# A finite-element export (legacy ASCII): tetrahedra with their boundary triangles, an
+# interface between two materials stored as triangles, lines and vertices. It must look like
+# the tetrahedra alone (fem-volume.vtk): the same triangles, the same outline pixel count
+# (the two tests check the same number), and the baseline is the same picture.
+set(fem_view --azimuth 30 --elevation 25)
+toon_render_test(vtk-fem RENDER BASELINE
+  ARGS @DATA@/fem.vtk -o @OUT@ ${small} ${fem_view}
+  CHECKS ${one_actor}
+    "actors.0.dataType == 'vtkUnstructuredGrid'" "the legacy ASCII file holds an unstructured grid"
+    "actors.0.triangles == 132" "each of the 66 boundary squares is drawn once, as 2 triangles: no copy, no interface"
+    "actors.0.outlinePixels == 3440" "as many outline pixels as the tetrahedra alone: no line along a boundary triangle's edge"
+    "actors.0.levels >= 3" "three faces in three shades")
+toon_render_test(vtk-fem-volume RENDER
+  ARGS @DATA@/fem-volume.vtk -o @OUT@ ${small} ${fem_view}
+  CHECKS ${one_actor}
+    "actors.0.triangles == 132" "the tetrahedra's outer surface: 66 squares"
+    "actors.0.outlinePixels == 3440" "the outline pixel count vtk-fem must match")
 toon_render_test(stl RENDER BASELINE
   ARGS @DATA@/teapot.stl -o @OUT@ ${small}
   CHECKS ${one_actor}
