@@ -10,6 +10,7 @@
 #include "vtkCellTypes.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
+#include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetSurfaceFilter.h"
@@ -19,6 +20,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -36,6 +38,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <numeric>
 #include <vector>
 
@@ -426,6 +429,83 @@ bool RemoveDuplicates(vtkSmartPointer<vtkPolyData>& triangles, vtkSmartPointer<v
   triangles = NewSurface(triangles, keptTriangles, nullptr, triangles->GetCellData(), triangleIds);
   merged = NewSurface(merged, keptMerged, nullptr, merged->GetCellData(), mergedIds);
   return true;
+}
+
+/**
+ * Replaces the point normals of triangles (one normal per point, the points already split at
+ * sharp edges by vtkPolyDataNormals) by the sum of the incident triangles' unit normals, each
+ * weighted by the triangle's angle at that point (Thuermer and Wuethrich). vtkPolyDataNormals
+ * counts each triangle once, so a point that two triangles of one flat quad share leans
+ * towards that quad; with angle weights the two halves count as the whole quad does, and the
+ * normal no longer depends on which diagonal cut the quad. Triangles with no area add
+ * nothing; a point they alone use keeps its normal.
+ */
+void WeightNormalsByAngle(vtkPolyData* triangles)
+{
+  vtkDataArray* normals = triangles->GetPointData()->GetNormals();
+  vtkPoints* points = triangles->GetPoints();
+  vtkCellArray* polys = triangles->GetPolys();
+  if (!normals || !points || normals->GetNumberOfComponents() != 3)
+  {
+    return;
+  }
+  const vtkIdType count = triangles->GetNumberOfPoints();
+  std::vector<double> sum(3 * count, 0.0);
+  auto cells = vtk::TakeSmartPointer(polys->NewIterator());
+  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
+  {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    cells->GetCurrentCell(npts, pts);
+    if (npts != 3)
+    {
+      continue;
+    }
+    double p[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      points->GetPoint(pts[k], p[k]);
+    }
+    double e[3][3]; // e[k]: from corner k to corner k + 1
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        e[k][c] = p[(k + 1) % 3][c] - p[k][c];
+      }
+    }
+    double n[3];
+    vtkMath::Cross(e[0], e[1], n);
+    if (vtkMath::Normalize(n) <= 0.0)
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      // The angle at corner k, between the edges to corners k + 1 and k - 1.
+      const double* out = e[k];
+      const double* in = e[(k + 2) % 3];
+      double cross[3];
+      vtkMath::Cross(out, in, cross);
+      const double angle = std::atan2(vtkMath::Norm(cross), -vtkMath::Dot(out, in));
+      for (int c = 0; c < 3; ++c)
+      {
+        sum[3 * pts[k] + c] += angle * n[c];
+      }
+    }
+  }
+  vtkSmartPointer<vtkDataArray> weighted =
+    vtkSmartPointer<vtkDataArray>::Take(normals->NewInstance());
+  weighted->DeepCopy(normals);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    double* v = sum.data() + 3 * i;
+    if (vtkMath::Normalize(v) > 0.0)
+    {
+      weighted->SetTuple(i, v);
+    }
+  }
+  triangles->GetPointData()->SetNormals(weighted);
 }
 
 // Names of the id arrays that the mixed-dimension path asks vtkDataSetSurfaceFilter for;
@@ -882,6 +962,10 @@ void vtkToonSurfaceFilter::ProcessLeaf(vtkDataSet* input,
     normals->ComputeCellNormalsOff();
     normals->Update();
     shading->ShallowCopy(normals->GetOutput());
+    if (this->AngleWeightedNormals)
+    {
+      WeightNormalsByAngle(shading);
+    }
   }
   else
   {
@@ -897,4 +981,5 @@ void vtkToonSurfaceFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Splitting: " << (this->Splitting ? "On" : "Off") << "\n";
   os << indent << "ComputeNormals: " << (this->ComputeNormals ? "On" : "Off") << "\n";
   os << indent << "AutoOrientNormals: " << (this->AutoOrientNormals ? "On" : "Off") << "\n";
+  os << indent << "AngleWeightedNormals: " << (this->AngleWeightedNormals ? "On" : "Off") << "\n";
 }

@@ -138,6 +138,21 @@ public:
 
   ///@{
   /**
+   * Whether each triangle adds to the shading surface's point normals in proportion to its
+   * angle at the point (on) or counts once, as vtkPolyDataNormals has it (off). Angle weights
+   * make a normal independent of how polygons were cut into triangles: on a coarse mesh of
+   * quads (the sides of wedges and hexahedra) a point shared by both halves of a quad no longer
+   * leans towards that quad, which bends band boundaries into zig-zags along the diagonals.
+   * The splitting at FeatureAngle is the same either way. Used only when ComputeNormals is on;
+   * the topology surface's averaged normals are not affected. Default on.
+   */
+  vtkSetMacro(AngleWeightedNormals, vtkTypeBool);
+  vtkGetMacro(AngleWeightedNormals, vtkTypeBool);
+  vtkBooleanMacro(AngleWeightedNormals, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
    * The two outputs: GetOutput(ShadingSurfacePort) and GetOutput(TopologySurfacePort).
    */
   vtkPolyData* GetShadingSurface();
@@ -163,6 +178,7 @@ protected:
   vtkTypeBool Splitting = 1;
   vtkTypeBool ComputeNormals = 1;
   vtkTypeBool AutoOrientNormals = 0;
+  vtkTypeBool AngleWeightedNormals = 1;
 
 private:
   vtkToonSurfaceFilter(const vtkToonSurfaceFilter&) = delete;

@@ -146,6 +146,9 @@ void Scene::AddActor(const Input& input)
     input.Surface->GetOutputPort(vtkToonSurfaceFilter::ShadingSurfacePort));
   item->Mapper->ScalarVisibilityOff();
   item->Actor->SetMapper(item->Mapper);
+  // VTK's default Gouraud interpolation: VTK's OpenGL2 mapper lights every fragment with the
+  // interpolated normal, so Phong gives the same picture (TestToonCoarseShellShading). Straight
+  // band boundaries on coarse meshes come from the surface filter's angle-weighted normals.
   vtkProperty* property = item->Actor->GetProperty();
   Vector3 color = ParseColor("--color", this->Opts.Color);
   property->SetColor(color.data());

@@ -283,7 +283,7 @@ inline vtkIdType AddShell(vtkUnstructuredGrid* grid, double x0, int n)
 /**
  * A thick half cylinder shell around the z axis (radii 1 and 1.25, angle 0 to 180 degrees,
  * height 2) cut into `segments` x `layers` cells of two wedges each: the cross-section's
- * quads are split along alternating diagonals and swept along z.
+ * quads are split along diagonals that alternate from segment to segment, and swept along z.
  */
 inline vtkSmartPointer<vtkUnstructuredGrid> MakeCylinderShell(int segments, int layers)
 {
@@ -310,18 +310,18 @@ inline vtkSmartPointer<vtkUnstructuredGrid> MakeCylinderShell(int segments, int 
     for (int s = 0; s < segments; ++s)
     {
       const vtkIdType q[4] = { id(s, 0, k), id(s + 1, 0, k), id(s + 1, 1, k), id(s, 1, k) };
-      const int split = (s + k) % 2;
+      const int split = s % 2; // the same in every layer, so the layers conform
       const std::array<std::array<int, 3>, 2> triangles = split
         ? std::array<std::array<int, 3>, 2>{ { { 0, 1, 2 }, { 0, 2, 3 } } }
         : std::array<std::array<int, 3>, 2>{ { { 0, 1, 3 }, { 1, 2, 3 } } };
       for (const auto& t : triangles)
       {
-        // The cross-section triangles run counter-clockwise seen from +z; a wedge's base
-        // is wound the other way, so the base is (t0, t2, t1).
+        // q runs clockwise seen from +z, and so do its triangles: a wedge base whose normal
+        // points away from the top triangle, as VTK wants it.
         const vtkIdType up = 2 * (segments + 1);
         detail::Insert(grid,
           VTK_WEDGE,
-          { q[t[0]], q[t[2]], q[t[1]], q[t[0]] + up, q[t[2]] + up, q[t[1]] + up },
+          { q[t[0]], q[t[1]], q[t[2]], q[t[0]] + up, q[t[1]] + up, q[t[2]] + up },
           1,
           0);
       }
