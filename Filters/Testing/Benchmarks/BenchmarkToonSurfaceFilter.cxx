@@ -1,11 +1,15 @@
 // vtkToonSurfaceFilter against what plain VTK does for one shading surface
-// (vtkDataSetSurfaceFilter + vtkPolyDataNormals) on the same sphere, and their ratio.
+// (vtkDataSetSurfaceFilter + vtkPolyDataNormals) on the same input, and their ratio.
 //
-// Usage: BenchmarkToonSurfaceFilter [--resolution=N] [Google Benchmark options]
+// Usage: BenchmarkToonSurfaceFilter [--resolution=N | --volume=M] [Google Benchmark options]
 // N (default 1000) is the sphere's theta and phi resolution: about 2 N^2 triangles.
+// --volume=M takes a pure-volume unstructured grid instead: M x M x M hexahedra (the
+// finite-element path's cost on grids that need none of it).
 
+#include "vtkToonFiniteElementGrids.h"
 #include "vtkToonSurfaceFilter.h"
 
+#include "vtkDataSet.h"
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
@@ -23,7 +27,7 @@
 
 namespace
 {
-vtkNew<vtkPolyData> Input;
+vtkSmartPointer<vtkDataSet> Input;
 
 void BM_ToonSurfaceFilter(benchmark::State& state)
 {
@@ -34,7 +38,7 @@ void BM_ToonSurfaceFilter(benchmark::State& state)
     filter->Update();
     benchmark::DoNotOptimize(filter->GetTopologySurface()->GetNumberOfPoints());
   }
-  state.counters["triangles"] = static_cast<double>(Input->GetNumberOfPolys());
+  state.counters["cells"] = static_cast<double>(Input->GetNumberOfCells());
 }
 
 void BM_PlainVTK(benchmark::State& state)
@@ -48,7 +52,7 @@ void BM_PlainVTK(benchmark::State& state)
     normals->Update();
     benchmark::DoNotOptimize(normals->GetOutput()->GetNumberOfPoints());
   }
-  state.counters["triangles"] = static_cast<double>(Input->GetNumberOfPolys());
+  state.counters["cells"] = static_cast<double>(Input->GetNumberOfCells());
 }
 
 BENCHMARK(BM_ToonSurfaceFilter)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -78,6 +82,7 @@ public:
 int main(int argc, char** argv)
 {
   int resolution = 1000;
+  int volume = 0;
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i)
   {
@@ -86,16 +91,30 @@ int main(int argc, char** argv)
       resolution = std::atoi(argv[i] + 13);
       continue;
     }
+    if (std::strncmp(argv[i], "--volume=", 9) == 0)
+    {
+      volume = std::atoi(argv[i] + 9);
+      continue;
+    }
     args.push_back(argv[i]);
   }
   int count = static_cast<int>(args.size());
   benchmark::Initialize(&count, args.data());
 
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetThetaResolution(resolution);
-  sphere->SetPhiResolution(resolution);
-  sphere->Update();
-  Input->ShallowCopy(sphere->GetOutput());
+  if (volume > 0)
+  {
+    toonfem::Block block;
+    block.Nx = block.Ny = block.Nz = volume;
+    Input = toonfem::MakeBlock(toonfem::Cells::Hexahedra, block);
+  }
+  else
+  {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetThetaResolution(resolution);
+    sphere->SetPhiResolution(resolution);
+    sphere->Update();
+    Input = sphere->GetOutput();
+  }
 
   RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
@@ -104,8 +123,8 @@ int main(int argc, char** argv)
   if (toon != reporter.RealTimes.end() && plain != reporter.RealTimes.end() && plain->second > 0)
   {
     std::cout << "vtkToonSurfaceFilter / (vtkDataSetSurfaceFilter + vtkPolyDataNormals) on "
-              << Input->GetNumberOfPolys() << " triangles: " << toon->second / plain->second
-              << std::endl;
+              << Input->GetNumberOfCells() << " " << (volume > 0 ? "hexahedra" : "triangles")
+              << ": " << toon->second / plain->second << std::endl;
   }
   benchmark::Shutdown();
   return EXIT_SUCCESS;

@@ -15,3 +15,5 @@ target_link_libraries(BenchmarkToonSurfaceFilter
     VTK::FiltersGeometry
     VTK::FiltersSources
     benchmark::benchmark)
+target_include_directories(BenchmarkToonSurfaceFilter
+  PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Support")
