@@ -528,18 +528,38 @@ enum SurfaceCellClass : unsigned char
  */
 vtkSmartPointer<vtkPolyData> MixedDimensionSurface(vtkUnstructuredGrid* grid)
 {
-  // The dimension of each cell type present, from one prototype cell per type.
-  vtkNew<vtkCellTypes> types;
-  grid->GetCellTypes(types);
-  std::array<signed char, VTK_NUMBER_OF_CELL_TYPES> dimension;
+  // The dimension of each cell type present, from one prototype cell per type. The types
+  // array is read directly: one byte per cell, and the same call in VTK 9.1 and 9.2.
+  vtkUnsignedCharArray* cellTypes = grid->GetCellTypesArray();
+  if (!cellTypes)
+  {
+    return nullptr;
+  }
+  // Indexed by any byte, so that an unknown type reads as dimension -1 (left to
+  // vtkDataSetSurfaceFilter).
+  constexpr int TypeCount = 256;
+  std::array<bool, TypeCount> present{};
+  const unsigned char* typeOf = cellTypes->GetPointer(0);
+  for (vtkIdType c = 0; c < cellTypes->GetNumberOfValues(); ++c)
+  {
+    present[typeOf[c]] = true;
+  }
+  std::array<signed char, TypeCount> dimension;
   dimension.fill(-1);
-  std::array<vtkSmartPointer<vtkCell>, VTK_NUMBER_OF_CELL_TYPES> prototype;
+  std::array<vtkSmartPointer<vtkCell>, TypeCount> prototype;
   bool has3D = false;
   bool has2D = false;
-  for (vtkIdType t = 0; t < types->GetNumberOfTypes(); ++t)
+  for (int type = 0; type < VTK_NUMBER_OF_CELL_TYPES; ++type)
   {
-    const unsigned char type = types->GetCellType(t);
+    if (!present[type] || type == VTK_EMPTY_CELL)
+    {
+      continue;
+    }
     prototype[type] = vtkSmartPointer<vtkCell>::Take(vtkGenericCell::InstantiateCell(type));
+    if (!prototype[type])
+    {
+      continue;
+    }
     dimension[type] = static_cast<signed char>(prototype[type]->GetCellDimension());
     has3D |= dimension[type] == 3;
     has2D |= dimension[type] == 2;
