@@ -10,6 +10,7 @@
 // - an interface stored between two materials does not appear: no BoundaryId 10 triangle;
 // - a shell next to a volume is kept, with its border;
 // - lines and vertices are left out of both surfaces;
+// - quadratic triangles on a quadratic tetrahedron's faces go (its tessellated faces stay);
 // - the same holds after writing the grid to .vtu and legacy .vtk and reading it back;
 // - vtkToonRemoveDuplicateFaces drops the copies of a face (any winding), and the surface
 //   filter on poly data holding a surface twice gives it once.
@@ -24,9 +25,11 @@
 #include "vtkCellData.h"
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkFeatureEdges.h"
+#include "vtkGenericCell.h"
 #include "vtkIdList.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSphereSource.h"
 #include "vtkUnstructuredGrid.h"
@@ -196,6 +199,45 @@ void TestLinesAndVertices(toon_test::Status& status)
   CheckSame(status, Run(grid), reference, "hexahedra with lines and vertices");
 }
 
+void TestNonlinear(toon_test::Status& status)
+{
+  // One quadratic tetrahedron, and the same with its four faces as quadratic triangles: the
+  // copies go and the tetrahedron's tessellated faces stay.
+  auto volume = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> points;
+  const double corners[4][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+  for (const auto& p : corners)
+  {
+    points->InsertNextPoint(p);
+  }
+  // Edge midpoints in vtkQuadraticTetra's order: (0,1) (1,2) (2,0) (0,3) (1,3) (2,3).
+  const int edges[6][2] = { { 0, 1 }, { 1, 2 }, { 2, 0 }, { 0, 3 }, { 1, 3 }, { 2, 3 } };
+  for (const auto& e : edges)
+  {
+    points->InsertNextPoint(0.5 * (corners[e[0]][0] + corners[e[1]][0]),
+      0.5 * (corners[e[0]][1] + corners[e[1]][1]),
+      0.5 * (corners[e[0]][2] + corners[e[1]][2]));
+  }
+  volume->SetPoints(points);
+  const vtkIdType tet[10] = { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9 };
+  volume->InsertNextCell(VTK_QUADRATIC_TETRA, 10, tet);
+  const Surfaces reference = Run(volume);
+
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  grid->DeepCopy(volume);
+  vtkNew<vtkGenericCell> cell;
+  volume->GetCell(0, cell);
+  for (int f = 0; f < cell->GetNumberOfFaces(); ++f)
+  {
+    vtkIdList* ids = cell->GetFace(f)->GetPointIds();
+    grid->InsertNextCell(VTK_QUADRATIC_TRIANGLE, ids->GetNumberOfIds(), ids->GetPointer(0));
+  }
+  status.Equal(grid->GetNumberOfCells(), 5, "quadratic: a tetrahedron and its 4 faces");
+  const Surfaces got = Run(grid);
+  status.Check(reference.TopologyTriangles >= 4, "quadratic: the tetrahedron alone has a surface");
+  CheckSame(status, got, reference, "quadratic tetrahedron with quadratic boundary triangles");
+}
+
 void TestFiles(toon_test::Status& status, const std::string& directory)
 {
   auto volume = toonfem::MakeBlock(Cells::Tetrahedra);
@@ -296,6 +338,7 @@ int TestToonSurfaceFilterMixedDimensions(int argc, char* argv[])
   TestInterfaceOnly(status);
   TestShell(status);
   TestLinesAndVertices(status);
+  TestNonlinear(status);
   TestFiles(status, toon_test::TemporaryDirectory(argc, argv));
   TestDuplicatePolyData(status);
   return status.Result();
