@@ -10,6 +10,8 @@ packages="
   libvtk9-dev
   libglm-dev
   libgtest-dev
+  libcli11-dev
+  ffmpeg
   libbenchmark-dev
   xvfb
   xauth

@@ -1,8 +1,15 @@
 # toon-render: any dataset file to a cel-shaded picture (README.md, section toon-render).
 find_package(Threads REQUIRED)
+# CLI11 (Debian's libcli11-dev, header only) parses the command line.
+find_package(CLI11 CONFIG REQUIRED)
+# The .ogv movies of --frames; only toon-render needs this VTK module, so it is asked for
+# here and not among the project's VTK components.
+find_package(VTK REQUIRED COMPONENTS IOOggTheora)
 
 add_executable(toon-render
   toon-render.cxx
+  ToonRenderCameraPath.cxx
+  ToonRenderCameraPath.h
   ToonRenderColorMaps.cxx
   ToonRenderColorMaps.h
   ToonRenderCrashGuard.cxx
@@ -10,12 +17,12 @@ add_executable(toon-render
   ToonRenderError.h
   ToonRenderFileChecks.cxx
   ToonRenderFileChecks.h
+  ToonRenderFrameWriter.cxx
+  ToonRenderFrameWriter.h
   ToonRenderLayout.cxx
   ToonRenderLayout.h
   ToonRenderLoader.cxx
   ToonRenderLoader.h
-  ToonRenderOptionTable.cxx
-  ToonRenderOptionTable.h
   ToonRenderOptionValues.cxx
   ToonRenderOptionValues.h
   ToonRenderOptions.cxx
@@ -38,6 +45,7 @@ set(toon_render_vtk_modules
   VTK::CommonExecutionModel
   VTK::IOGeometry
   VTK::IOImage
+  VTK::IOOggTheora
   VTK::IOLegacy
   VTK::IOPLY
   VTK::IOXML
@@ -52,6 +60,7 @@ target_link_libraries(toon-render
     ToonVTK::FiltersToon
     ToonVTK::RenderingToon
     ${toon_render_vtk_modules}
+    CLI11::CLI11
     Threads::Threads
     ${CMAKE_DL_LIBS})
 

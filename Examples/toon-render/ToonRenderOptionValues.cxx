@@ -11,10 +11,82 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <sstream>
 
 namespace toonrender
 {
+namespace
+{
+/// Says why a text is no good value ("" when it is one); may rewrite the text.
+using Why = std::function<std::string(std::string&)>;
+
+/// A validator with no description of its own (the help text says what the value is), whose
+/// message is "'<value>': <why>".
+CLI::Validator Make(Why why)
+{
+  return CLI::Validator(
+    [why](std::string& text)
+    {
+      const std::string original = text;
+      const std::string reason = why(text);
+      return reason.empty() ? reason : Quote(original) + ": " + reason;
+    },
+    "");
+}
+
+/// Reads a whole text as a finite number.
+bool ReadNumber(const std::string& text, double& value)
+{
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return !text.empty() && end == text.c_str() + text.size() && std::isfinite(value);
+}
+
+/// Reads text "A,B,..." as exactly `n` finite numbers.
+bool ReadNumbers(const std::string& text, std::size_t n, std::vector<double>& values)
+{
+  values.clear();
+  std::istringstream parts(text);
+  std::string part;
+  while (std::getline(parts, part, ','))
+  {
+    double value;
+    if (!ReadNumber(part, value))
+    {
+      return false;
+    }
+    values.push_back(value);
+  }
+  return values.size() == n && (text.empty() || text.back() != ',');
+}
+
+std::string WhyNotColor(const std::string& text)
+{
+  if (!text.empty() && text[0] == '#')
+  {
+    const bool hex = text.size() == 7 &&
+      std::all_of(text.begin() + 1, text.end(), [](unsigned char c) { return std::isxdigit(c); });
+    return hex ? "" : "not a colour #rrggbb";
+  }
+  if (text.find(',') != std::string::npos)
+  {
+    std::vector<double> rgb;
+    if (!ReadNumbers(text, 3, rgb))
+    {
+      return "not three numbers X,Y,Z";
+    }
+    const bool inside = std::all_of(rgb.begin(), rgb.end(), [](double c) { return c >= 0.0 && c <= 1.0; });
+    return inside ? "" : "each of r,g,b must be 0 to 1";
+  }
+  vtkNew<vtkNamedColors> names;
+  return !text.empty() && names->ColorExists(vtksys::SystemTools::LowerCase(text))
+    ? ""
+    : "not a colour name, #rrggbb or r,g,b";
+}
+}
+
+//------------------------------------------------------------------------------
 std::string Show(double value)
 {
   std::ostringstream out;
@@ -25,137 +97,6 @@ std::string Show(double value)
 std::string Show(const Vector3& v)
 {
   return Show(v[0]) + "," + Show(v[1]) + "," + Show(v[2]);
-}
-
-std::string Bad(const std::string& option, const std::string& value, const std::string& why)
-{
-  return option + " " + Quote(value) + ": " + why;
-}
-
-double ParseNumber(const std::string& option, const std::string& text)
-{
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value))
-  {
-    throw Error(Bad(option, text, "not a number"), Error::Usage);
-  }
-  return value;
-}
-
-double ParseNumber(const std::string& option,
-  const std::string& text,
-  double lo,
-  double hi,
-  const std::string& range)
-{
-  const double value = ParseNumber(option, text);
-  if (value < lo || value > hi)
-  {
-    throw Error(Bad(option, text, "must be " + range), Error::Usage);
-  }
-  return value;
-}
-
-double ParsePositive(const std::string& option, const std::string& text)
-{
-  const double value = ParseNumber(option, text);
-  if (value <= 0.0)
-  {
-    throw Error(Bad(option, text, "must be larger than 0"), Error::Usage);
-  }
-  return value;
-}
-
-int ParseInteger(const std::string& option, const std::string& text, int lo, int hi)
-{
-  char* end = nullptr;
-  const long value = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || end != text.c_str() + text.size())
-  {
-    throw Error(Bad(option, text, "not a whole number"), Error::Usage);
-  }
-  if (value < lo || value > hi)
-  {
-    throw Error(Bad(option, text, "must be " + std::to_string(lo) + " to " + std::to_string(hi)),
-      Error::Usage);
-  }
-  return static_cast<int>(value);
-}
-
-Vector3 ParseVector(const std::string& option, const std::string& text)
-{
-  Vector3 v;
-  std::istringstream parts(text);
-  std::string part;
-  int n = 0;
-  while (std::getline(parts, part, ','))
-  {
-    if (n == 3)
-    {
-      n = 4;
-      break;
-    }
-    char* end = nullptr;
-    v[n] = std::strtod(part.c_str(), &end);
-    if (part.empty() || end != part.c_str() + part.size() || !std::isfinite(v[n]))
-    {
-      n = -1;
-      break;
-    }
-    ++n;
-  }
-  if (n != 3)
-  {
-    throw Error(Bad(option, text, "not three numbers X,Y,Z"), Error::Usage);
-  }
-  return v;
-}
-
-void ParseSize(const std::string& option, const std::string& text, int& width, int& height)
-{
-  const std::string lower = vtksys::SystemTools::LowerCase(text);
-  const auto x = lower.find('x');
-  if (x == std::string::npos)
-  {
-    throw Error(Bad(option, text, "not WIDTHxHEIGHT, for example 800x600"), Error::Usage);
-  }
-  const std::string range = "each side must be 1 to " + std::to_string(MaximumImageSide) +
-    " pixels, the most an offscreen framebuffer holds";
-  long sides[2];
-  const std::string parts[2] = { lower.substr(0, x), lower.substr(x + 1) };
-  for (int i = 0; i < 2; ++i)
-  {
-    char* end = nullptr;
-    sides[i] = std::strtol(parts[i].c_str(), &end, 10);
-    if (parts[i].empty() || end != parts[i].c_str() + parts[i].size())
-    {
-      throw Error(Bad(option, text, "not WIDTHxHEIGHT, for example 800x600"), Error::Usage);
-    }
-    if (sides[i] < 1 || sides[i] > MaximumImageSide)
-    {
-      throw Error(Bad(option, text, range), Error::Usage);
-    }
-  }
-  width = static_cast<int>(sides[0]);
-  height = static_cast<int>(sides[1]);
-}
-
-std::string OneOf(const std::string& option,
-  const std::string& text,
-  const std::vector<std::string>& choices)
-{
-  const std::string lower = vtksys::SystemTools::LowerCase(text);
-  if (std::find(choices.begin(), choices.end(), lower) != choices.end())
-  {
-    return lower;
-  }
-  std::string list;
-  for (const auto& choice : choices)
-  {
-    list += (list.empty() ? "" : ", ") + choice;
-  }
-  throw Error(Bad(option, text, "must be one of " + list), Error::Usage);
 }
 
 std::string Join(const std::vector<std::string>& items)
@@ -169,17 +110,170 @@ std::string Join(const std::vector<std::string>& items)
 }
 
 //------------------------------------------------------------------------------
+CLI::Validator Number()
+{
+  return Make(
+    [](std::string& text)
+    {
+      double value;
+      return ReadNumber(text, value) ? "" : "not a number";
+    });
+}
+
+CLI::Validator Number(double lo, double hi, const std::string& range)
+{
+  return Make(
+    [=](std::string& text) -> std::string
+    {
+      double value;
+      if (!ReadNumber(text, value))
+      {
+        return "not a number";
+      }
+      return value < lo || value > hi ? "must be " + range : "";
+    });
+}
+
+CLI::Validator Positive()
+{
+  return Make(
+    [](std::string& text)
+    {
+      double value;
+      return !ReadNumber(text, value) ? "not a number" : value <= 0.0 ? "must be larger than 0" : "";
+    });
+}
+
+CLI::Validator WholeNumber(int lo, int hi)
+{
+  return Make(
+    [=](std::string& text) -> std::string
+    {
+      char* end = nullptr;
+      const long value = std::strtol(text.c_str(), &end, 10);
+      if (text.empty() || end != text.c_str() + text.size())
+      {
+        return "not a whole number";
+      }
+      if (value < lo || value > hi)
+      {
+        return "must be " + std::to_string(lo) + " to " + std::to_string(hi);
+      }
+      text = std::to_string(value); // CLI11 would read "08" as octal
+      return "";
+    });
+}
+
+CLI::Validator Triple()
+{
+  return Make(
+    [](std::string& text)
+    {
+      std::vector<double> values;
+      return ReadNumbers(text, 3, values) ? "" : "not three numbers X,Y,Z";
+    });
+}
+
+CLI::Validator PositivePair()
+{
+  return Make(
+    [](std::string& text)
+    {
+      std::vector<double> values;
+      if (!ReadNumbers(text, 2, values))
+      {
+        return "not two numbers FROM,TO";
+      }
+      return values[0] > 0.0 && values[1] > 0.0 ? "" : "each must be larger than 0";
+    });
+}
+
+CLI::Validator ImageSize()
+{
+  return Make(
+    [](std::string& text) -> std::string
+    {
+      const std::string lower = vtksys::SystemTools::LowerCase(text);
+      const auto x = lower.find('x');
+      const std::string malformed = "not WIDTHxHEIGHT, for example 800x600";
+      if (x == std::string::npos)
+      {
+        return malformed;
+      }
+      const std::string parts[2] = { lower.substr(0, x), lower.substr(x + 1) };
+      for (const auto& part : parts)
+      {
+        char* end = nullptr;
+        const long side = std::strtol(part.c_str(), &end, 10);
+        if (part.empty() || end != part.c_str() + part.size())
+        {
+          return malformed;
+        }
+        if (side < 1 || side > MaximumImageSide)
+        {
+          return "each side must be 1 to " + std::to_string(MaximumImageSide) +
+            " pixels, the most an offscreen framebuffer holds";
+        }
+      }
+      return "";
+    });
+}
+
+CLI::Validator Choice(const std::vector<std::string>& choices)
+{
+  return Make(
+    [choices](std::string& text) -> std::string
+    {
+      const std::string lower = vtksys::SystemTools::LowerCase(text);
+      if (std::find(choices.begin(), choices.end(), lower) == choices.end())
+      {
+        return "must be one of " + Join(choices);
+      }
+      text = lower;
+      return "";
+    });
+}
+
+CLI::Validator Color()
+{
+  return Make([](std::string& text) { return WhyNotColor(text); });
+}
+
+//------------------------------------------------------------------------------
+Vector3 ReadTriple(const std::string& text)
+{
+  std::vector<double> values;
+  ReadNumbers(text, 3, values);
+  values.resize(3, 0.0);
+  return { values[0], values[1], values[2] };
+}
+
+std::array<double, 2> ReadPair(const std::string& text)
+{
+  std::vector<double> values;
+  ReadNumbers(text, 2, values);
+  values.resize(2, 0.0);
+  return { values[0], values[1] };
+}
+
+void ReadImageSize(const std::string& text, int& width, int& height)
+{
+  const std::string lower = vtksys::SystemTools::LowerCase(text);
+  const auto x = lower.find('x');
+  width = std::atoi(lower.substr(0, x).c_str());
+  height = std::atoi(lower.substr(x + 1).c_str());
+}
+
 Vector3 ParseColor(const std::string& option, const std::string& text)
 {
-  Vector3 rgb;
-  if (!text.empty() && text[0] == '#')
+  const std::string why = WhyNotColor(text);
+  if (!why.empty())
   {
-    const bool hex = text.size() == 7 &&
-      std::all_of(text.begin() + 1, text.end(), [](unsigned char c) { return std::isxdigit(c); });
-    if (!hex)
-    {
-      throw Error(Bad(option, text, "not a colour #rrggbb"), Error::Usage);
-    }
+    throw Error(option + " " + Quote(text) + ": " + why, Error::Usage);
+  }
+  if (text[0] == '#')
+  {
+    Vector3 rgb;
     for (int i = 0; i < 3; ++i)
     {
       rgb[i] = std::strtol(text.substr(1 + 2 * i, 2).c_str(), nullptr, 16) / 255.0;
@@ -188,21 +282,10 @@ Vector3 ParseColor(const std::string& option, const std::string& text)
   }
   if (text.find(',') != std::string::npos)
   {
-    rgb = ParseVector(option, text);
-    for (double c : rgb)
-    {
-      if (c < 0.0 || c > 1.0)
-      {
-        throw Error(Bad(option, text, "each of r,g,b must be 0 to 1"), Error::Usage);
-      }
-    }
-    return rgb;
+    return ReadTriple(text);
   }
+  Vector3 rgb;
   vtkNew<vtkNamedColors> names;
-  if (text.empty() || !names->ColorExists(vtksys::SystemTools::LowerCase(text)))
-  {
-    throw Error(Bad(option, text, "not a colour name, #rrggbb or r,g,b"), Error::Usage);
-  }
   names->GetColor(vtksys::SystemTools::LowerCase(text), rgb[0], rgb[1], rgb[2]);
   return rgb;
 }

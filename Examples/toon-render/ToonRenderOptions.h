@@ -1,8 +1,8 @@
 /**
  * toonrender::Options: everything toon-render's command line can set, with its defaults, and
- * ParseOptions(), which fills it or throws a toonrender::Error (exit code Usage) naming the
- * option and the value it could not use. HelpText() is built from the same table as the
- * parser (ToonRenderOptionTable.h), so --help lists every option, each with its default.
+ * ParseOptions(), which fills it (through CLI11) or throws a toonrender::Error (exit code
+ * Usage) naming the option and the value it could not use. HelpText() is made from the same
+ * declarations as the parser, so --help lists every option, each with its default.
  */
 #ifndef ToonRenderOptions_h
 #define ToonRenderOptions_h
@@ -13,6 +13,9 @@
 
 namespace toonrender
 {
+/// The most frames one run renders.
+constexpr int MaximumFrames = 100000;
+
 /// The largest image side toon-render renders: what an offscreen framebuffer holds on common
 /// OpenGL implementations (GL_MAX_RENDERBUFFER_SIZE is 16384 on llvmpipe and most GPUs).
 constexpr int MaximumImageSide = 16384;
@@ -24,7 +27,8 @@ struct Options
   /// Files to render, in order from near to far. Empty: the built-in scene.
   std::vector<std::string> Inputs;
 
-  // Output
+  // Output. With several frames, Output holds a frame number (frame-%04d.png) or ends in
+  // .ogv (a Theora movie).
   std::string Output = "toon.png";
   bool OutputGiven = false;
   int Width = 800;
@@ -33,6 +37,11 @@ struct Options
   bool Interactive = false;
   bool Verbose = false;
   bool Help = false;
+
+  // Option files: WriteConfig is the file --write-config names, Settings the options in
+  // effect as CLI11 writes them (TOML), to be written there.
+  std::string WriteConfig;
+  std::string Settings;
 
   // Camera. Without Position and FocalPoint the camera frames the scene, looking down -z with
   // +y up, turned by Azimuth and Elevation (degrees).
@@ -44,6 +53,14 @@ struct Options
   Vector Position = { 0.0, 0.0, 1.0 };
   Vector FocalPoint = { 0.0, 0.0, 0.0 };
   Vector ViewUp = { 0.0, 1.0, 0.0 };
+
+  // Camera path (ToonRenderCameraPath.h): Frames pictures, the camera turned by Orbit degrees
+  // about the view-up axis and moved from Dolly[0] to Dolly[1] distance units from the focal
+  // point, from the first frame to the last.
+  int Frames = 1;
+  double Orbit = 0.0;
+  bool HasDolly = false;
+  std::array<double, 2> Dolly = { 1.0, 5.0 };
 
   // Layout of several inputs: each one DepthStep scene sizes further along the view direction
   // than the one before, and to its right: SideStep 1 puts them side by side on the picture,
@@ -70,6 +87,7 @@ struct Options
   int MaxBands = 8;
   int Bands = 0; // > 0: this band count for every actor
   bool WorldUnits = false;
+  bool SmoothTransitions = false; // blend band counts instead of rounding them
 
   // Outline
   std::string Outline = "silhouette"; // silhouette, hull or none
@@ -80,11 +98,16 @@ struct Options
 };
 
 /**
- * Reads argv[1..argc-1]. Options may be written "--size 640x480" or "--size=640x480"; "--"
- * ends the options. Throws toonrender::Error(..., Error::Usage) for an unknown option, a
- * missing value, or a value out of range.
+ * Reads argv[1..argc-1], and the option file --config names. Options may be written "--size
+ * 640x480" or "--size=640x480"; "--" ends the options; given twice, the last one counts; the
+ * command line wins over the file. Throws toonrender::Error(..., Error::Usage) for an unknown
+ * option, a missing value, a value out of range or options that contradict each other, and
+ * toonrender::Error(..., Error::Failure) for an option file that cannot be read.
  */
 Options ParseOptions(int argc, char* argv[]);
+
+/// Whether an output name holds one frame number, %d or %0Nd (frame-%04d.png).
+bool IsFramePattern(const std::string& path);
 
 /// The --help text: usage, every option with its value, meaning and default, the formats.
 std::string HelpText();

@@ -1,29 +1,23 @@
 #include "ToonRenderOutput.h"
 
-#include "ToonRenderCrashGuard.h"
+#include "ToonRenderCameraPath.h"
 #include "ToonRenderError.h"
+#include "ToonRenderFrameWriter.h"
 #include "ToonRenderOptions.h"
 #include "ToonRenderProgress.h"
 #include "ToonRenderScene.h"
 #include "vtkToonRenderOutputWindow.h"
 
-#include "vtkImageData.h"
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkNew.h"
-#include "vtkPNGWriter.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
 #include "vtkToonRenderEnvironment.h"
-#include "vtkWindowToImageFilter.h"
 
 #include <vtksys/SystemTools.hxx>
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <string>
-#include <unistd.h>
 
 namespace toonrender
 {
@@ -35,71 +29,19 @@ std::string FolderOf(const std::string& path)
   return folder.empty() ? "." : folder;
 }
 
+std::string Size(const Options& options)
+{
+  return std::to_string(options.Width) + "x" + std::to_string(options.Height);
+}
+
 /// Renders the window and throws when VTK reported an error on the way.
-void Render(vtkRenderWindow* window,
-  const Options& options,
-  vtkToonRenderOutputWindow* messages,
-  Progress& progress)
+void Render(vtkRenderWindow* window, vtkToonRenderOutputWindow* messages)
 {
   messages->Clear();
-  {
-    Progress::Step step(progress,
-      "rendering " + std::to_string(options.Width) + "x" + std::to_string(options.Height));
-    window->Render();
-  }
+  window->Render();
   if (messages->HasErrors())
   {
     throw Error("rendering failed: " + messages->GetErrors().front());
-  }
-}
-
-/// Writes the window's picture to options.Output through a temporary file.
-void WritePicture(vtkRenderWindow* window,
-  const Options& options,
-  vtkToonRenderOutputWindow* messages)
-{
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->ShouldRerenderOff();
-  grab->Update();
-  int dims[3];
-  grab->GetOutput()->GetDimensions(dims);
-  if (messages->HasErrors() || dims[0] != options.Width || dims[1] != options.Height)
-  {
-    throw Error("rendering failed: " +
-      (messages->HasErrors() ? messages->GetErrors().front()
-                             : "the picture read back is " + std::to_string(dims[0]) + "x" +
-            std::to_string(dims[1]) + ", not the requested size"));
-  }
-
-  const std::string& output = options.Output;
-  const std::string temporary = FolderOf(output) + "/." +
-    vtksys::SystemTools::GetFilenameName(output) + "." + std::to_string(getpid()) + ".tmp";
-  crashguard::SetTemporaryFile(temporary);
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputConnection(grab->GetOutputPort());
-  writer->SetFileName(temporary.c_str());
-  writer->Write();
-  if (messages->HasErrors() || writer->GetErrorCode() != 0)
-  {
-    std::remove(temporary.c_str());
-    crashguard::SetTemporaryFile("");
-    throw Error("cannot write " + Quote(output) + ": " +
-      (messages->HasErrors() ? messages->GetErrors().front()
-                             : std::string("the PNG writer failed")));
-  }
-  const bool renamed = std::rename(temporary.c_str(), output.c_str()) == 0;
-  const std::string why = renamed ? "" : std::strerror(errno);
-  if (!renamed)
-  {
-    std::remove(temporary.c_str());
-  }
-  crashguard::SetTemporaryFile("");
-  if (!renamed)
-  {
-    throw Error("cannot write " + Quote(output) + ": " + why);
   }
 }
 }
@@ -147,18 +89,32 @@ void RenderToFile(Scene& scene,
   const Options& options,
   vtkToonRenderOutputWindow* messages,
   Progress& progress,
-  const std::function<void()>& ready)
+  const FrameDone& frameDone)
 {
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);
   window->SetSize(options.Width, options.Height);
   window->AddRenderer(scene.GetRenderer());
-  Render(window, options, messages, progress);
-  WritePicture(window, options, messages);
-  if (ready)
+  CameraPath path(options, scene.GetRenderer(), scene.GetDistanceUnit());
+  FrameWriter writer(options, messages);
+  const int frames = path.GetFrameCount();
   {
-    ready();
+    Progress::Step step(progress,
+      "rendering " + (frames > 1 ? std::to_string(frames) + " frames " : std::string()) +
+        Size(options));
+    for (int frame = 0; frame < frames; ++frame)
+    {
+      path.MoveTo(frame);
+      Render(window, messages);
+      writer.Write(window, frame);
+      if (frameDone)
+      {
+        frameDone(writer.GetFrameFile(frame));
+      }
+      step.Count(frame + 1, frames);
+    }
+    writer.Finish();
   }
   window->RemoveRenderer(scene.GetRenderer());
 }
@@ -168,7 +124,7 @@ void RunInteractive(Scene& scene,
   const Options& options,
   vtkToonRenderOutputWindow* messages,
   Progress& progress,
-  const std::function<void()>& ready)
+  const FrameDone& frameDone)
 {
   vtkNew<vtkRenderWindow> window;
   window->SetMultiSamples(0);
@@ -180,14 +136,19 @@ void RunInteractive(Scene& scene,
   interactor->SetInteractorStyle(style);
   interactor->SetRenderWindow(window);
   interactor->Initialize();
-  Render(window, options, messages, progress);
+  {
+    Progress::Step step(progress, "rendering " + Size(options));
+    Render(window, messages);
+  }
   if (options.OutputGiven)
   {
-    WritePicture(window, options, messages);
+    FrameWriter writer(options, messages);
+    writer.Write(window, 0);
+    writer.Finish();
   }
-  if (ready)
+  if (frameDone)
   {
-    ready();
+    frameDone(options.OutputGiven ? options.Output : "");
   }
   interactor->Start();
   window->RemoveRenderer(scene.GetRenderer());

@@ -1,10 +1,7 @@
 /**
- * Where toon-render's picture goes: a PNG file, or a window.
- *
- * The PNG is written so that a failure never leaves a partial picture: the scene is rendered
- * first, then written to a hidden temporary file in the output's folder, which is renamed to
- * the output name only once it is complete (a rename within one folder replaces the file in
- * one step). Any failure removes the temporary file.
+ * Where toon-render's pictures go: a PNG file, the frames of a camera path (numbered PNGs or a
+ * movie, ToonRenderCameraPath.h), or a window. ToonRenderFrameWriter.h writes the files, so
+ * that a failure never leaves a partial picture or an incomplete sequence.
  */
 #ifndef ToonRenderOutput_h
 #define ToonRenderOutput_h
@@ -19,6 +16,10 @@ namespace toonrender
 struct Options;
 class Progress;
 class Scene;
+
+/// Called after each frame is written, while the render window exists, with the frame's file
+/// (empty for a movie frame, or a window without -o).
+using FrameDone = std::function<void(const std::string& file)>;
 
 /**
  * Throws toonrender::Error when the output cannot be written: its folder does not exist or is
@@ -35,24 +36,24 @@ void CheckOutputPath(const std::string& path);
 void CheckCanRender(const Options& options);
 
 /**
- * Renders the scene offscreen at the options' size, writes the PNG, and calls `ready` while
- * the render window still exists (the report is written there). Throws on failure.
+ * Renders the scene offscreen at the options' size, once per frame of the camera path, and
+ * writes the frames. Throws on failure, having removed what it wrote.
  */
 void RenderToFile(Scene& scene,
   const Options& options,
   vtkToonRenderOutputWindow* messages,
   Progress& progress,
-  const std::function<void()>& ready);
+  const FrameDone& frameDone);
 
 /**
- * Opens a window showing the scene, writes the PNG first when -o was given, calls `ready`
- * after the first render (the report is written there), and returns when the window closes.
+ * Opens a window showing the scene, writes the PNG first when -o was given, calls `frameDone`
+ * after the first render, and returns when the window closes.
  */
 void RunInteractive(Scene& scene,
   const Options& options,
   vtkToonRenderOutputWindow* messages,
   Progress& progress,
-  const std::function<void()>& ready);
+  const FrameDone& frameDone);
 }
 
 #endif

@@ -106,6 +106,25 @@ void Progress::Step::OnProgress(vtkObject*, unsigned long, void* callData)
 }
 
 //------------------------------------------------------------------------------
+void Progress::Step::Count(int done, int total)
+{
+  std::lock_guard<std::mutex> lock(this->Mutex);
+  const double now = this->Elapsed();
+  if (done <= 0 || done >= total || now < this->Owner.Delay ||
+    now - this->LastCount < ProgressInterval)
+  {
+    return;
+  }
+  this->Announced = true;
+  this->LastCount = now;
+  const double left = now / done * (total - done);
+  std::ostringstream line;
+  line << "toon-render: " << this->What << ": frame " << done << " of " << total << ", "
+       << std::fixed << std::setprecision(1) << left << " s left";
+  std::cerr << line.str() << std::endl;
+}
+
+//------------------------------------------------------------------------------
 double Progress::Step::Elapsed() const
 {
   return std::chrono::duration<double>(Clock::now() - this->Start).count();

@@ -9,6 +9,10 @@
  * "toon-render: <step>: 40%" from the vtkCommand::ProgressEvent of the algorithms it watches,
  * and, when it ends, "toon-render: <step>: done in 2.4 s".
  *
+ * A step made of counted parts (the frames of a camera path) reports them with Count(): once
+ * the delay has passed, "toon-render: <step>: frame 12 of 30, 4.1 s left" after the first
+ * part that ends and then at most once a second, the time left estimated from the parts so far.
+ *
  * The delay can be changed with the environment variable TOON_RENDER_PROGRESS_DELAY (seconds),
  * which the tests set to 0 to see the lines without a large file.
  */
@@ -47,6 +51,9 @@ public:
     /// Prints the algorithm's ProgressEvent while this step lasts.
     void Watch(vtkAlgorithm* algorithm);
 
+    /// Says that `done` of `total` parts (frames) are done.
+    void Count(int done, int total);
+
   private:
     using Clock = std::chrono::steady_clock;
 
@@ -57,6 +64,7 @@ public:
     std::string What;
     Clock::time_point Start;
     double LastPrint = -1e9;
+    double LastCount = -1e9;
     bool Announced = false;
     bool Done = false;
     std::mutex Mutex;

@@ -73,6 +73,23 @@ std::string Array(const double* values, int n)
   return out + "]";
 }
 
+std::string Camera(const FrameState& frame)
+{
+  return "{ \"position\": " + Array(frame.Position, 3) +
+    ", \"focalPoint\": " + Array(frame.FocalPoint, 3) + ", \"viewUp\": " +
+    Array(frame.ViewUp, 3) + ", \"viewAngle\": " + Number(frame.ViewAngle) + " }";
+}
+
+/// The keys of an actor that a camera path changes.
+std::string Seen(const ActorState& s, double unit)
+{
+  return "\"distance\": " + Number(s.Distance) +
+    ", \"relativeDistance\": " + Number(s.Distance / unit) +
+    ", \"bands\": " + (s.Bands >= 0.0 ? Number(s.Bands) : "null") +
+    ", \"lineWidth\": " + (s.LineWidth >= 0.0 ? Number(s.LineWidth) : "null") +
+    ", \"screenBox\": " + Array(s.ScreenBox, 4);
+}
+
 std::string Mapping(vtkToonDistanceMapping* m, const std::string& mode)
 {
   return "{ \"mode\": " + String(mode) + ", \"k\": " + Number(m->GetK()) +
@@ -82,12 +99,27 @@ std::string Mapping(vtkToonDistanceMapping* m, const std::string& mode)
 }
 
 //------------------------------------------------------------------------------
+FrameState CaptureFrame(const Scene& scene, const std::string& file)
+{
+  FrameState frame;
+  frame.File = file;
+  vtkCamera* camera = scene.GetRenderer()->GetActiveCamera();
+  camera->GetPosition(frame.Position);
+  camera->GetFocalPoint(frame.FocalPoint);
+  camera->GetViewUp(frame.ViewUp);
+  frame.ViewAngle = camera->GetViewAngle();
+  frame.Actors = scene.GetActorStates();
+  return frame;
+}
+
+//------------------------------------------------------------------------------
 void WriteJsonReport(std::ostream& out,
   const Options& options,
   const Scene& scene,
+  const std::vector<FrameState>& frames,
   bool wroteOutput)
 {
-  vtkCamera* camera = scene.GetRenderer()->GetActiveCamera();
+  const double unit = scene.GetDistanceUnit();
   const bool toon = !options.Plain;
   const bool lines = toon && options.Outline != "none";
   out << "{\n";
@@ -97,17 +129,14 @@ void WriteJsonReport(std::ostream& out,
   out << "  \"shading\": " << String(toon ? "toon" : "plain") << ",\n";
   out << "  \"outline\": " << String(lines ? options.Outline : "none") << ",\n";
   out << "  \"sceneSize\": " << Number(scene.GetSceneSize()) << ",\n";
-  out << "  \"distanceUnit\": " << Number(scene.GetDistanceUnit()) << ",\n";
+  out << "  \"distanceUnit\": " << Number(unit) << ",\n";
   out << "  \"bandMapping\": "
       << (toon ? Mapping(scene.GetBandMapping(), options.BandMapping) : "null") << ",\n";
   out << "  \"widthMapping\": "
       << (lines ? Mapping(scene.GetWidthMapping(), options.BandMapping) : "null") << ",\n";
-  out << "  \"camera\": { \"position\": " << Array(camera->GetPosition(), 3)
-      << ", \"focalPoint\": " << Array(camera->GetFocalPoint(), 3)
-      << ", \"viewUp\": " << Array(camera->GetViewUp(), 3)
-      << ", \"viewAngle\": " << Number(camera->GetViewAngle()) << " },\n";
+  out << "  \"camera\": " << Camera(frames.front()) << ",\n";
   out << "  \"actors\": [";
-  const auto states = scene.GetActorStates();
+  const auto& states = frames.front().Actors;
   for (std::size_t i = 0; i < states.size(); ++i)
   {
     const ActorState& s = states[i];
@@ -116,12 +145,27 @@ void WriteJsonReport(std::ostream& out,
         << ", \"dataType\": " << String(s.DataType)
         << ", \"colorArray\": " << (s.ColorArray.empty() ? "null" : String(s.ColorArray))
         << ", \"points\": " << s.Points << ", \"triangles\": " << s.Triangles
-        << ", \"scale\": " << Number(s.Scale) << ", \"distance\": " << Number(s.Distance)
-        << ", \"relativeDistance\": " << Number(s.Distance / scene.GetDistanceUnit())
-        << ", \"bands\": " << (s.Bands >= 0.0 ? Number(s.Bands) : "null")
-        << ", \"lineWidth\": " << (s.LineWidth >= 0.0 ? Number(s.LineWidth) : "null")
-        << ", \"screenBox\": " << Array(s.ScreenBox, 4) << " }";
+        << ", \"scale\": " << Number(s.Scale) << ", " << Seen(s, unit) << " }";
   }
-  out << "\n  ]\n}\n";
+  out << "\n  ]";
+  if (frames.size() > 1)
+  {
+    out << ",\n  \"frames\": [";
+    for (std::size_t f = 0; f < frames.size(); ++f)
+    {
+      const FrameState& frame = frames[f];
+      out << (f ? ",\n" : "\n") << "    { \"frame\": " << f
+          << ", \"file\": " << (frame.File.empty() ? "null" : String(frame.File))
+          << ", \"camera\": " << Camera(frame) << ",\n      \"actors\": [";
+      for (std::size_t i = 0; i < frame.Actors.size(); ++i)
+      {
+        out << (i ? ", " : " ") << "{ \"name\": " << String(frame.Actors[i].Name) << ", "
+            << Seen(frame.Actors[i], unit) << " }";
+      }
+      out << " ] }";
+    }
+    out << "\n  ]";
+  }
+  out << "\n}\n";
 }
 }

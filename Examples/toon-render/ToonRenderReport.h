@@ -23,20 +23,53 @@
  * without -o. "scale" is the actor's scale (several inputs are scaled to one size).
  * screenBox is the rectangle of the actor's bounds in the picture, in pixels, y up from the
  * bottom row.
+ *
+ * A run of several frames (--frames) adds "frames": one object per frame, in order, with the
+ * file it was written to (null for a movie), its camera and, for each actor, what changes
+ * along a camera path:
+ *
+ * @code
+ *   "frames": [
+ *     { "frame": 0, "file": "frame-0000.png", "camera": { ... },
+ *       "actors": [ { "name": "a.vtp", "distance": 10.8, "relativeDistance": 1.3,
+ *                     "bands": 8, "lineWidth": 3.8, "screenBox": [...] }, ... ] },
+ *     ... ]
+ * @endcode
+ *
+ * The keys above "frames" are those of the first frame.
  */
 #ifndef ToonRenderReport_h
 #define ToonRenderReport_h
 
+#include "ToonRenderScene.h"
+
 #include <ostream>
+#include <string>
+#include <vector>
 
 namespace toonrender
 {
 struct Options;
-class Scene;
 
+/// What one frame showed: its file, its camera and its actors.
+struct FrameState
+{
+  std::string File; // empty: a movie frame, or a window without -o
+  double Position[3];
+  double FocalPoint[3];
+  double ViewUp[3];
+  double ViewAngle;
+  std::vector<ActorState> Actors;
+};
+
+/// The frame the scene's renderer last drew; call while its window exists.
+FrameState CaptureFrame(const Scene& scene, const std::string& file);
+
+/// `frames` holds at least one frame.
 void WriteJsonReport(std::ostream& out,
   const Options& options,
   const Scene& scene,
+  const std::vector<FrameState>& frames,
   bool wroteOutput);
 }
 

@@ -273,6 +273,7 @@ void Scene::SetUpBands()
     mapping->SetFarDistance(o.Far);
   }
   bands->SetK(o.K);
+  this->Painter->SetSmoothTransitions(o.SmoothTransitions);
   if (o.Bands > 0)
   {
     bands->SetRange(o.Bands, o.Bands);

@@ -1,15 +1,17 @@
 // toon-render: any dataset file to a cel-shaded picture.
 //
-// The steps, each in its own files: the command line (ToonRenderOptions, with its table and
-// value parsers), reading the files and making their surfaces (ToonRenderLoader, with
-// ToonRenderFileChecks for files VTK's readers do not survive), the actors, bands and
-// outlines (ToonRenderScene), the camera and the places of the actors (ToonRenderLayout),
-// the picture or the window (ToonRenderOutput), and the --report json output
-// (ToonRenderReport). VTK's messages are collected by vtkToonRenderOutputWindow, progress is
+// The steps, each in its own files: the command line (ToonRenderOptions, on CLI11, with the
+// checks of its values in ToonRenderOptionValues), reading the files and making their
+// surfaces (ToonRenderLoader, with ToonRenderFileChecks for files VTK's readers do not
+// survive), the actors, bands and outlines (ToonRenderScene), the camera and the places of
+// the actors (ToonRenderLayout), the camera of each frame (ToonRenderCameraPath), the
+// pictures or the window (ToonRenderOutput), the files written (ToonRenderFrameWriter), and
+// the --report json output (ToonRenderReport). VTK's messages are collected by vtkToonRenderOutputWindow, progress is
 // ToonRenderProgress's. Every problem ends here as one line on stderr
 // (ToonRenderCrashGuard for the ones that would end the process).
 #include "ToonRenderCrashGuard.h"
 #include "ToonRenderError.h"
+#include "ToonRenderFrameWriter.h"
 #include "ToonRenderLoader.h"
 #include "ToonRenderOptions.h"
 #include "ToonRenderOutput.h"
@@ -36,6 +38,23 @@ int Fail(std::string what, int exitCode)
   return exitCode;
 }
 
+/// Once the pictures are written: the option file, then the report.
+void Finish(const toonrender::Options& options,
+  const toonrender::Scene& scene,
+  const std::vector<toonrender::FrameState>& frames,
+  bool wroteOutput)
+{
+  if (!options.WriteConfig.empty())
+  {
+    toonrender::WriteTextFile(options.WriteConfig, options.Settings);
+  }
+  if (options.ReportJson)
+  {
+    toonrender::WriteJsonReport(std::cout, options, scene, frames, wroteOutput);
+    std::cout.flush();
+  }
+}
+
 int Run(int argc, char* argv[], vtkToonRenderOutputWindow* messages)
 {
   using namespace toonrender;
@@ -50,6 +69,10 @@ int Run(int argc, char* argv[], vtkToonRenderOutputWindow* messages)
   if (writeFile)
   {
     CheckOutputPath(options.Output);
+  }
+  if (!options.WriteConfig.empty())
+  {
+    CheckOutputPath(options.WriteConfig);
   }
 
   Progress progress;
@@ -67,21 +90,23 @@ int Run(int argc, char* argv[], vtkToonRenderOutputWindow* messages)
   Scene scene(options);
   scene.Build(inputs);
   CheckCanRender(options);
-  const auto report = [&]()
+  std::vector<FrameState> frames;
+  const auto capture = [&](const std::string& file)
   {
-    if (options.ReportJson)
+    frames.push_back(CaptureFrame(scene, file));
+    if (options.Interactive)
     {
-      WriteJsonReport(std::cout, options, scene, writeFile);
-      std::cout.flush();
+      Finish(options, scene, frames, writeFile);
     }
   };
   if (options.Interactive)
   {
-    RunInteractive(scene, options, messages, progress, report);
+    RunInteractive(scene, options, messages, progress, capture);
   }
   else
   {
-    RenderToFile(scene, options, messages, progress, report);
+    RenderToFile(scene, options, messages, progress, capture);
+    Finish(options, scene, frames, writeFile);
   }
   return 0;
 }

@@ -38,6 +38,8 @@ set(toon_render_data "${CMAKE_CURRENT_BINARY_DIR}/data")
 set(toon_render_out "${CMAKE_CURRENT_BINARY_DIR}/out")
 set(toon_render_baselines "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
 file(MAKE_DIRECTORY "${toon_render_out}")
+# ffprobe (Debian's ffmpeg) checks the movies; without it the movie test is left out.
+find_program(TOONVTK_FFPROBE ffprobe)
 
 add_test(NAME toon-render-make-data
   COMMAND ToonRenderMakeTestData "${toon_render_data}")
@@ -45,7 +47,7 @@ set_tests_properties(toon-render-make-data PROPERTIES FIXTURES_SETUP toon-render
 
 #[==[
 toon_render_test(<name>
-  [RENDER] [BASELINE]
+  [RENDER] [BASELINE] [FRAMES <n>] [MOVIE] [SAVE] [LOAD <test>]
   [ERROR <text>] [EXIT <code>]
   [ARGS <toon-render arguments>...]
   [CHECKS <expression> <words> ...]
@@ -58,11 +60,20 @@ name @OUT@, the picture is checked: written on success, absent on an error.
 RENDER: the test renders and is skipped without OpenGL. BASELINE: compare with
 Testing/Data/Baseline/toon-render-<name>.png. ERROR: the run must fail with one
 error line containing <text>. EXIT: the exit code it must end with.
+FRAMES: the run writes <n> frames, and @OUT@ stands for out/<name>-%04d.png (the
+frame-to-frame changes are measured); with MOVIE, for the movie out/<name>.ogv,
+which ffprobe reads. SAVE: keep the report, with its measurements, for LOAD <test>
+in a later test, whose checks then see it under <test> (the test runs after it).
 #]==]
 function (toon_render_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "RENDER;BASELINE" "ERROR;EXIT"
+  cmake_parse_arguments(PARSE_ARGV 1 arg "RENDER;BASELINE;MOVIE;SAVE" "ERROR;EXIT;FRAMES;LOAD"
     "ARGS;CHECKS;STDOUT;STDERR;ENVIRONMENT")
   set(output "${toon_render_out}/${name}.png")
+  if (arg_MOVIE)
+    set(output "${toon_render_out}/${name}.ogv")
+  elseif (DEFINED arg_FRAMES)
+    set(output "${toon_render_out}/${name}-%04d.png")
+  endif ()
   # @OUT@ and @DATA@ stand for the picture and the data folder in every argument.
   foreach (list IN ITEMS ERROR ARGS CHECKS STDOUT STDERR)
     if (DEFINED arg_${list})
@@ -76,6 +87,18 @@ function (toon_render_test name)
   endif ()
   if (arg_RENDER)
     list(APPEND driver_args --render)
+  endif ()
+  if (DEFINED arg_FRAMES)
+    list(APPEND driver_args --frames "${arg_FRAMES}")
+  endif ()
+  if (arg_MOVIE)
+    list(APPEND driver_args --ffprobe "${TOONVTK_FFPROBE}")
+  endif ()
+  if (arg_SAVE)
+    list(APPEND driver_args --save-report "${toon_render_out}/${name}.json")
+  endif ()
+  if (DEFINED arg_LOAD)
+    list(APPEND driver_args --load-report "${arg_LOAD}" "${toon_render_out}/${arg_LOAD}.json")
   endif ()
   if (arg_BASELINE)
     list(APPEND driver_args --baseline "${toon_render_baselines}/toon-render-${name}.png")
@@ -112,6 +135,14 @@ function (toon_render_test name)
     FIXTURES_REQUIRED toon-render-data
     SKIP_RETURN_CODE 125
     LABELS toon-render)
+  if (arg_SAVE)
+    set_tests_properties(toon-render-${name} PROPERTIES
+      FIXTURES_SETUP toon-render-${name}-report)
+  endif ()
+  if (DEFINED arg_LOAD)
+    set_tests_properties(toon-render-${name} PROPERTIES
+      FIXTURES_REQUIRED "toon-render-data;toon-render-${arg_LOAD}-report")
+  endif ()
   if (arg_ENVIRONMENT)
     set_tests_properties(toon-render-${name} PROPERTIES ENVIRONMENT "${arg_ENVIRONMENT}")
   endif ()

@@ -26,13 +26,23 @@
 //                        null, or a path plus or times a number (actors.1.bands+2,
 //                        distanceUnit*1.5); OP one of == != < <= > >=
 //   --stdout-has TEXT, --stderr-has TEXT   the run's output must contain TEXT
+//   --frames N           the run writes N frames: --output is a name holding the frame number
+//                        (frame-%04d.png, checked for frames 0 to N - 1) or an .ogv movie
+//   --ffprobe EXE        probe the movie with ffprobe: movie.codec, movie.width, movie.height
+//                        and movie.frames join the report
+//   --save-report FILE   write the report, with the measurements, to FILE
+//   --load-report NAME FILE  put the report another test saved under NAME, for checks that
+//                        compare two runs (NAME.sequence.maxChange)
 //
 // Before the checks run, measurements of the picture join the report: image.coverage (the
 // share of pixels that are not the background), image.width and image.height, image.corner
 // (the bottom-left pixel, which the framing leaves to the background), and for each actor, inside
 // its screenBox, actors.N.levels (distinct colours covering at least 12 pixels: its bands, its
 // specular spot, any colour-map shades; outline and background pixels left out) and
-// actors.N.outlinePixels (near-black pixels: the outline).
+// actors.N.outlinePixels (near-black pixels: the outline). With --frames and numbered PNGs,
+// these are measured on frame 0, and sequence.changes holds, for each frame after the first,
+// the mean change from the frame before (over every pixel and channel, 0 to 255), and
+// sequence.maxChange the largest of them: a band count that changes at once shows as a peak.
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
@@ -50,7 +60,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -77,6 +89,10 @@ struct Settings
   std::vector<std::pair<std::string, std::string>> Checks;
   std::vector<std::string> StdoutHas, StderrHas;
   std::vector<std::string> Arguments;
+  int Frames = 0; // 0: one picture
+  std::string FFprobe;
+  std::string SaveReport;
+  std::vector<std::pair<std::string, std::string>> LoadReports;
 };
 
 struct Run
@@ -172,6 +188,75 @@ std::vector<std::string> LeftoverTemporaries(const std::string& output)
   return found;
 }
 
+bool IsMovie(const std::string& path)
+{
+  const std::string lower = vtksys::SystemTools::LowerCase(path);
+  return lower.size() >= 4 && lower.compare(lower.size() - 4, 4, ".ogv") == 0;
+}
+
+/// The files the run writes: the picture, each numbered frame, or the movie.
+std::vector<std::string> OutputFiles(const Settings& s)
+{
+  if (s.Output.empty())
+  {
+    return {};
+  }
+  if (s.Frames == 0 || IsMovie(s.Output))
+  {
+    return { s.Output };
+  }
+  std::vector<std::string> files;
+  for (int frame = 0; frame < s.Frames; ++frame)
+  {
+    std::vector<char> name(s.Output.size() + 32);
+    std::snprintf(name.data(), name.size(), s.Output.c_str(), frame);
+    files.emplace_back(name.data());
+  }
+  return files;
+}
+
+/// Runs ffprobe on the movie and returns what it found (null when it could not read it).
+Json::Value ProbeMovie(const std::string& ffprobe, const std::string& movie)
+{
+  const std::vector<const char*> command = { ffprobe.c_str(), "-v", "error", "-count_frames",
+    "-select_streams", "v:0", "-show_entries", "stream=codec_name,width,height,nb_read_frames",
+    "-of", "json", movie.c_str(), nullptr };
+  vtksysProcess* process = vtksysProcess_New();
+  vtksysProcess_SetCommand(process, command.data());
+  vtksysProcess_SetTimeout(process, TimeoutSeconds);
+  vtksysProcess_Execute(process);
+  std::string out;
+  char* data = nullptr;
+  int length = 0;
+  int pipe;
+  while ((pipe = vtksysProcess_WaitForData(process, &data, &length, nullptr)) != 0)
+  {
+    if (pipe == vtksysProcess_Pipe_STDOUT)
+    {
+      out.append(data, length);
+    }
+  }
+  vtksysProcess_WaitForExit(process, nullptr);
+  const bool ok = vtksysProcess_GetState(process) == vtksysProcess_State_Exited &&
+    vtksysProcess_GetExitValue(process) == 0;
+  vtksysProcess_Delete(process);
+  std::cout << "ffprobe " << movie << ":\n" << out << std::endl;
+  Json::Value probe, movieInfo;
+  Json::CharReaderBuilder builder;
+  std::istringstream in(out);
+  std::string why;
+  if (!ok || !Json::parseFromStream(builder, in, &probe, &why) || probe["streams"].empty())
+  {
+    return movieInfo;
+  }
+  const Json::Value& stream = probe["streams"][0];
+  movieInfo["codec"] = stream["codec_name"];
+  movieInfo["width"] = stream["width"];
+  movieInfo["height"] = stream["height"];
+  movieInfo["frames"] = std::stoi(stream.get("nb_read_frames", "0").asString());
+  return movieInfo;
+}
+
 toontest::Image ReadPicture(const std::string& path)
 {
   vtkNew<vtkPNGReader> reader;
@@ -236,6 +321,36 @@ void Measure(const toontest::Image& image, Json::Value& report)
   }
   std::cout << "measured the picture: coverage " << report["image"]["coverage"].asDouble()
             << std::endl;
+}
+
+/// The mean change from each frame to the next, over every pixel and channel (0 to 255).
+void MeasureSequence(const std::vector<std::string>& files, Json::Value& report)
+{
+  toontest::Image before = ReadPicture(files.front());
+  double largest = 0.0;
+  for (std::size_t i = 1; i < files.size(); ++i)
+  {
+    const toontest::Image after = ReadPicture(files[i]);
+    double change = 255.0;
+    if (!after.Pixels.empty() && after.Pixels.size() == before.Pixels.size())
+    {
+      double sum = 0.0;
+      for (std::size_t p = 0; p < after.Pixels.size(); ++p)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          sum += std::abs(after.Pixels[p][c] - before.Pixels[p][c]);
+        }
+      }
+      change = sum / (3.0 * after.Pixels.size());
+    }
+    report["sequence"]["changes"].append(change);
+    largest = std::max(largest, change);
+    before = after;
+  }
+  report["sequence"]["maxChange"] = largest;
+  std::cout << "measured the frames: the largest mean change from one frame to the next is "
+            << largest << std::endl;
 }
 
 /**
@@ -443,6 +558,17 @@ bool ParseArguments(int argc, char* argv[], Settings& s)
       const std::string expression = value();
       s.Checks.emplace_back(expression, value());
     }
+    else if (arg == "--frames")
+      s.Frames = std::stoi(value());
+    else if (arg == "--ffprobe")
+      s.FFprobe = value();
+    else if (arg == "--save-report")
+      s.SaveReport = value();
+    else if (arg == "--load-report")
+    {
+      const std::string name = value();
+      s.LoadReports.emplace_back(name, value());
+    }
     else if (arg == "--stdout-has")
       s.StdoutHas.push_back(value());
     else if (arg == "--stderr-has")
@@ -470,9 +596,10 @@ int main(int argc, char* argv[])
   {
     return toontest::SkipReturnCode;
   }
-  if (!s.Output.empty())
+  const std::vector<std::string> outputs = OutputFiles(s);
+  for (const auto& file : outputs)
   {
-    vtksys::SystemTools::RemoveFile(s.Output);
+    vtksys::SystemTools::RemoveFile(file);
   }
 
   std::cout << "toon-render";
@@ -505,10 +632,10 @@ int main(int argc, char* argv[])
     ok &= Check(vtksys::SystemTools::LowerCase(first).find(
                   vtksys::SystemTools::LowerCase(s.ErrorText)) != std::string::npos,
       "the line names the problem: '" + s.ErrorText + "'");
-    if (!s.Output.empty())
+    for (const auto& file : OutputFiles(s))
     {
-      ok &= Check(!vtksys::SystemTools::FileExists(s.Output), "no picture is left behind");
-      ok &= Check(LeftoverTemporaries(s.Output).empty(), "no temporary file is left behind");
+      ok &= Check(!vtksys::SystemTools::FileExists(file), "no picture is left behind: " + file);
+      ok &= Check(LeftoverTemporaries(file).empty(), "no temporary file is left behind");
     }
   }
   else
@@ -518,11 +645,10 @@ int main(int argc, char* argv[])
       errLines.end(),
       [](const std::string& line) { return line.find("error") != std::string::npos; });
     ok &= Check(quiet, "stderr reports no error");
-    if (!s.Output.empty())
+    for (const auto& file : OutputFiles(s))
     {
-      ok &=
-        Check(vtksys::SystemTools::FileExists(s.Output), "the picture " + s.Output + " is written");
-      ok &= Check(LeftoverTemporaries(s.Output).empty(), "no temporary file is left behind");
+      ok &= Check(vtksys::SystemTools::FileExists(file), "the picture " + file + " is written");
+      ok &= Check(LeftoverTemporaries(file).empty(), "no temporary file is left behind");
     }
   }
   for (const auto& text : s.StdoutHas)
@@ -534,7 +660,7 @@ int main(int argc, char* argv[])
     ok &= Check(run.Err.find(text) != std::string::npos, "stderr contains '" + text + "'");
   }
 
-  if (!s.Checks.empty())
+  if (!s.Checks.empty() || !s.SaveReport.empty())
   {
     Json::Value report;
     Json::CharReaderBuilder builder;
@@ -542,9 +668,32 @@ int main(int argc, char* argv[])
     std::istringstream in(run.Out);
     const bool parsed = Json::parseFromStream(builder, in, &report, &why);
     ok &= Check(parsed, "stdout is one JSON report" + (parsed ? std::string() : " (" + why + ")"));
-    if (parsed && !s.Output.empty() && vtksys::SystemTools::FileExists(s.Output))
+    const bool written = !outputs.empty() &&
+      std::all_of(outputs.begin(), outputs.end(),
+        [](const std::string& file) { return vtksys::SystemTools::FileExists(file); });
+    if (parsed && written && !IsMovie(s.Output))
     {
-      Measure(ReadPicture(s.Output), report);
+      Measure(ReadPicture(outputs.front()), report);
+      if (outputs.size() > 1)
+      {
+        MeasureSequence(outputs, report);
+      }
+    }
+    if (parsed && written && IsMovie(s.Output) && !s.FFprobe.empty())
+    {
+      report["movie"] = ProbeMovie(s.FFprobe, s.Output);
+    }
+    for (const auto& load : s.LoadReports)
+    {
+      std::ifstream file(load.second);
+      Json::Value other;
+      const bool read = file && Json::parseFromStream(builder, file, &other, &why);
+      ok &= Check(read, "the report " + load.second + " of an earlier test can be read");
+      report[load.first] = other;
+    }
+    if (parsed && !s.SaveReport.empty())
+    {
+      std::ofstream(s.SaveReport) << report;
     }
     for (const auto& check : s.Checks)
     {
@@ -552,7 +701,8 @@ int main(int argc, char* argv[])
     }
   }
 
-  if (!s.Baseline.empty() && !s.ExpectError && vtksys::SystemTools::FileExists(s.Output))
+  if (!s.Baseline.empty() && !s.ExpectError && s.Frames == 0 &&
+    vtksys::SystemTools::FileExists(s.Output))
   {
     if (!vtksys::SystemTools::FileExists(s.Baseline))
     {
