@@ -3,7 +3,10 @@
 #include "ToonRenderOptions.h"
 
 #include "vtkCamera.h"
+#include "vtkMath.h"
 #include "vtkRenderer.h"
+
+#include <cmath>
 
 namespace toonrender
 {
@@ -34,13 +37,22 @@ void CameraPath::MoveTo(int frame)
   if (this->Opts.HasDolly)
   {
     const double* dolly = this->Opts.Dolly.data();
-    const double distance = (dolly[0] + t * (dolly[1] - dolly[0])) * this->DistanceUnit;
+    // The same factor every frame: each frame changes the picture's scale as much as the
+    // last (a linear ramp from 1 to 5 changes it by 14% in the first frame, 3% in the last).
+    const double distance = dolly[0] * std::pow(dolly[1] / dolly[0], t) * this->DistanceUnit;
     double direction[3];
     camera->GetDirectionOfProjection(direction);
     const double* focal = camera->GetFocalPoint();
     camera->SetPosition(focal[0] - distance * direction[0],
       focal[1] - distance * direction[1],
       focal[2] - distance * direction[2]);
+    if (this->Opts.DollyZoom)
+    {
+      // The view angle that shows the focal plane as large as the start camera does.
+      const double half = vtkMath::RadiansFromDegrees(this->Start->GetViewAngle() / 2.0);
+      const double angle = 2.0 * std::atan(std::tan(half) * this->Start->GetDistance() / distance);
+      camera->SetViewAngle(vtkMath::DegreesFromRadians(angle));
+    }
   }
   this->Renderer->ResetCameraClippingRange();
 }

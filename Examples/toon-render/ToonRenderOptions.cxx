@@ -205,6 +205,10 @@ void Declare(CLI::App& app, Options& o)
       o.HasDolly = true;
     })
     ->group(group);
+  app.add_flag("--dolly-zoom", o.DollyZoom,
+       "with --dolly, widen and narrow the view so that the focal plane keeps the size the "
+       "framing gives it: only the distance, and so the bands and lines, change")
+    ->group(group);
   app.add_flag("--smooth-transitions", o.SmoothTransitions,
        "blend between neighbouring band counts as the distance changes, instead of changing "
        "the band count at once")
@@ -361,6 +365,10 @@ void CheckTogether(const Options& o)
     throw Error(std::string(o.HasDolly ? "--dolly" : "--orbit") +
         " moves the camera over several frames: give --frames 2 or more",
       Error::Usage);
+  }
+  if (o.DollyZoom && !o.HasDolly)
+  {
+    throw Error("--dolly-zoom changes the view along a --dolly: give --dolly too", Error::Usage);
   }
   if (o.Interactive && o.Frames > 1)
   {

@@ -61,6 +61,7 @@ struct Options
   double Orbit = 0.0;
   bool HasDolly = false;
   std::array<double, 2> Dolly = { 1.0, 5.0 };
+  bool DollyZoom = false; // the view angle keeps the focal plane's size on the picture
 
   // Layout of several inputs: each one DepthStep scene sizes further along the view direction
   // than the one before, and to its right: SideStep 1 puts them side by side on the picture,

@@ -47,7 +47,7 @@ set_tests_properties(toon-render-make-data PROPERTIES FIXTURES_SETUP toon-render
 
 #[==[
 toon_render_test(<name>
-  [RENDER] [BASELINE] [FRAMES <n>] [MOVIE] [SAVE] [LOAD <test>]
+  [RENDER] [BASELINE] [FRAMES <n>] [MOVIE] [SAVE] [LOAD <test>] [SAME_AS <test>]
   [ERROR <text>] [EXIT <code>]
   [ARGS <toon-render arguments>...]
   [CHECKS <expression> <words> ...]
@@ -64,9 +64,10 @@ FRAMES: the run writes <n> frames, and @OUT@ stands for out/<name>-%04d.png (the
 frame-to-frame changes are measured); with MOVIE, for the movie out/<name>.ogv,
 which ffprobe reads. SAVE: keep the report, with its measurements, for LOAD <test>
 in a later test, whose checks then see it under <test> (the test runs after it).
+SAME_AS <test>: LOAD <test>, and the picture must match that test's picture.
 #]==]
 function (toon_render_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "RENDER;BASELINE;MOVIE;SAVE" "ERROR;EXIT;FRAMES;LOAD"
+  cmake_parse_arguments(PARSE_ARGV 1 arg "RENDER;BASELINE;MOVIE;SAVE" "ERROR;EXIT;FRAMES;LOAD;SAME_AS"
     "ARGS;CHECKS;STDOUT;STDERR;ENVIRONMENT")
   set(output "${toon_render_out}/${name}.png")
   if (arg_MOVIE)
@@ -96,6 +97,10 @@ function (toon_render_test name)
   endif ()
   if (arg_SAVE)
     list(APPEND driver_args --save-report "${toon_render_out}/${name}.json")
+  endif ()
+  if (DEFINED arg_SAME_AS)
+    set(arg_LOAD "${arg_SAME_AS}")
+    list(APPEND driver_args --baseline "${toon_render_out}/${arg_SAME_AS}.png" --max-differing 0)
   endif ()
   if (DEFINED arg_LOAD)
     list(APPEND driver_args --load-report "${arg_LOAD}" "${toon_render_out}/${arg_LOAD}.json")

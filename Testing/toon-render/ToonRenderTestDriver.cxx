@@ -28,8 +28,9 @@
 //   --stdout-has TEXT, --stderr-has TEXT   the run's output must contain TEXT
 //   --frames N           the run writes N frames: --output is a name holding the frame number
 //                        (frame-%04d.png, checked for frames 0 to N - 1) or an .ogv movie
-//   --ffprobe EXE        probe the movie with ffprobe: movie.codec, movie.width, movie.height
-//                        and movie.frames join the report
+//   --ffprobe EXE        probe the movie with ffprobe: movie.codec, movie.width, movie.height,
+//                        movie.duration (seconds) and movie.frames (the frames it decodes)
+//                        join the report
 //   --save-report FILE   write the report, with the measurements, to FILE
 //   --load-report NAME FILE  put the report another test saved under NAME, for checks that
 //                        compare two runs (NAME.sequence.maxChange)
@@ -219,7 +220,7 @@ std::vector<std::string> OutputFiles(const Settings& s)
 Json::Value ProbeMovie(const std::string& ffprobe, const std::string& movie)
 {
   const std::vector<const char*> command = { ffprobe.c_str(), "-v", "error", "-count_frames",
-    "-select_streams", "v:0", "-show_entries", "stream=codec_name,width,height,nb_read_frames",
+    "-select_streams", "v:0", "-show_entries", "stream=codec_name,width,height,nb_read_frames:format=duration",
     "-of", "json", movie.c_str(), nullptr };
   vtksysProcess* process = vtksysProcess_New();
   vtksysProcess_SetCommand(process, command.data());
@@ -254,6 +255,7 @@ Json::Value ProbeMovie(const std::string& ffprobe, const std::string& movie)
   movieInfo["width"] = stream["width"];
   movieInfo["height"] = stream["height"];
   movieInfo["frames"] = std::stoi(stream.get("nb_read_frames", "0").asString());
+  movieInfo["duration"] = std::stod(probe["format"].get("duration", "0").asString());
   return movieInfo;
 }
 
@@ -634,7 +636,9 @@ int main(int argc, char* argv[])
       "the line names the problem: '" + s.ErrorText + "'");
     for (const auto& file : OutputFiles(s))
     {
-      ok &= Check(!vtksys::SystemTools::FileExists(file), "no picture is left behind: " + file);
+      const bool left = vtksys::SystemTools::FileExists(file) &&
+        !vtksys::SystemTools::FileIsDirectory(file); // a folder in the way of a frame
+      ok &= Check(!left, "no picture is left behind: " + file);
       ok &= Check(LeftoverTemporaries(file).empty(), "no temporary file is left behind");
     }
   }

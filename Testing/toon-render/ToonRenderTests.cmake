@@ -307,3 +307,93 @@ toon_render_test(camera-on-focal-point ERROR "--position and --focal-point are t
   ARGS -o @OUT@ --position 1,2,3 --focal-point 1,2,3)
 toon_render_test(elevation-out-of-range ERROR "--elevation '90': must be -89 to 89" EXIT 2
   ARGS -o @OUT@ --elevation 90)
+
+#------------------------------------------------------------------------------
+# Option files: --write-config writes the options in effect, --config reads them back.
+file(WRITE "${toon_render_out}/unknown-key.toml" "# a typo\nbnds = 3\n")
+toon_render_test(config-write RENDER SAVE
+  ARGS @DATA@/torus.vtk -o @OUT@ --size 160x100 --report json --elevation 35 --bands 3
+    --background "#1e2a38" --outline-color white --write-config ${toon_render_out}/round-trip.toml
+  CHECKS "actors.0.bands == 3" "--bands 3 is in effect")
+toon_render_test(config-read RENDER SAME_AS config-write
+  ARGS --config ${toon_render_out}/round-trip.toml -o @OUT@
+  CHECKS
+    "actors.0.file == config-write.actors.0.file" "the file named in the option file is read"
+    "actors.0.bands == 3" "--bands 3 comes from the option file"
+    "image.corner.0 == config-write.image.corner.0" "so does the background"
+    "camera.position.1 == config-write.camera.position.1" "and the camera")
+toon_render_test(config-missing ERROR "--config '@DATA@/none.toml': cannot read the file" EXIT 1
+  ARGS -o @OUT@ --config @DATA@/none.toml)
+toon_render_test(config-unknown-key ERROR "unknown option 'bnds'" EXIT 2
+  ARGS -o @OUT@ --config ${toon_render_out}/unknown-key.toml)
+toon_render_test(write-config-folder-missing ERROR "no folder" EXIT 1
+  ARGS -o @OUT@ --write-config ${toon_render_out}/no-such-folder/options.toml)
+
+#------------------------------------------------------------------------------
+# Camera paths: the bands and lines follow the distance along a dolly.
+set(dolly_checks
+  "frames.# == 30" "30 frames are reported"
+  "frames.0.actors.0.bands == 8" "at 1 scene size the teapot gets 8 bands"
+  "frames.29.actors.0.bands == 2" "at 5 scene sizes, 2"
+  "frames.29.actors.0.lineWidth < frames.0.actors.0.lineWidth" "its line thins as it retreats"
+  "frames.29.actors.0.relativeDistance > frames.0.actors.0.relativeDistance*4" "it is moved 1 to 5 scene sizes away")
+foreach (k RANGE 0 28)
+  math(EXPR next "${k} + 1")
+  list(APPEND dolly_checks
+    "frames.${k}.actors.0.bands >= frames.${next}.actors.0.bands"
+    "the band count does not rise from frame ${k} to frame ${next}")
+endforeach ()
+toon_render_test(dolly RENDER FRAMES 30
+  ARGS @DATA@/teapot.stl -o @OUT@ --size 160x100 --report json --frames 30 --dolly 1,5
+  CHECKS ${dolly_checks})
+# The same dolly with the view kept (--dolly-zoom), so that the picture changes through the
+# bands only, without outlines (their width is drawn in whole pixels and steps at every half
+# pixel, smooth transitions or not): band changes that land on single frames, then blended.
+set(dolly_zoom --size 160x100 --report json --frames 30 --dolly 1,5 --dolly-zoom --outline none)
+toon_render_test(dolly-steps RENDER FRAMES 30 SAVE
+  ARGS @DATA@/teapot.stl -o @OUT@ ${dolly_zoom}
+  CHECKS "frames.12.actors.0.bands == 5" "the band count is a whole number (frame 12: 5)")
+toon_render_test(dolly-smooth RENDER FRAMES 30 LOAD dolly-steps
+  ARGS @DATA@/teapot.stl -o @OUT@ ${dolly_zoom} --smooth-transitions
+  CHECKS
+    "frames.12.actors.0.bands != 5" "the band count is blended (frame 12: between 5 and 6)"
+    "sequence.maxChange*3 <= dolly-steps.sequence.maxChange" "no frame jumps: the largest change from one frame to the next is at most a third of that without --smooth-transitions")
+toon_render_test(frames-progress RENDER FRAMES 4
+  ARGS @DATA@/sphere.vtp -o @OUT@ --size 160x100 --frames 4 --orbit 90
+  ENVIRONMENT TOON_RENDER_PROGRESS_DELAY=0
+  STDERR "toon-render: rendering 4 frames 160x100" "frame 1 of 4" "s left" "done in")
+if (TOONVTK_FFPROBE)
+  toon_render_test(movie RENDER MOVIE
+    ARGS -o @OUT@ --size 160x100 --report json --frames 12 --orbit 60
+    CHECKS
+      "movie.codec == 'theora'" "ffprobe reads a Theora movie"
+      "movie.width == 160" "160 pixels wide"
+      "movie.height == 100" "100 high"
+      "movie.duration == 0.48" "12 frames at 25 a second"
+      "movie.frames >= 8" "ffprobe decodes at least 8 of them (it decodes 8 of vtkOggTheoraWriter's 12)"
+      "frames.# == 12" "the report has the 12 frames"
+      "frames.0.file == null" "a movie frame is no file of its own"
+      "frames.11.camera.position.0 > frames.0.camera.position.0" "the camera turns")
+endif ()
+
+# Bad camera paths and frame counts: exit code 2, one line, no frame left behind.
+file(MAKE_DIRECTORY "${toon_render_out}/frames-blocked-0002.png")
+toon_render_test(frames-blocked ERROR "cannot write '${toon_render_out}/frames-blocked-0002.png'"
+  EXIT 1 FRAMES 4
+  ARGS -o @OUT@ --size 160x100 --frames 4 --orbit 30)
+toon_render_test(frames-zero ERROR "--frames '0': must be 1 to 100000" EXIT 2
+  ARGS -o @OUT@ --frames 0)
+toon_render_test(frames-not-number ERROR "--frames 'many': not a whole number" EXIT 2
+  ARGS -o @OUT@ --frames many)
+toon_render_test(frames-no-number-in-name ERROR "3 frames need a frame number in the name" EXIT 2
+  ARGS -o @OUT@ --frames 3 --orbit 30)
+toon_render_test(path-one-frame ERROR "--orbit moves the camera over several frames" EXIT 2
+  ARGS -o @OUT@ --orbit 30)
+toon_render_test(dolly-zero ERROR "--dolly '0,5': each must be larger than 0" EXIT 2
+  ARGS -o @OUT@ --frames 3 --dolly 0,5)
+toon_render_test(dolly-malformed ERROR "--dolly '3': not two numbers FROM,TO" EXIT 2
+  ARGS -o @OUT@ --frames 3 --dolly 3)
+toon_render_test(frames-folder-missing ERROR "no folder" EXIT 1 FRAMES 3
+  ARGS -o ${toon_render_out}/no-such-folder/frame-%04d.png --frames 3 --orbit 30)
+toon_render_test(movie-folder-missing ERROR "no folder" EXIT 1
+  ARGS -o ${toon_render_out}/no-such-folder/movie.ogv --frames 3 --orbit 30)
