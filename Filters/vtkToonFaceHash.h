@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkToonFaceHash
  * @brief   Faces as sets of point ids, grouped by their smallest id, to find coincident faces.

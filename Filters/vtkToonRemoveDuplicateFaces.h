@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkToonRemoveDuplicateFaces
  * @brief   Removes polygons that repeat an earlier polygon's points, so that coincident copies

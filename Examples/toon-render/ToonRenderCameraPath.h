@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * toonrender::CameraPath: where the camera is in each frame of a --frames run.
  *

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "ToonRenderFrameWriter.h"
 
 #include "ToonRenderCrashGuard.h"

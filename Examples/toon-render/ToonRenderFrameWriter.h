@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * toonrender::FrameWriter: writes the rendered frames where --output says: one PNG, numbered
  * PNGs (frame-%04d.png, frames numbered from 0), or an .ogv Theora movie

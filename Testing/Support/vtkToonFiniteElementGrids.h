@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * Finite-element style grids for the tests (header only, not installed): what a mesher's VTK
  * export holds, built in code so that every count is known.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkToonSurfaceFilter on finite-element grids that hold cells of several dimensions, as a
 // mesher's export does: volume cells, the triangles or quads of their boundary (points in
 // another order and winding), interfaces between materials, shells, lines and vertices.

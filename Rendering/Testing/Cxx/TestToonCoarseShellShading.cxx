@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Band boundaries on a coarse finite-element mesh: a thick half cylinder shell of 8 x 2 cells
 // of two wedges each, whose outer side is quads cut into triangles along alternating
 // diagonals. Lit from the side, its bands run along the cylinder's axis, so each band

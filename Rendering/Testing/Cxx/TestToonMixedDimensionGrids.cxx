@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Finite-element grids as a mesher exports them, drawn through vtkToonSurfaceFilter with the
 // painter and silhouette outlines, side by side:
 // - left: tetrahedra with their boundary triangles, the interface between two materials
