@@ -13,6 +13,18 @@ endif ()
 
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 
+# Sanitizers for the library, toon-render and the tests, e.g. -DTOONVTK_SANITIZE=address,undefined
+# (scripts/test-sanitizers.sh; suppressions in Testing/Sanitizers).
+set(TOONVTK_SANITIZE "" CACHE STRING "Sanitizers to build with (-fsanitize=...), empty for none")
+if (TOONVTK_SANITIZE)
+  set(TOONVTK_SANITIZE_FLAGS -fsanitize=${TOONVTK_SANITIZE} -fno-omit-frame-pointer)
+  if (TOONVTK_SANITIZE MATCHES "undefined")
+    list(APPEND TOONVTK_SANITIZE_FLAGS -fno-sanitize-recover=undefined)
+  endif ()
+  add_compile_options(${TOONVTK_SANITIZE_FLAGS})
+  add_link_options(${TOONVTK_SANITIZE_FLAGS})
+endif ()
+
 include(GNUInstallDirs)
 include(CTest)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")

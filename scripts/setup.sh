@@ -22,6 +22,8 @@ packages="
   paraview
   paraview-dev
   python3-dev
+  clang
+  libclang-rt-14-dev
   python3-numpy
 "
 

@@ -423,9 +423,60 @@ bool IsFramePattern(const std::string& path)
   return i < path.size() && path[i] == 'd';
 }
 
+namespace
+{
+/// The largest option file read: options, not data.
+constexpr unsigned long MaximumConfigBytes = 1 << 20;
+
+/**
+ * Every --config FILE of the command line names a regular file of at most
+ * MaximumConfigBytes, before CLI11 reads it: a device, a FIFO or a huge file would make the
+ * read block or run out of memory.
+ */
+void CheckConfigFiles(int argc, char* argv[])
+{
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string argument = argv[i];
+    if (argument == "--")
+    {
+      return;
+    }
+    std::string file;
+    if (argument == "--config" && i + 1 < argc)
+    {
+      file = argv[i + 1];
+    }
+    else if (argument.rfind("--config=", 0) == 0)
+    {
+      file = argument.substr(9);
+    }
+    else
+    {
+      continue;
+    }
+    vtksys::SystemTools::Stat_t status;
+    if (vtksys::SystemTools::Stat(file, &status) != 0)
+    {
+      continue; // missing: CLI11's own error says so
+    }
+    if (!S_ISREG(status.st_mode))
+    {
+      throw Error("--config " + Quote(file) + ": not a regular file");
+    }
+    if (static_cast<unsigned long>(status.st_size) > MaximumConfigBytes)
+    {
+      throw Error("--config " + Quote(file) + ": larger than an option file can be (" +
+        std::to_string(MaximumConfigBytes) + " bytes)");
+    }
+  }
+}
+}
+
 //------------------------------------------------------------------------------
 Options ParseOptions(int argc, char* argv[])
 {
+  CheckConfigFiles(argc, argv);
   Options options;
   CLI::App app("toon-render's options: toon-render --config FILE reads them");
   Declare(app, options);
