@@ -24,6 +24,15 @@ if (TOONVTK_SANITIZE)
   add_compile_options(${TOONVTK_SANITIZE_FLAGS})
   add_link_options(${TOONVTK_SANITIZE_FLAGS})
 endif ()
+# libFuzzer targets (Testing/Fuzz): clang only; the library is built with libFuzzer's
+# coverage instrumentation too.
+option(TOONVTK_BUILD_FUZZERS "Build the libFuzzer targets and their bounded runs as tests" OFF)
+if (TOONVTK_BUILD_FUZZERS)
+  if (NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TOONVTK_BUILD_FUZZERS needs clang (CC=clang CXX=clang++).")
+  endif ()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif ()
 
 include(GNUInstallDirs)
 include(CTest)

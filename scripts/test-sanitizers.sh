@@ -7,13 +7,16 @@
 # detection on. A report from this project's code fails the run; reports from Mesa, X and
 # the loader are suppressed in Testing/Sanitizers (one line of reason each). The Python
 # package is left out: a sanitized extension module needs the runtime preloaded into Python.
+# The libFuzzer targets (Testing/Fuzz) are built here too, and run for
+# ${TOONVTK_FUZZ_SECONDS:-60} seconds each as tests.
 set -eu
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=${TOONVTK_ASAN_BUILD_DIR:-$top/build-asan}
 jobs=${TOONVTK_JOBS:-$(nproc 2>/dev/null || echo 2)}
 "$top/scripts/setup.sh"
 CC=clang CXX=clang++ cmake -S "$top" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DTOONVTK_SANITIZE=address,undefined -DTOONVTK_WRAP_PYTHON=OFF
+  -DTOONVTK_SANITIZE=address,undefined -DTOONVTK_WRAP_PYTHON=OFF -DTOONVTK_BUILD_FUZZERS=ON \
+  "-DTOONVTK_FUZZ_SECONDS=${TOONVTK_FUZZ_SECONDS:-60}"
 cmake --build "$build" -j "$jobs"
 supp="$top/Testing/Sanitizers"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"

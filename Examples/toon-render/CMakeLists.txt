@@ -8,8 +8,8 @@ find_package(CLI11 CONFIG REQUIRED)
 # here and not among the project's VTK components.
 find_package(VTK REQUIRED COMPONENTS IOOggTheora)
 
-add_executable(toon-render
-  toon-render.cxx
+# Everything but main(): toon-render links it, and so do the fuzz targets (Testing/Fuzz).
+add_library(toon-render-core STATIC
   ToonRenderCameraPath.cxx
   ToonRenderCameraPath.h
   ToonRenderColorMaps.cxx
@@ -39,6 +39,10 @@ add_executable(toon-render
   ToonRenderScene.h
   vtkToonRenderOutputWindow.cxx
   vtkToonRenderOutputWindow.h)
+target_include_directories(toon-render-core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+set_target_properties(toon-render-core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_executable(toon-render toon-render.cxx)
 
 set(toon_render_vtk_modules
   VTK::CommonColor
@@ -57,14 +61,15 @@ set(toon_render_vtk_modules
   VTK::RenderingUI
   VTK::vtksys)
 
-target_link_libraries(toon-render
-  PRIVATE
+target_link_libraries(toon-render-core
+  PUBLIC
     ToonVTK::FiltersToon
     ToonVTK::RenderingToon
     ${toon_render_vtk_modules}
     CLI11::CLI11
     Threads::Threads
     ${CMAKE_DL_LIBS})
+target_link_libraries(toon-render PRIVATE toon-render-core)
 
 # The object factories of the rendering modules (the OpenGL render window, the X
 # interactor) register only in executables that ask for them.

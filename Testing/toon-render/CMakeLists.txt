@@ -159,6 +159,11 @@ function (toon_render_test name)
     set_tests_properties(toon-render-${name} PROPERTIES
       FIXTURES_REQUIRED "toon-render-data;toon-render-${arg_LOAD}-report")
   endif ()
+  # An error test counts stderr's lines: no progress line may slip in on a slow machine
+  # (toon-render prints progress for steps over a second) unless the test asks for them.
+  if (arg_ERROR AND NOT arg_ENVIRONMENT MATCHES "TOON_RENDER_PROGRESS_DELAY")
+    list(APPEND arg_ENVIRONMENT "TOON_RENDER_PROGRESS_DELAY=3600")
+  endif ()
   if (arg_ENVIRONMENT)
     set_tests_properties(toon-render-${name} PROPERTIES ENVIRONMENT "${arg_ENVIRONMENT}")
   endif ()
