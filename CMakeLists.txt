@@ -23,6 +23,7 @@ set(toonvtk_vtk_components
   CommonColor CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc
   CommonSystem CommonTransforms
   FiltersCore FiltersExtraction FiltersGeneral FiltersGeometry FiltersHybrid FiltersModeling
+  FiltersParallel
   FiltersSources
   ImagingCore ImagingSources
   IOCore IOGeometry IOImage IOLegacy IOPLY IOXML

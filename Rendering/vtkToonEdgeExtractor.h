@@ -41,6 +41,13 @@
  * Without a camera, only the view-independent kinds are produced, with no error. Empty
  * input, or input without polygons, gives an empty output, with no error.
  *
+ * Ghost cells (a piece of distributed data with a layer of its neighbours' cells, flagged
+ * vtkDataSetAttributes::DUPLICATECELL in the input's vtkGhostType cell array): an edge whose
+ * polygons are all ghosts gives no line of any kind (the outer edge of the ghost layer is
+ * where the piece was cut, not a border, and the neighbour draws what lies in its cells); an
+ * edge between a real and a ghost polygon is classified as above, as an edge of two polygons,
+ * so a piece boundary gets a line only where the whole data has one there.
+ *
  * vtkToonSilhouetteActor reads the kind array: it draws SilhouetteEdge lines moved off the
  * object, by half their width, and the others where they are. An extractor whose output
  * lacks the array gets all its lines drawn where they are.

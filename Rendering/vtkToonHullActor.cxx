@@ -9,6 +9,7 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkPolyDataNormals.h"
+#include "vtkRemoveGhosts.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
@@ -25,6 +26,8 @@ constexpr const char* NormalsArrayName = "Normals";
 struct vtkToonHullActor::Internals
 {
   vtkNew<vtkPolyDataNormals> Normals;
+  // Ghost cells help the normals and are dropped after them.
+  vtkNew<vtkRemoveGhosts> RemoveGhosts;
   vtkNew<vtkPolyDataMapper> HullMapper;
   vtkNew<vtkToonHullPass> Pass;
 };
@@ -45,7 +48,8 @@ vtkToonHullActor::vtkToonHullActor()
   internal.Normals->ComputeCellNormalsOff();
   internal.Normals->ConsistencyOn();
   internal.Normals->AutoOrientNormalsOff();
-  internal.HullMapper->SetInputConnection(internal.Normals->GetOutputPort());
+  internal.RemoveGhosts->SetInputConnection(internal.Normals->GetOutputPort());
+  internal.HullMapper->SetInputConnection(internal.RemoveGhosts->GetOutputPort());
   internal.HullMapper->ScalarVisibilityOff();
   internal.HullMapper->MapDataArrayToVertexAttribute(
     GetNormalAttributeName(), NormalsArrayName, vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);

@@ -27,6 +27,10 @@
  * a new width, a new mapping or a new DepthOffset never rebuilds a shader
  * (GetShaderBuildCount()). Changing the property (the colour) does, as for any VTK actor.
  *
+ * Ghost cells of the topology surface (vtkGhostType DUPLICATECELL, a piece of distributed
+ * data) take part in the averaged normals, so that neighbouring pieces extrude their shared
+ * points alike and the hull has no seam at a piece boundary; they are not drawn.
+ *
  * Caveats: the winding of the surface decides what is culled, so the surface must be
  * consistently oriented with its normals pointing out (AutoOrientNormals can orient a
  * closed surface). An open surface has no back faces beyond its border, so borders get no

@@ -4,6 +4,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
@@ -74,6 +75,8 @@ struct vtkToonPolyDataSilhouetteExtractor::Internals
   };
   // The view-independent edges, sorted by point ids, and what they were built from.
   std::vector<StaticEdge> StaticEdges;
+  // Edges whose every polygon is a ghost cell, sorted: they get no line of any kind.
+  std::vector<Edge> GhostEdges;
   vtkPolyData* TableInput = nullptr;
   double TableAngle = -1.0;
   vtkTimeStamp TableTime;
@@ -108,6 +111,7 @@ void vtkToonPolyDataSilhouetteExtractor::BuildEdgeTable(vtkPolyData* input)
   ++this->EdgeTableBuildCount;
   Internals& internal = *this->Internal;
   internal.StaticEdges.clear();
+  internal.GhostEdges.clear();
   vtkPoints* points = input->GetPoints();
   vtkCellArray* polys = input->GetPolys();
   if (!points || !polys || polys->GetNumberOfCells() == 0)
@@ -124,6 +128,11 @@ void vtkToonPolyDataSilhouetteExtractor::BuildEdgeTable(vtkPolyData* input)
   std::vector<std::array<double, 3>> normals;
   std::vector<bool> hasNormal;
   std::vector<UsedEdge> used;
+  // Ghost polygons (a copy of a neighbouring piece's cell, vtkGhostType DUPLICATECELL): the
+  // polygons follow the vertices and lines in the cell data's order.
+  vtkUnsignedCharArray* ghosts = input->GetCellGhostArray();
+  const vtkIdType firstPolygonCell = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  std::vector<bool> isGhost;
   normals.reserve(polys->GetNumberOfCells());
   used.reserve(3 * polys->GetNumberOfCells());
   auto cells = vtk::TakeSmartPointer(polys->NewIterator());
@@ -135,6 +144,8 @@ void vtkToonPolyDataSilhouetteExtractor::BuildEdgeTable(vtkPolyData* input)
     const vtkIdType polygon = static_cast<vtkIdType>(normals.size());
     std::array<double, 3> normal = { 0.0, 0.0, 0.0 };
     hasNormal.push_back(npts >= 3 && PolygonNormal(points, npts, pts, normal.data()));
+    isGhost.push_back(ghosts &&
+      (ghosts->GetValue(firstPolygonCell + polygon) & vtkDataSetAttributes::DUPLICATECELL) != 0);
     normals.push_back(normal);
     for (vtkIdType i = 0; i < npts; ++i)
     {
@@ -162,7 +173,19 @@ void vtkToonPolyDataSilhouetteExtractor::BuildEdgeTable(vtkPolyData* input)
       count += used[last].Polygon != used[last - 1].Polygon ? 1 : 0;
       ++last;
     }
-    if (count == 1)
+    // An edge of ghost polygons only belongs to a neighbouring piece, which draws it (the
+    // outer edge of the ghost layer is the cut, not a border). An edge between a real and
+    // a ghost polygon is classified as in the whole data.
+    bool allGhosts = true;
+    for (size_t i = first; i < last && allGhosts; ++i)
+    {
+      allGhosts = isGhost[used[i].Polygon];
+    }
+    if (allGhosts)
+    {
+      internal.GhostEdges.push_back(used[first].Points);
+    }
+    else if (count == 1)
     {
       internal.StaticEdges.push_back(Internals::StaticEdge{ used[first].Points, BorderEdge });
     }
@@ -256,6 +279,12 @@ int vtkToonPolyDataSilhouetteExtractor::RequestData(vtkInformation*,
     filter->SetProp3D(nullptr);
     std::sort(silhouettes.begin(), silhouettes.end());
     silhouettes.erase(std::unique(silhouettes.begin(), silhouettes.end()), silhouettes.end());
+    const std::vector<Edge>& ghostEdges = internal.GhostEdges;
+    silhouettes.erase(std::remove_if(silhouettes.begin(),
+                        silhouettes.end(),
+                        [&ghostEdges](const Edge& edge)
+                        { return std::binary_search(ghostEdges.begin(), ghostEdges.end(), edge); }),
+      silhouettes.end());
   }
 
   if (!points)
