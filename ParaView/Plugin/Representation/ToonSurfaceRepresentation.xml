@@ -166,6 +166,29 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="ToonGlobalDistances" label="Toon Global Distances"
+                         command="SetGlobalDistances" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          In parallel (pvbatch, pvserver on several ranks), distances are measured to the
+          whole data's bounds, reduced over all ranks, so every piece gets the same bands and
+          line width. Off: each rank's piece uses its own bounds, which gives seams between
+          pieces; for checking only.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="ToonGhostCellOutline" label="Toon Ghost Cell Outline"
+                         command="SetGhostCellOutline" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          In parallel, the outline is computed on each piece with one layer of ghost cells,
+          so no line is drawn along piece boundaries that are not edges of the data. Off: the
+          outline of each piece alone, with lines at the cuts; for checking only.
+        </Documentation>
+      </IntVectorProperty>
+
       <DoubleVectorProperty name="ToonBandCount" label="Toon Band Count"
                             command="GetBandCount" information_only="1"
                             number_of_elements="1" default_values="-1">
@@ -215,6 +238,8 @@
             <Property name="MaximumOutlineWidth"/>
             <Property name="OutlineColor" panel_widget="color_selector"/>
             <Property name="DistancesInWorldUnits"/>
+            <Property name="ToonGlobalDistances"/>
+            <Property name="ToonGhostCellOutline"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                        property="Representation" value="Toon Surface"/>
@@ -254,6 +279,8 @@
             <Property name="MaximumOutlineWidth"/>
             <Property name="OutlineColor" panel_widget="color_selector"/>
             <Property name="DistancesInWorldUnits"/>
+            <Property name="ToonGlobalDistances"/>
+            <Property name="ToonGhostCellOutline"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                        property="Representation" value="Toon Surface"/>
@@ -293,6 +320,8 @@
             <Property name="MaximumOutlineWidth"/>
             <Property name="OutlineColor" panel_widget="color_selector"/>
             <Property name="DistancesInWorldUnits"/>
+            <Property name="ToonGlobalDistances"/>
+            <Property name="ToonGhostCellOutline"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                        property="Representation" value="Toon Surface"/>
@@ -332,6 +361,8 @@
             <Property name="MaximumOutlineWidth"/>
             <Property name="OutlineColor" panel_widget="color_selector"/>
             <Property name="DistancesInWorldUnits"/>
+            <Property name="ToonGlobalDistances"/>
+            <Property name="ToonGhostCellOutline"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                        property="Representation" value="Toon Surface"/>

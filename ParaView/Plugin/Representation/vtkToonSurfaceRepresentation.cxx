@@ -2,10 +2,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkToonSurfaceRepresentation.h"
 
+#include "vtkCommunicator.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDistanceBinnedToonPainter.h"
+#include "vtkGhostCellsGenerator.h"
 #include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkMapper.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
@@ -16,6 +19,7 @@
 #include "vtkPolyData.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkToonDistanceMapping.h"
 #include "vtkToonDistanceReference.h"
 #include "vtkToonOutline.h"
@@ -144,6 +148,13 @@ bool IsFirstRank()
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   return !controller || controller->GetLocalProcessId() == 0;
 }
+
+// The global controller when this process is one of several ranks, else nullptr.
+vtkMultiProcessController* ParallelController()
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  return controller && controller->GetNumberOfProcesses() > 1 ? controller : nullptr;
+}
 }
 
 vtkStandardNewMacro(vtkToonSurfaceRepresentation);
@@ -220,7 +231,15 @@ int vtkToonSurfaceRepresentation::ProcessViewRequest(
   {
     return 0;
   }
-  if (request_type == vtkPVView::REQUEST_RENDER())
+  if (request_type == vtkPVView::REQUEST_UPDATE())
+  {
+    // The superclass has just measured this rank's geometry (VisibleDataBounds, the blocks
+    // shown) for the view. Every rank runs this pass, for every visible representation in
+    // the same order (the view's own reduction of the bounds follows it), also a rank whose
+    // piece is empty: the one place where a collective reduction is safe.
+    this->ReduceBounds();
+  }
+  else if (request_type == vtkPVView::REQUEST_RENDER())
   {
     // The superclass has just given the mapper the data delivered to this process: that is
     // what is drawn, so that is what the outline and the distance reference follow.
@@ -228,6 +247,110 @@ int vtkToonSurfaceRepresentation::ProcessViewRequest(
     this->UpdateDistanceReference();
     this->UpdateDistanceMappings();
   }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSurfaceRepresentation::ReduceBounds()
+{
+  // Why here and not at render time or from the view: REQUEST_RENDER is not sent to every
+  // rank in every mode (client-side rendering in client-server), so a collective call there
+  // could hang; the view's reduced geometry bounds (vtkPVRenderView::GetGeometryBounds) are
+  // the union of all representations, not this one's; the data information ParaView reduces
+  // lives on the client only. An empty piece takes part with an empty box (+max, -max),
+  // which MIN and MAX leave out.
+  double local[6];
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    local[2 * axis] = VTK_DOUBLE_MAX;
+    local[2 * axis + 1] = -VTK_DOUBLE_MAX;
+  }
+  if (vtkMath::AreBoundsInitialized(this->VisibleDataBounds))
+  {
+    std::copy(this->VisibleDataBounds, this->VisibleDataBounds + 6, local);
+  }
+  double mins[3] = { local[0], local[2], local[4] };
+  double maxs[3] = { local[1], local[3], local[5] };
+  if (vtkMultiProcessController* controller = ParallelController())
+  {
+    double globalMins[3], globalMaxs[3];
+    controller->AllReduce(mins, globalMins, 3, vtkCommunicator::MIN_OP);
+    controller->AllReduce(maxs, globalMaxs, 3, vtkCommunicator::MAX_OP);
+    std::copy(globalMins, globalMins + 3, mins);
+    std::copy(globalMaxs, globalMaxs + 3, maxs);
+  }
+  this->HasGlobalBounds = mins[0] <= maxs[0] && mins[1] <= maxs[1] && mins[2] <= maxs[2];
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    this->GlobalBoundsModel[2 * axis] = mins[axis];
+    this->GlobalBoundsModel[2 * axis + 1] = maxs[axis];
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkToonSurfaceRepresentation::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // The superclass asks for ghost cells of unstructured data only (to hide internal faces);
+  // the outline needs one layer whatever the data type.
+  this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
+  if (!this->GhostCellOutline || !ParallelController())
+  {
+    return 1;
+  }
+  for (int port = 0; port < this->GetNumberOfInputPorts(); ++port)
+  {
+    for (int i = 0; i < inputVector[port]->GetNumberOfInformationObjects(); ++i)
+    {
+      vtkInformation* inInfo = inputVector[port]->GetInformationObject(i);
+      const int levels =
+        inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS());
+      inInfo->Set(
+        vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), std::max(levels, 1));
+    }
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkToonSurfaceRepresentation::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (!this->Superclass::RequestData(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  // ParaView's geometry filter drops ghost cells from what it delivers, so the outline is
+  // computed on the piece itself, with one layer of ghost cells. Many sources give none
+  // when asked (RedistributeDataSet, most readers): vtkGhostCellsGenerator makes them, and
+  // replaces any the source gave. It is collective: every rank of the data server runs this
+  // RequestData for the same representation (ParaView updates representations on all ranks
+  // alike, as vtkGeometryRepresentation relies on for its geometry filter); the condition
+  // below is the same on all ranks. A client holds no input and computes the outline on the
+  // geometry delivered to it, which is then the whole data.
+  this->GhostedPiece = nullptr;
+  vtkMultiProcessController* controller = ParallelController();
+  if (this->GhostCellOutline && controller && inputVector[0]->GetNumberOfInformationObjects() == 1)
+  {
+    vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+    vtkNew<vtkGhostCellsGenerator> ghosts;
+    ghosts->SetController(controller);
+    ghosts->BuildIfRequiredOff();
+    ghosts->SetNumberOfGhostLayers(1);
+    if (input)
+    {
+      auto copy = vtk::TakeSmartPointer(input->NewInstance());
+      copy->ShallowCopy(input);
+      ghosts->SetInputDataObject(copy);
+    }
+    else
+    {
+      ghosts->SetInputDataObject(vtkSmartPointer<vtkPolyData>::New());
+    }
+    ghosts->Update();
+    this->GhostedPiece = ghosts->GetOutputDataObject(0);
+  }
+  this->GhostedPieceTime = this->GhostedPiece ? this->GhostedPiece->GetMTime() : 0;
   return 1;
 }
 
@@ -240,15 +363,21 @@ void vtkToonSurfaceRepresentation::UpdateRenderedData(vtkDataObject* data)
     device->SetMapper(this->Mapper);
     this->Painter->Attach(device);
   }
-  if (data == this->RenderedData && (!data || data->GetMTime() == this->RenderedDataTime))
+  if (data == this->RenderedData && (!data || data->GetMTime() == this->RenderedDataTime) &&
+    this->GhostedPieceTime == this->UsedGhostedPieceTime)
   {
     return;
   }
   this->RenderedData = data;
   this->RenderedDataTime = data ? data->GetMTime() : 0;
+  this->UsedGhostedPieceTime = this->GhostedPieceTime;
 
   this->HasDataBounds = DataBounds(data, this->DataBoundsModel);
-  if (data)
+  if (this->GhostedPiece)
+  {
+    this->TopologyFilter->SetInputDataObject(this->GhostedPiece);
+  }
+  else if (data)
   {
     this->TopologyFilter->SetInputDataObject(data);
   }
@@ -281,14 +410,16 @@ void vtkToonSurfaceRepresentation::UpdateDistanceReference()
 {
   // The one place distances are defined: measured to the centre of the rendered data's
   // bounds, placed as the actor places them (Translation, Scale, Orientation), in scene
-  // sizes (that box's diagonal) unless WorldUnits. Under MPI these are this rank's bounds;
-  // an all-reduce of them belongs here.
-  if (this->HasDataBounds)
+  // sizes (that box's diagonal) unless WorldUnits. In parallel, the bounds of all ranks'
+  // geometry (ReduceBounds()); where this process has none of its own (a client, which
+  // renders the geometry delivered to it: all of it), the rendered data's.
+  const bool global = this->GlobalDistances && this->HasGlobalBounds;
+  if (global || this->HasDataBounds)
   {
     vtkNew<vtkMatrix4x4> matrix;
     this->Actor->GetMatrix(matrix);
     double world[6];
-    TransformBounds(this->DataBoundsModel, matrix, world);
+    TransformBounds(global ? this->GlobalBoundsModel : this->DataBoundsModel, matrix, world);
     this->Reference->SetBounds(world);
     this->SceneSize = Diagonal(world);
   }
@@ -547,6 +678,24 @@ void vtkToonSurfaceRepresentation::SetWorldUnits(int worldUnits)
 }
 
 //------------------------------------------------------------------------------
+void vtkToonSurfaceRepresentation::SetGlobalDistances(int global)
+{
+  this->GlobalDistances = global != 0;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSurfaceRepresentation::SetGhostCellOutline(int ghosts)
+{
+  if (this->GhostCellOutline != (ghosts != 0))
+  {
+    this->GhostCellOutline = ghosts != 0;
+    // The pipeline runs again (RequestUpdateExtent, RequestData) on all ranks.
+    this->MarkModified();
+  }
+}
+
+//------------------------------------------------------------------------------
 double vtkToonSurfaceRepresentation::GetBandCount()
 {
   vtkActor* device = static_cast<vtkToonLODActor*>(this->Actor)->GetDevice();
@@ -578,5 +727,7 @@ void vtkToonSurfaceRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OutlineColor: " << this->OutlineColor[0] << " " << this->OutlineColor[1]
      << " " << this->OutlineColor[2] << "\n";
   os << indent << "WorldUnits: " << this->WorldUnits << "\n";
+  os << indent << "GlobalDistances: " << this->GlobalDistances << "\n";
+  os << indent << "GhostCellOutline: " << this->GhostCellOutline << "\n";
   os << indent << "SceneSize: " << this->SceneSize << "\n";
 }

@@ -23,8 +23,19 @@
  * rendered data's bounds placed by the actor's matrix: every distance is measured to their
  * centre, in scene sizes (their diagonal) unless WorldUnits is on, so BandK, BandNear, BandFar
  * and OutlineWidthK look the same on data in millimetres and in kilometres (toon-render's
- * rule). The bounds are this process's data; with several ranks each has its own until they
- * are reduced over all ranks.
+ * rule).
+ *
+ * In parallel (pvbatch, pvserver on MPI ranks; each rank draws its piece, IceT composites):
+ * - the bounds are those of the whole data, reduced over all ranks, so every piece gets the
+ *   bands and line width that the whole data gets on one rank (GlobalDistances, default on);
+ * - one layer of ghost cells is requested, made where the source gives none
+ *   (vtkGhostCellsGenerator), and the outline is computed on the piece with its ghost cells
+ *   (GhostCellOutline, default on): the edge extractor draws no line on ghost cells and
+ *   classifies an edge between a real and a ghost cell as in the whole data, so a piece
+ *   boundary gets no border or silhouette line where the whole data has none, and the hull's
+ *   normals agree across it. ParaView's geometry, the drawn surface, is left as "Surface"
+ *   makes it (its normals are the data's, or flat).
+ * Both switches are advanced properties, there to show what they prevent.
  *
  * GetBandCount() (for the view's camera now), GetOutlineWidth() (of the last draw) and
  * GetSceneSize() are exposed by the proxy as information properties.
@@ -136,6 +147,16 @@ public:
 
   ///@{
   /**
+   * Parallel rules (see the class notes), both default on; off gives each rank's piece its
+   * own distances, or an outline computed on the piece without ghost cells (lines along the
+   * piece boundaries), as before they existed. No effect on one rank.
+   */
+  void SetGlobalDistances(int global);
+  void SetGhostCellOutline(int ghosts);
+  ///@}
+
+  ///@{
+  /**
    * The band count for the view's camera now (-1 before the representation is in a view),
    * the outline width in pixels of its last draw (0 without an outline or before its first
    * draw), and the scene size of the last render, the rendered data's bounds diagonal
@@ -156,6 +177,13 @@ protected:
   vtkToonSurfaceRepresentation();
   ~vtkToonSurfaceRepresentation() override;
 
+  int RequestUpdateExtent(vtkInformation* request,
+    vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestData(vtkInformation* request,
+    vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
   bool AddToView(vtkView* view) override;
   bool RemoveFromView(vtkView* view) override;
 
@@ -169,6 +197,8 @@ private:
   // The data's bounds and the unit into the distance reference shared by painter and
   // outline; the settings into their mappings.
   void UpdateDistanceReference();
+  // The bounds of the geometry of all ranks, into GlobalBoundsModel (collective).
+  void ReduceBounds();
   void UpdateDistanceMappings();
   void UpdateOutline();
 
@@ -180,6 +210,11 @@ private:
   vtkWeakPointer<vtkRenderer> Renderer;
   vtkWeakPointer<vtkDataObject> RenderedData;
   vtkMTimeType RenderedDataTime = 0;
+  // This rank's piece with a layer of ghost cells, which the outline is computed on; null on
+  // one rank, with GhostCellOutline off, or where this process holds no input (a client).
+  vtkSmartPointer<vtkDataObject> GhostedPiece;
+  vtkMTimeType GhostedPieceTime = 0;
+  vtkMTimeType UsedGhostedPieceTime = 0;
 
   int BandMappingMode = 0;
   double BandK = 10.5;
@@ -195,8 +230,12 @@ private:
   double OutlineColor[3] = { 0.0, 0.0, 0.0 };
   bool WorldUnits = false;
   double SceneSize = 0.0;
+  bool GlobalDistances = true;
+  bool GhostCellOutline = true;
   bool HasDataBounds = false;
   double DataBoundsModel[6] = { 1.0, -1.0, 1.0, -1.0, 1.0, -1.0 };
+  bool HasGlobalBounds = false;
+  double GlobalBoundsModel[6] = { 1.0, -1.0, 1.0, -1.0, 1.0, -1.0 };
 };
 
 #endif
