@@ -19,6 +19,7 @@ packages="
   paraview-dev
   python3-dev
   python3-numpy
+  openmpi-bin
 "
 
 missing=""

@@ -35,3 +35,48 @@ if (TOONVTK_PARAVIEW_GUI)
     "${TOONVTK_PARAVIEW_GUI}" "$<TARGET_FILE_DIR:ToonVTK>"
     "${CMAKE_CURRENT_SOURCE_DIR}" "${toonvtk_test_output}/gui")
 endif ()
+
+# Toon Surface on several MPI ranks (pvbatch under mpirun, and pvserver with a Python
+# client): the pictures of 2 and 3 ranks against the 1-rank picture, and two controls that
+# switch each parallel rule off and must see the difference.
+find_program(TOONVTK_MPIRUN mpirun)
+find_program(TOONVTK_PVSERVER pvserver)
+find_program(TOONVTK_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if (TOONVTK_MPIRUN)
+  set(toonvtk_mpi_script "${CMAKE_CURRENT_SOURCE_DIR}/TestToonSurfaceMPI.py")
+  set(toonvtk_mpi_output "${toonvtk_test_output}/mpi")
+  file(MAKE_DIRECTORY "${toonvtk_mpi_output}")
+  set(toonvtk_mpi_reference "${toonvtk_mpi_output}/ToonSurfaceMPI.png")
+  function (toonvtk_mpi_test name ranks picture)
+    toonvtk_plugin_test("ToonVTK.mpi.${name}"
+      "${toonvtk_run_x}" "${TOONVTK_MPIRUN}" --allow-run-as-root --oversubscribe
+      -np "${ranks}" -x PYTHONPATH "${TOONVTK_PVBATCH}" "${toonvtk_mpi_script}"
+      "$<TARGET_FILE:ToonVTK>" "${toonvtk_mpi_output}" "${picture}" ${ARGN})
+    set_tests_properties("ToonVTK.mpi.${name}" PROPERTIES TIMEOUT 120)
+  endfunction ()
+  toonvtk_mpi_test(1rank 1 ToonSurfaceMPI --baseline "${toonvtk_baselines}")
+  set_tests_properties(ToonVTK.mpi.1rank PROPERTIES FIXTURES_SETUP toonvtk_mpi_reference)
+  toonvtk_mpi_test(2ranks 2 mpi-2 --reference "${toonvtk_mpi_reference}")
+  toonvtk_mpi_test(3ranks 3 mpi-3 --reference "${toonvtk_mpi_reference}")
+  toonvtk_mpi_test(control.PerPieceDistances 2 mpi-2-per-piece-distances
+    --reference "${toonvtk_mpi_reference}" --no-global --expect-seams)
+  toonvtk_mpi_test(control.NoGhostCells 2 mpi-2-no-ghost-cells
+    --reference "${toonvtk_mpi_reference}" --no-ghosts --expect-lines)
+  set(toonvtk_mpi_tests ToonVTK.mpi.2ranks ToonVTK.mpi.3ranks
+    ToonVTK.mpi.control.PerPieceDistances ToonVTK.mpi.control.NoGhostCells)
+  if (TOONVTK_PVSERVER AND TOONVTK_PYTHON3)
+    # The client is the system Python with ParaView's modules (PYTHONPATH): the pvpython
+    # unpacked from python3-paraview crashes on import paraview.simple outside the mount
+    # namespace that scripts/build-paraview.sh builds in.
+    toonvtk_plugin_test(ToonVTK.mpi.pvserver2ranks
+      "${toonvtk_run_x}" "${CMAKE_CURRENT_SOURCE_DIR}/run-pvserver-test.sh"
+      "${TOONVTK_MPIRUN}" "${TOONVTK_PVSERVER}" "${TOONVTK_PYTHON3}" 2
+      "${toonvtk_mpi_script}" "$<TARGET_FILE:ToonVTK>" "${toonvtk_mpi_output}" pvserver-2
+      --reference "${toonvtk_mpi_reference}")
+    set_tests_properties(ToonVTK.mpi.pvserver2ranks PROPERTIES TIMEOUT 300)
+    list(APPEND toonvtk_mpi_tests ToonVTK.mpi.pvserver2ranks)
+  endif ()
+  set_tests_properties(${toonvtk_mpi_tests} PROPERTIES FIXTURES_REQUIRED toonvtk_mpi_reference)
+else ()
+  message(STATUS "ToonVTK: mpirun not found (Debian package openmpi-bin); no MPI tests")
+endif ()
