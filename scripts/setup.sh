@@ -25,6 +25,7 @@ packages="
   clang
   libclang-rt-14-dev
   python3-numpy
+  openmpi-bin
 "
 
 missing=""
