@@ -22,5 +22,11 @@ supp="$top/Testing/Sanitizers"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="suppressions=$supp/ubsan.supp:print_stacktrace=1:halt_on_error=1"
+# Mesa loads its DRI driver with dlopen and unloads it at exit, so LeakSanitizer sees the
+# driver's allocations as "<unknown module>" and no suppression can name them. Preloaded,
+# the driver stays mapped and its leaks are suppressed by name (lsan.supp).
+for driver in /usr/lib/*/dri/swrast_dri.so; do
+  [ -f "$driver" ] && export LD_PRELOAD="$driver"
+done
 cd "$build"
 ctest --output-on-failure -j "${TOONVTK_TEST_JOBS:-2}"
