@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Toon Surface on several MPI ranks: the same picture as on one rank.
 
 mpirun -np N pvbatch TestToonSurfaceMPI.py PLUGIN OUTPUT_DIR NAME [options]

@@ -1,4 +1,6 @@
 #!/bin/sh
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
 # run-pvserver-test.sh MPIRUN PVSERVER PVPYTHON RANKS SCRIPT ARGS...
 # Starts RANKS pvserver ranks under mpirun on a free local port, runs the pvpython SCRIPT
 # connected to it (SCRIPT ARGS --server PORT), and always stops the server at the end.

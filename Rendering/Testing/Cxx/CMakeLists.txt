@@ -15,6 +15,7 @@ vtk_add_test_cxx(ToonVTKRenderingCxxTests tests
   TestToonBadInput.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonAssembly.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonShaderDistance.cxx,NO_VALID,NO_DATA,NO_OUTPUT
+  TestToonLifetimes.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonPositionalLight.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineSilhouette.cxx,NO_DATA
   TestToonOutlineHull.cxx,NO_DATA
