@@ -4,7 +4,8 @@ set(classes
   vtkOFFReader
   vtkTeapotSource
   vtkToonRemoveDuplicateFaces
-  vtkToonSurfaceFilter)
+  vtkToonSurfaceFilter
+  vtkToonTopologySurfaceFilter)
 
 vtk_module_add_module(ToonVTK::FiltersToon
   CLASSES ${classes}

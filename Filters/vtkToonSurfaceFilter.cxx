@@ -34,6 +34,7 @@
 #include "vtkStaticCleanPolyData.h"
 #include "vtkToonFaceHash.h"
 #include "vtkToonRemoveDuplicateFaces.h"
+#include "vtkToonTopologySurfaceFilter.h"
 #include "vtkTriangleFilter.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
@@ -831,6 +832,7 @@ int vtkToonSurfaceFilter::RequestData(vtkInformation* vtkNotUsed(request),
   if (auto dataSet = vtkDataSet::SafeDownCast(input))
   {
     this->ProcessLeaf(dataSet, shading, topology);
+    vtkToonTopologySurfaceFilter::AddEdgeTable(topology);
     return 1;
   }
 
@@ -883,6 +885,8 @@ int vtkToonSurfaceFilter::RequestData(vtkInformation* vtkNotUsed(request),
 
   AppendInto(shadingPieces, shading);
   AppendInto(topologyPieces, topology);
+  // The topology surface's last stage is the topology filter's: its edge table.
+  vtkToonTopologySurfaceFilter::AddEdgeTable(topology);
   return 1;
 }
 

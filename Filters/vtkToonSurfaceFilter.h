@@ -56,6 +56,9 @@
  * all incident triangles (no splitting), stored as the active point normals. Silhouette and
  * outline extraction read this one. It always gets these averaged normals, whatever
  * ComputeNormals says, because silhouettes need normals that are continuous across seams.
+ * Its field data carries the edge table that vtkToonTopologySurfaceFilter::AddEdgeTable()
+ * builds (each edge's points and polygons, and how many polygons share it), so that the
+ * outline stages downstream read one adjacency instead of building their own.
  *
  * Point and cell data arrays of the input pass to both outputs. On the topology surface a
  * merged point keeps the data of one of the points it replaces. For composite input only the

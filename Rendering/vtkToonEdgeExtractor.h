@@ -6,7 +6,8 @@
  *
  * vtkToonSilhouetteActor draws whatever its edge extractor produces. The extractor is
  * a stage of its own so that a faster CPU or GPU extraction can replace the default one
- * (vtkToonPolyDataSilhouetteExtractor) without anything else changing. Every
+ * (vtkToonCPUSilhouetteExtractor; vtkToonPolyDataSilhouetteExtractor is the reference it is
+ * tested against) without anything else changing. Every
  * implementation follows the contract below.
  *
  * Input (port 0): a vtkPolyData whose polygons share their points: an edge used by two

@@ -8,6 +8,7 @@
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkPolyDataNormals.h"
@@ -15,6 +16,8 @@
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkToonHullPass.h"
+
+#include <string>
 
 vtkStandardNewMacro(vtkToonHullActor);
 
@@ -29,6 +32,35 @@ struct vtkToonHullActor::Internals
   vtkNew<vtkPolyDataNormals> Normals;
   vtkNew<vtkPolyDataMapper> HullMapper;
   vtkNew<vtkToonHullPass> Pass;
+
+  // The hull's input: the topology surface itself where it carries averaged normals already
+  // (vtkToonSurfaceFilter's port 1 does) and they need no orienting, else its own normals.
+  vtkAlgorithmOutput* HullPort(vtkAlgorithmOutput* topology)
+  {
+    this->Normals->SetInputConnection(topology);
+    if (!this->Normals->GetAutoOrientNormals())
+    {
+      vtkAlgorithm* producer = topology->GetProducer();
+      producer->Update(topology->GetIndex());
+      auto* surface =
+        vtkPolyData::SafeDownCast(producer->GetOutputDataObject(topology->GetIndex()));
+      vtkDataArray* normals = surface ? surface->GetPointData()->GetNormals() : nullptr;
+      if (normals && normals->GetName() && std::string(normals->GetName()) == NormalsArrayName &&
+        normals->GetNumberOfComponents() == 3)
+      {
+        return topology;
+      }
+    }
+    return this->Normals->GetOutputPort();
+  }
+
+  void Connect(vtkAlgorithmOutput* port)
+  {
+    if (this->HullMapper->GetInputConnection(0, 0) != port)
+    {
+      this->HullMapper->SetInputConnection(port);
+    }
+  }
 };
 
 //------------------------------------------------------------------------------
@@ -86,9 +118,9 @@ vtkPolyData* vtkToonHullActor::GetHullSurface()
   {
     return nullptr;
   }
-  this->Internal->Normals->SetInputConnection(this->GetTopologyPort());
-  this->Internal->Normals->Update();
-  return this->Internal->Normals->GetOutput();
+  vtkAlgorithmOutput* port = this->Internal->HullPort(this->GetTopologyPort());
+  port->GetProducer()->Update(port->GetIndex());
+  return vtkPolyData::SafeDownCast(port->GetProducer()->GetOutputDataObject(port->GetIndex()));
 }
 
 //------------------------------------------------------------------------------
@@ -101,7 +133,7 @@ int vtkToonHullActor::GetShaderBuildCount() const
 bool vtkToonHullActor::PrepareDraw(vtkRenderer* renderer, vtkCamera* camera, double width)
 {
   Internals& internal = *this->Internal;
-  internal.Normals->SetInputConnection(this->GetTopologyPort());
+  internal.Connect(internal.HullPort(this->GetTopologyPort()));
   int size[2], origin[2];
   renderer->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
   if (size[0] <= 0 || size[1] <= 0)

@@ -10,8 +10,10 @@
  *   outline width, in pixels, along its normal as projected on screen. A model scaled by a
  *   few percent instead grows with the model's size and leaves a gap between outline and
  *   object at concave parts (a teapot's spout); extruding along the normal does not.
- * - The normals are averaged over all triangles at a point of the topology surface
- *   (vtkPolyDataNormals, splitting off, on the merged surface), so a hard edge or corner
+ * - The normals are averaged over all triangles at a point of the topology surface: the ones
+ *   it carries (vtkToonSurfaceFilter's port 1 has them, as point array "Normals") unless
+ *   AutoOrientNormals is on, else computed here (vtkPolyDataNormals, splitting off, on the
+ *   merged surface), so a hard edge or corner
  *   has one normal and the hull stays closed there: no crack where two faces meet, the
  *   problem three.js's OutlineEffect has with hard normals. They reach the shader as the
  *   vertex attribute toonHullNormalMC (vtkOpenGLPolyDataMapper::MapDataArrayToVertexAttribute),

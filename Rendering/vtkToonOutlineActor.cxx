@@ -4,19 +4,15 @@
 
 #include "vtkAlgorithmOutput.h"
 #include "vtkCamera.h"
-#include "vtkDataArraySelection.h"
 #include "vtkMapper.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
-#include "vtkPassSelectedArrays.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
-#include "vtkStaticCleanPolyData.h"
-#include "vtkToonRemoveDuplicateFaces.h"
-#include "vtkTriangleFilter.h"
+#include "vtkToonTopologySurfaceFilter.h"
 #include "vtkTrivialProducer.h"
 #include "vtkWeakPointer.h"
 
@@ -63,12 +59,10 @@ struct vtkToonOutlineActor::Internals
   // The shaded actor's matrix, this actor's user matrix.
   vtkNew<vtkMatrix4x4> Followed;
 
-  // Topology stages: drop arrays, triangulate, merge coincident points (skipped for a
-  // topology input, which is merged already), remove coincident copies of a face.
-  vtkNew<vtkPassSelectedArrays> DropArrays;
-  vtkNew<vtkTriangleFilter> Triangulate;
-  vtkNew<vtkStaticCleanPolyData> Merge;
-  vtkNew<vtkToonRemoveDuplicateFaces> Unique;
+  // The topology stage (vtkToonTopologySurfaceFilter): drop arrays, triangulate, merge
+  // coincident points (not for a topology input, which is merged already), remove coincident
+  // copies of a face, build the edge table; a shallow copy for a surface that has one.
+  vtkNew<vtkToonTopologySurfaceFilter> Topology;
   vtkSmartPointer<vtkAlgorithmOutput> TopologyInput;
   vtkSmartPointer<vtkTrivialProducer> TopologyProducer;
   bool WarnedNotPolyData = false;
@@ -127,23 +121,6 @@ vtkToonOutlineActor::vtkToonOutlineActor()
   internal.Mapping->SetRange(DefaultMinimumWidth, DefaultMaximumWidth);
   internal.Reference = vtkSmartPointer<vtkToonDistanceReference>::New();
 
-  for (int association = 0; association < vtkDataObject::NUMBER_OF_ASSOCIATIONS; ++association)
-  {
-    if (vtkDataArraySelection* selection = internal.DropArrays->GetArraySelection(association))
-    {
-      selection->SetUnknownArraySetting(0);
-      selection->RemoveAllArrays();
-    }
-  }
-  internal.Triangulate->SetInputConnection(internal.DropArrays->GetOutputPort());
-  internal.Triangulate->PassVertsOff();
-  internal.Triangulate->PassLinesOff();
-  internal.Merge->SetInputConnection(internal.Triangulate->GetOutputPort());
-  internal.Merge->ToleranceIsAbsoluteOff();
-  internal.Merge->SetTolerance(0.0);
-  internal.Merge->ConvertLinesToPointsOff();
-  internal.Merge->ConvertPolysToLinesOff();
-  internal.Merge->ConvertStripsToPolysOff();
 
   this->SetUserMatrix(internal.Followed);
   this->PickableOff();
@@ -215,14 +192,8 @@ void vtkToonOutlineActor::SetTopologyInputData(vtkPolyData* surface)
 vtkAlgorithmOutput* vtkToonOutlineActor::GetTopologyPort()
 {
   Internals& internal = *this->Internal;
-  vtkAlgorithmOutput* merged = internal.TopologyInput ? internal.Triangulate->GetOutputPort()
-                                                      : internal.Merge->GetOutputPort();
-  if (internal.Unique->GetNumberOfInputConnections(0) == 0 ||
-    internal.Unique->GetInputConnection(0, 0) != merged)
-  {
-    internal.Unique->SetInputConnection(merged);
-  }
-  return internal.Unique->GetOutputPort();
+  internal.Topology->SetMergePoints(!internal.TopologyInput);
+  return internal.Topology->GetOutputPort();
 }
 
 //------------------------------------------------------------------------------
@@ -262,7 +233,8 @@ bool vtkToonOutlineActor::Synchronize()
     return false;
   }
   internal.WarnedNotPolyData = false;
-  internal.DropArrays->SetInputConnection(source);
+  internal.Topology->SetInputConnection(source);
+  internal.Topology->SetMergePoints(!internal.TopologyInput);
 
   vtkMatrix4x4* matrix = shaded->GetMatrix();
   if (!SameMatrix(matrix, internal.Followed))

@@ -12,16 +12,15 @@
  *   surface, placed with that actor's matrix, and drawn only while that actor is visible.
  *   Nothing else needs wiring: before every draw the outline reads the active camera of the
  *   renderer it is drawn in, so one outline added to two renderers follows each camera.
- * - It works on a topology surface, whose coincident points are merged: the shaded actor's
- *   mapper input with its data arrays dropped, triangulated (strips and polygons become
- *   triangles) and merged on coordinates alone (vtkStaticCleanPolyData, tolerance 0), so a
- *   surface whose normals were split at sharp edges shows no false borders there. A
- *   topology surface computed elsewhere, such as port 1 of vtkToonSurfaceFilter, can be
- *   given instead (SetTopologyInputConnection()); it is only triangulated. Either way,
- *   coincident copies of a face (same points, any winding) are then removed
- *   (vtkToonRemoveDuplicateFaces, a shallow copy when there are none), so that an edge is
- *   non-manifold only where three or more distinct faces meet. These stages run when the
- *   surface changes, never when the camera moves.
+ * - It works on a topology surface made by vtkToonTopologySurfaceFilter, the filter that
+ *   also ends vtkToonSurfaceFilter's port 1: the shaded actor's mapper input with its data
+ *   arrays dropped, triangulated, merged on coordinates alone (tolerance 0, so a surface whose
+ *   normals were split at sharp edges shows no false borders there), without coincident
+ *   copies of a face, and with its edge table (each edge's points and polygons) in its field
+ *   data. A topology surface computed elsewhere, such as port 1 of vtkToonSurfaceFilter, can
+ *   be given instead (SetTopologyInputConnection()); it is not merged again and keeps its
+ *   point normals, and when it carries a current edge table it is used as it is (a shallow
+ *   copy). This stage runs when the surface changes, never when the camera moves.
  * - Its width in pixels is GetWidthMapping()->Evaluate(distance), the distance measured
  *   from the camera to the shaded actor as GetDistanceReference() says: the same
  *   vtkToonDistanceReference and vtkToonDistanceMapping classes the painter uses for band

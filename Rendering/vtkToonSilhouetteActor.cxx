@@ -15,7 +15,7 @@
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkToonLineWidthProperty.h"
-#include "vtkToonPolyDataSilhouetteExtractor.h"
+#include "vtkToonCPUSilhouetteExtractor.h"
 #include "vtkToonSilhouetteLineSplitter.h"
 #include "vtkToonSilhouettePass.h"
 #include "vtkTrivialProducer.h"
@@ -156,7 +156,7 @@ vtkToonSilhouetteActor::vtkToonSilhouetteActor()
   : Internal(new Internals)
 {
   Internals& internal = *this->Internal;
-  internal.Extractor = vtkSmartPointer<vtkToonPolyDataSilhouetteExtractor>::New();
+  internal.Extractor = vtkSmartPointer<vtkToonCPUSilhouetteExtractor>::New();
   ConfigureMappers(internal.SilhouetteMapper, internal.EdgeMapper);
   this->SetMapper(internal.SilhouetteMapper);
   internal.Pass->Mapper = internal.SilhouetteMapper;

@@ -6,7 +6,7 @@
  *          as lines, as wide as its camera distance asks.
  *
  * Before each draw it hands its edge extractor (GetEdgeExtractor(), by default a
- * vtkToonPolyDataSilhouetteExtractor) the topology surface, the active camera of the
+ * vtkToonCPUSilhouetteExtractor) the topology surface, the active camera of the
  * renderer it is drawn in and the shaded actor, and draws the lines the extractor returns.
  * Only the extraction runs again when the camera moves; the topology stages do not. Each
  * renderer the actor is drawn in has its own view-dependent chain (its extraction's lines,
@@ -84,7 +84,7 @@ public:
 
   ///@{
   /**
-   * The stage that extracts the edges. Default: a vtkToonPolyDataSilhouetteExtractor.
+   * The stage that extracts the edges. Default: a vtkToonCPUSilhouetteExtractor.
    * nullptr is refused with an error.
    */
   vtkToonEdgeExtractor* GetEdgeExtractor();

@@ -6,6 +6,7 @@
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkFloatArray.h"
+#include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
@@ -16,7 +17,10 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticPointLocator.h"
+#include "vtkIdTypeArray.h"
+#include "vtkToonCPUSilhouetteExtractor.h"
 #include "vtkToonEdgeExtractor.h"
+#include "vtkToonTopologySurfaceFilter.h"
 
 #include <algorithm>
 #include <array>
@@ -182,7 +186,16 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
   Internals& internal = *this->Internal;
   silhouettes->Initialize();
   others->Initialize();
-  if (surface != internal.TableInput || surface->GetMTime() > internal.TableTime.GetMTime())
+  // Lines that name their edges in the surface's edge table need no table of their own.
+  auto* lineEdgeIds = vtkIdTypeArray::SafeDownCast(
+    lines->GetCellData()->GetArray(vtkToonCPUSilhouetteExtractor::GetEdgeIdArrayName()));
+  vtkIdTypeArray* tableFaces = vtkToonTopologySurfaceFilter::GetEdgeFaces(surface);
+  vtkIdTypeArray* tablePoints = vtkToonTopologySurfaceFilter::GetEdgePoints(surface);
+  const bool useTable = lineEdgeIds && tableFaces && tablePoints &&
+    lines->GetPoints() == surface->GetPoints() &&
+    lineEdgeIds->GetNumberOfTuples() == lines->GetNumberOfLines();
+  if (!useTable &&
+    (surface != internal.TableInput || surface->GetMTime() > internal.TableTime.GetMTime()))
   {
     this->BuildTables(surface);
     internal.TableInput = surface;
@@ -201,6 +214,7 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
     lines->GetCellData()->GetArray(vtkToonEdgeExtractor::GetEdgeKindArrayName());
   vtkNew<vtkCellArray> otherCells;
   std::vector<std::pair<vtkIdType, vtkIdType>> segments;
+  std::vector<vtkIdType> segmentEdges; // the table edge of each segment (useTable)
   std::unordered_map<vtkIdType, Joint> joints;
   auto iterator = vtk::TakeSmartPointer(cells->NewIterator());
   vtkIdType cell = 0;
@@ -222,6 +236,7 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
       if (pts[i - 1] != pts[i])
       {
         segments.emplace_back(pts[i - 1], pts[i]);
+        segmentEdges.push_back(useTable && npts == 2 ? lineEdgeIds->GetValue(cell) : -1);
         joints[pts[i - 1]].Add(pts[i]);
         joints[pts[i]].Add(pts[i - 1]);
       }
@@ -258,7 +273,25 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
 
   // Which side of a segment is outside: for each polygon on its edge, the unit vector
   // square to the edge from the polygon's centre towards the edge, summed.
-  auto outwardOf = [&](vtkIdType a, vtkIdType b)
+  vtkCellArray* surfacePolys = surface->GetPolys();
+  vtkNew<vtkIdList> polygonIds;
+  auto centreOf = [&](vtkIdType polygon)
+  {
+    Vector centre = { 0.0, 0.0, 0.0 };
+    surfacePolys->GetCellAtId(polygon, polygonIds);
+    const vtkIdType npts = polygonIds->GetNumberOfIds();
+    for (vtkIdType i = 0; i < npts; ++i)
+    {
+      double p[3];
+      surfacePoints->GetPoint(polygonIds->GetId(i), p);
+      for (int c = 0; c < 3; ++c)
+      {
+        centre[c] += p[c] / npts;
+      }
+    }
+    return centre;
+  };
+  auto outwardOf = [&](vtkIdType a, vtkIdType b, vtkIdType edge)
   {
     Vector outward = { 0.0, 0.0, 0.0 };
     const vtkIdType sa = surfaceId(a);
@@ -279,12 +312,10 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
     {
       middle[c] = 0.5 * (pa[c] + pb[c]);
     }
-    const auto range =
-      std::equal_range(internal.Uses.begin(), internal.Uses.end(), MakeUse(sa, sb, 0));
-    for (auto use = range.first; use != range.second; ++use)
+    auto add = [&](const Vector& centre)
     {
       double away[3];
-      vtkMath::Subtract(middle, internal.Centres[use->Polygon].data(), away);
+      vtkMath::Subtract(middle, centre.data(), away);
       const double d = vtkMath::Dot(away, along);
       for (int c = 0; c < 3; ++c)
       {
@@ -297,6 +328,25 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
           outward[c] += away[c];
         }
       }
+    };
+    if (edge >= 0)
+    {
+      // The edge's two polygons in the table (the silhouette's left and right).
+      for (int side = 0; side < 2; ++side)
+      {
+        const vtkIdType polygon = tableFaces->GetTypedComponent(edge, side);
+        if (polygon >= 0)
+        {
+          add(centreOf(polygon));
+        }
+      }
+      return outward;
+    }
+    const auto range =
+      std::equal_range(internal.Uses.begin(), internal.Uses.end(), MakeUse(sa, sb, 0));
+    for (auto use = range.first; use != range.second; ++use)
+    {
+      add(internal.Centres[use->Polygon]);
     }
     return outward;
   };
@@ -319,9 +369,10 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
   vtkNew<vtkCellArray> silhouetteCells;
   silhouetteCells->AllocateExact(static_cast<vtkIdType>(segments.size()), n);
   vtkIdType next = 0;
-  for (const auto& segment : segments)
+  for (size_t s = 0; s < segments.size(); ++s)
   {
-    const Vector outward = outwardOf(segment.first, segment.second);
+    const auto& segment = segments[s];
+    const Vector outward = outwardOf(segment.first, segment.second, segmentEdges[s]);
     const vtkIdType ends[2] = { segment.first, segment.second };
     const vtkIdType ids[2] = { next, next + 1 };
     for (int e = 0; e < 2; ++e)

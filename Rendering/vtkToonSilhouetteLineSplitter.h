@@ -28,8 +28,11 @@
  *
  * An output without lines has no points, so that its mapper has nothing to upload.
  *
- * The per-surface tables (the polygons on each edge, their centres) are built only when
- * the surface changes (GetTableBuildCount()), never when only the lines do. Line points
+ * Lines that carry vtkToonCPUSilhouetteExtractor's edge-id cell array, on the surface's own
+ * points, find their polygons in the surface's edge table (vtkToonTopologySurfaceFilter), so
+ * no table of the splitter's own is built. For other lines the per-surface tables (the
+ * polygons on each edge, their centres) are built only when the surface changes
+ * (GetTableBuildCount()), never when only the lines do. Line points
  * are the surface's points with the same ids when the lines share the surface's vtkPoints
  * (as vtkToonPolyDataSilhouetteExtractor's do); otherwise each silhouette point is matched
  * to the nearest surface point.

@@ -39,7 +39,7 @@
 #include "vtkShaderProperty.h"
 #include "vtkSphereSource.h"
 #include "vtkToonHullActor.h"
-#include "vtkToonPolyDataSilhouetteExtractor.h"
+#include "vtkToonCPUSilhouetteExtractor.h"
 #include "vtkToonSilhouetteActor.h"
 #include "vtkUniforms.h"
 
@@ -167,7 +167,7 @@ int TestToonOutlineNoRebuild(int, char*[])
   const vtkMTimeType hullTopologyTime = hull->GetTopologySurface()->GetMTime();
   const vtkMTimeType hullSurfaceTime = hull->GetHullSurface()->GetMTime();
   auto* extractor =
-    vtkToonPolyDataSilhouetteExtractor::SafeDownCast(silhouette->GetEdgeExtractor());
+    vtkToonCPUSilhouetteExtractor::SafeDownCast(silhouette->GetEdgeExtractor());
   const int tablesFirst = extractor ? extractor->GetEdgeTableBuildCount() : -1;
   const int extractionsFirst = extractions.Runs;
   silhouettePrograms = ProgramLog();
@@ -243,7 +243,7 @@ int TestToonOutlineNoRebuild(int, char*[])
   window->Render();
   const int rotateExtractions = extractions.Runs - beforeColour - colourExtractions;
   // The same for an extractor on its own, whose pipeline reads the prop matrix.
-  vtkNew<vtkToonPolyDataSilhouetteExtractor> alone;
+  vtkNew<vtkToonCPUSilhouetteExtractor> alone;
   alone->SetInputConnection(source->GetOutputPort());
   alone->SetCamera(camera);
   alone->SetProp3D(shaded);

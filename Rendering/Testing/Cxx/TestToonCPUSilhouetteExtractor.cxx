@@ -1,0 +1,288 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkToonCPUSilhouetteExtractor gives vtkPolyDataSilhouette's silhouette edges and
+// vtkToonPolyDataSilhouetteExtractor's lines (the same set of edges, each of the same kind)
+// on closed, open, non-manifold, creased and noisy meshes, for perspective and parallel
+// cameras and a moved prop; and it builds its per-surface arrays once, not per camera.
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkCubeSource.h"
+#include "vtkCylinderSource.h"
+#include "vtkDataArray.h"
+#include "vtkMath.h"
+#include "vtkMinimalStandardRandomSequence.h"
+#include "vtkNew.h"
+#include "vtkPlaneSource.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataSilhouette.h"
+#include "vtkSmartPointer.h"
+#include "vtkSphereSource.h"
+#include "vtkTeapotSource.h"
+#include "vtkToonCPUSilhouetteExtractor.h"
+#include "vtkToonEdgeExtractor.h"
+#include "vtkToonPolyDataSilhouetteExtractor.h"
+#include "vtkToonTopologySurfaceFilter.h"
+
+#include <cstdlib>
+#include <iostream>
+#include <set>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+namespace
+{
+using Line = std::tuple<vtkIdType, vtkIdType, int>; // smaller id, larger id, kind
+
+bool Check(bool condition, const std::string& what)
+{
+  std::cout << (condition ? "  ok: " : "  FAILED: ") << what << "\n";
+  return condition;
+}
+
+std::set<Line> LinesOf(vtkPolyData* lines, bool withKind)
+{
+  std::set<Line> result;
+  vtkDataArray* kinds =
+    lines->GetCellData()->GetArray(vtkToonEdgeExtractor::GetEdgeKindArrayName());
+  auto cells = vtk::TakeSmartPointer(lines->GetLines()->NewIterator());
+  vtkIdType cell = 0;
+  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell(), ++cell)
+  {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    cells->GetCurrentCell(npts, pts);
+    if (npts != 2 || pts[0] == pts[1])
+    {
+      continue;
+    }
+    const int kind = withKind && kinds ? static_cast<int>(kinds->GetComponent(cell, 0)) : 0;
+    result.emplace(std::min(pts[0], pts[1]), std::max(pts[0], pts[1]), kind);
+  }
+  return result;
+}
+
+// The topology surface of a source's output, as the outlines see it.
+vtkSmartPointer<vtkPolyData> Topology(vtkPolyData* surface)
+{
+  vtkNew<vtkToonTopologySurfaceFilter> topology;
+  topology->SetInputData(surface);
+  topology->Update();
+  return topology->GetOutput();
+}
+
+template <typename Source>
+vtkSmartPointer<vtkPolyData> Make(Source* source)
+{
+  source->Update();
+  return Topology(source->GetOutput());
+}
+
+// A sphere whose points moved by up to 2% of its radius: a stand-in for a scanned surface.
+vtkSmartPointer<vtkPolyData> NoisySphere()
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(90);
+  sphere->SetPhiResolution(60);
+  sphere->Update();
+  auto noisy = vtkSmartPointer<vtkPolyData>::New();
+  noisy->DeepCopy(sphere->GetOutput());
+  vtkNew<vtkMinimalStandardRandomSequence> random;
+  random->SetSeed(9);
+  vtkPoints* points = noisy->GetPoints();
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    points->GetPoint(i, p);
+    const double scale = 1.0 + 0.02 * (random->GetNextRangeValue(-1.0, 1.0));
+    points->SetPoint(i, p[0] * scale, p[1] * scale, p[2] * scale);
+  }
+  return Topology(noisy);
+}
+
+// Three squares on one edge (a non-manifold edge), one of them wound the other way, and a
+// pair of triangles that share an edge but run the same way along it.
+vtkSmartPointer<vtkPolyData> NonManifold()
+{
+  vtkNew<vtkPoints> points;
+  const double coordinates[][3] = { { 0, 0, 0 }, { 0, 0, 1 }, { 1, 0, 0 }, { 1, 0, 1 },
+    { -1, 0.2, 0 }, { -1, 0.2, 1 }, { 0, 1, 0 }, { 0, 1, 1 }, { 3, 0, 0 }, { 3, 1, 0 },
+    { 4, 0, 0 }, { 2, 0, 0.5 } };
+  for (const auto& c : coordinates)
+  {
+    points->InsertNextPoint(c);
+  }
+  vtkNew<vtkCellArray> polys;
+  const std::vector<std::vector<vtkIdType>> cells = { { 0, 2, 3, 1 }, { 1, 5, 4, 0 },
+    { 0, 6, 7, 1 }, { 8, 9, 10 }, { 8, 9, 11 } };
+  for (const auto& c : cells)
+  {
+    polys->InsertNextCell(static_cast<vtkIdType>(c.size()), c.data());
+  }
+  vtkNew<vtkPolyData> surface;
+  surface->SetPoints(points);
+  surface->SetPolys(polys);
+  return Topology(surface);
+}
+
+struct View
+{
+  const char* Name;
+  double Position[3];
+  bool Parallel;
+  bool MovedProp;
+};
+}
+
+int TestToonCPUSilhouetteExtractor(int, char*[])
+{
+  std::vector<std::pair<std::string, vtkSmartPointer<vtkPolyData>>> meshes;
+  {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetThetaResolution(48);
+    sphere->SetPhiResolution(32);
+    meshes.emplace_back("closed sphere", Make(sphere.Get()));
+    vtkNew<vtkSphereSource> open;
+    open->SetThetaResolution(40);
+    open->SetPhiResolution(30);
+    open->SetEndTheta(250.0);
+    meshes.emplace_back("open sphere (borders)", Make(open.Get()));
+    vtkNew<vtkCylinderSource> tube;
+    tube->SetResolution(30);
+    tube->CappingOff();
+    meshes.emplace_back("uncapped cylinder", Make(tube.Get()));
+    vtkNew<vtkCubeSource> cube;
+    meshes.emplace_back("cube (creases)", Make(cube.Get()));
+    vtkNew<vtkTeapotSource> teapot;
+    meshes.emplace_back("teapot (creases, borders)", Make(teapot.Get()));
+    vtkNew<vtkPlaneSource> plane;
+    plane->SetResolution(8, 8);
+    meshes.emplace_back("plane", Make(plane.Get()));
+    meshes.emplace_back("non-manifold squares", NonManifold());
+    meshes.emplace_back("noisy sphere", NoisySphere());
+  }
+  const View views[] = {
+    { "perspective, +z", { 0.3, 0.2, 5.0 }, false, false },
+    { "perspective, close, oblique", { 1.3, -1.1, 0.9 }, false, false },
+    { "perspective, moved prop", { -2.0, 3.0, 4.0 }, false, true },
+    { "parallel, oblique", { 2.0, 1.0, -3.0 }, true, false },
+    { "parallel, moved prop", { 0.0, -4.0, 1.0 }, true, true },
+  };
+
+  bool ok = true;
+  int compared = 0;
+  for (const auto& mesh : meshes)
+  {
+    vtkPolyData* surface = mesh.second;
+    std::cout << mesh.first << ": " << surface->GetNumberOfPolys() << " polygons\n";
+    vtkNew<vtkToonCPUSilhouetteExtractor> fast;
+    fast->SetInputData(surface);
+    vtkNew<vtkToonPolyDataSilhouetteExtractor> reference;
+    reference->SetInputData(surface);
+    vtkNew<vtkPolyDataSilhouette> vtk;
+    vtk->SetInputData(surface);
+    vtk->SetEnableFeatureAngle(0);
+    vtk->BorderEdgesOff();
+    const int tablesBefore = vtkToonTopologySurfaceFilter::GetEdgeTableBuildCount();
+    int silhouetteTotal = 0;
+    for (const View& view : views)
+    {
+      vtkNew<vtkCamera> camera;
+      camera->SetFocalPoint(0.0, 0.0, 0.0);
+      camera->SetPosition(view.Position);
+      camera->SetViewUp(0.0, 0.0, 1.0);
+      if (std::abs(view.Position[0]) < 1e-9 && std::abs(view.Position[1]) < 1e-9)
+      {
+        camera->SetViewUp(0.0, 1.0, 0.0);
+      }
+      camera->SetParallelProjection(view.Parallel);
+      vtkNew<vtkActor> prop;
+      if (view.MovedProp)
+      {
+        prop->SetPosition(0.4, -0.3, 0.2);
+        prop->RotateWXYZ(35.0, 0.3, 1.0, 0.2);
+        prop->SetScale(1.3, 0.8, 1.1);
+      }
+      for (vtkToonEdgeExtractor* extractor :
+        { static_cast<vtkToonEdgeExtractor*>(fast), static_cast<vtkToonEdgeExtractor*>(reference) })
+      {
+        extractor->SetCamera(camera);
+        extractor->SetProp3D(prop);
+        extractor->Update();
+      }
+      camera->GetParallelProjection() ? vtk->SetDirectionToCameraVector()
+                                      : vtk->SetDirectionToCameraOrigin();
+      vtk->SetCamera(camera);
+      vtk->SetProp3D(prop);
+      vtk->Update();
+
+      const std::set<Line> fastLines = LinesOf(fast->GetOutput(), true);
+      const std::set<Line> referenceLines = LinesOf(reference->GetOutput(), true);
+      std::set<Line> fastSilhouettes, vtkSilhouettes = LinesOf(vtk->GetOutput(), false);
+      for (const Line& line : fastLines)
+      {
+        if (std::get<2>(line) == vtkToonEdgeExtractor::SilhouetteEdge)
+        {
+          fastSilhouettes.insert(line);
+        }
+      }
+      silhouetteTotal += static_cast<int>(fastSilhouettes.size());
+      std::cout << "  " << view.Name << ": " << fastSilhouettes.size() << " silhouette edges ("
+                << vtkSilhouettes.size() << " from vtkPolyDataSilhouette), " << fastLines.size()
+                << " lines (" << referenceLines.size() << " from the reference extractor)\n";
+      ok &= Check(fastSilhouettes == vtkSilhouettes,
+        mesh.first + ", " + view.Name + ": the silhouette edges are vtkPolyDataSilhouette's");
+      ok &= Check(fastLines == referenceLines,
+        mesh.first + ", " + view.Name + ": every line and its kind are the reference's");
+      ++compared;
+      vtk->SetCamera(nullptr);
+      vtk->SetProp3D(nullptr);
+      for (vtkToonEdgeExtractor* extractor :
+        { static_cast<vtkToonEdgeExtractor*>(fast), static_cast<vtkToonEdgeExtractor*>(reference) })
+      {
+        extractor->SetCamera(nullptr);
+        extractor->SetProp3D(nullptr);
+      }
+    }
+    if (mesh.first == "plane")
+    {
+      ok &= Check(silhouetteTotal == 0, "a flat plane has no silhouette edge in any view");
+    }
+    else
+    {
+      ok &= Check(silhouetteTotal > 0, mesh.first + ": the views have silhouettes to compare");
+    }
+    ok &= Check(fast->GetEdgeTableBuildCount() == 1 &&
+        vtkToonTopologySurfaceFilter::GetEdgeTableBuildCount() == tablesBefore,
+      mesh.first + ": per-surface arrays made once, the topology surface's edge table reused");
+  }
+
+  // A new surface in place of the old one: the per-surface arrays are made again.
+  {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->Update();
+    vtkNew<vtkToonCPUSilhouetteExtractor> fast;
+    fast->SetInputData(Topology(sphere->GetOutput()));
+    fast->Update();
+    sphere->SetThetaResolution(20);
+    sphere->Update();
+    fast->SetInputData(Topology(sphere->GetOutput()));
+    fast->Update();
+    ok &= Check(fast->GetEdgeTableBuildCount() == 2, "a new input surface makes new arrays");
+    // An input without an edge table gets one of the extractor's own.
+    vtkNew<vtkToonCPUSilhouetteExtractor> bare;
+    bare->SetInputData(sphere->GetOutput());
+    const int before = vtkToonTopologySurfaceFilter::GetEdgeTableBuildCount();
+    bare->Update();
+    ok &= Check(vtkToonTopologySurfaceFilter::GetEdgeTableBuildCount() == before + 1 &&
+        bare->GetOutput()->GetNumberOfLines() == 0,
+      "a bare surface gets an edge table of the extractor's own (closed, no camera: no lines)");
+  }
+  std::cout << compared << " mesh and view pairs compared\n";
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
