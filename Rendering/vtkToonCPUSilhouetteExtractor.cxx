@@ -177,6 +177,10 @@ void vtkToonCPUSilhouetteExtractor::Internals::Build(vtkPolyData* input)
   const vtkIdType* pointIds = this->EdgePoints->GetPointer(0);
   const vtkIdType* faceIds = this->EdgeFaces->GetPointer(0);
   const unsigned char* flags = this->EdgeFlags->GetPointer(0);
+  // Reserved: growing these by doubling touches every page several times, and page faults
+  // are what a first update on a large surface waits for most on a virtual machine.
+  this->Candidates.reserve(edges);
+  this->CandidateEdges.reserve(edges);
   auto hasNormal = [this](vtkIdType f)
   {
     const glm::dvec3& n = this->Normals[f];

@@ -25,6 +25,7 @@
 #include "vtkToonCPUSilhouetteExtractor.h"
 #include "vtkToonEdgeExtractor.h"
 #include "vtkToonPolyDataSilhouetteExtractor.h"
+#include "vtkToonSurfaceFilter.h"
 #include "vtkToonTopologySurfaceFilter.h"
 
 #include <cstdlib>
@@ -282,6 +283,38 @@ int TestToonCPUSilhouetteExtractor(int, char*[])
     ok &= Check(vtkToonTopologySurfaceFilter::GetEdgeTableBuildCount() == before + 1 &&
         bare->GetOutput()->GetNumberOfLines() == 0,
       "a bare surface gets an edge table of the extractor's own (closed, no camera: no lines)");
+  }
+  // The seam: vtkToonSurfaceFilter's port 1 carries the edge table; the outlines' topology
+  // stage and two extractors on it build none of their own.
+  {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetThetaResolution(30);
+    sphere->SetPhiResolution(20);
+    vtkNew<vtkToonSurfaceFilter> surface;
+    surface->SetInputConnection(sphere->GetOutputPort());
+    const int before = vtkToonTopologySurfaceFilter::GetEdgeTableBuildCount();
+    surface->Update();
+    const int afterSurface = vtkToonTopologySurfaceFilter::GetEdgeTableBuildCount();
+    vtkNew<vtkToonTopologySurfaceFilter> topology;
+    topology->MergePointsOff();
+    topology->SetInputConnection(surface->GetOutputPort(vtkToonSurfaceFilter::TopologySurfacePort));
+    vtkNew<vtkCamera> camera;
+    camera->SetPosition(0.0, 0.5, 4.0);
+    vtkNew<vtkToonCPUSilhouetteExtractor> first, second;
+    for (vtkToonCPUSilhouetteExtractor* extractor : { first.Get(), second.Get() })
+    {
+      extractor->SetInputConnection(topology->GetOutputPort());
+      extractor->SetCamera(camera);
+      extractor->Update();
+    }
+    const int after = vtkToonTopologySurfaceFilter::GetEdgeTableBuildCount();
+    std::cout << "edge tables built: " << afterSurface - before << " by the surface filter, "
+              << after - afterSurface << " after it\n";
+    ok &= Check(afterSurface - before == 1 && after == afterSurface &&
+        first->GetOutput()->GetNumberOfLines() > 0 &&
+        topology->GetOutput()->GetPoints() ==
+          surface->GetOutput(vtkToonSurfaceFilter::TopologySurfacePort)->GetPoints(),
+      "port 1's edge table is the only one: the topology stage passes it on, the extractors read it");
   }
   std::cout << compared << " mesh and view pairs compared\n";
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
