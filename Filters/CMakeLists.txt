@@ -6,6 +6,10 @@ set(classes
   vtkToonRemoveDuplicateFaces
   vtkToonSurfaceFilter)
 
+set(private_classes
+  vtkToonSurfaceKernels)
+
 vtk_module_add_module(ToonVTK::FiltersToon
   CLASSES ${classes}
+  PRIVATE_CLASSES ${private_classes}
   PRIVATE_HEADERS vtkToonFaceHash.h)

@@ -16,6 +16,7 @@
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetSurfaceFilter.h"
+#include "vtkFloatArray.h"
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
@@ -34,6 +35,7 @@
 #include "vtkStaticCleanPolyData.h"
 #include "vtkToonFaceHash.h"
 #include "vtkToonRemoveDuplicateFaces.h"
+#include "vtkToonSurfaceKernels.h"
 #include "vtkTriangleFilter.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
@@ -433,83 +435,6 @@ bool RemoveDuplicates(vtkSmartPointer<vtkPolyData>& triangles, vtkSmartPointer<v
   return true;
 }
 
-/**
- * Replaces the point normals of triangles (one normal per point, the points already split at
- * sharp edges by vtkPolyDataNormals) by the sum of the incident triangles' unit normals, each
- * weighted by the triangle's angle at that point (Thuermer and Wuethrich). vtkPolyDataNormals
- * counts each triangle once, so a point that two triangles of one flat quad share leans
- * towards that quad; with angle weights the two halves count as the whole quad does, and the
- * normal no longer depends on which diagonal cut the quad. Triangles with no area add
- * nothing; a point they alone use keeps its normal.
- */
-void WeightNormalsByAngle(vtkPolyData* triangles)
-{
-  vtkDataArray* normals = triangles->GetPointData()->GetNormals();
-  vtkPoints* points = triangles->GetPoints();
-  vtkCellArray* polys = triangles->GetPolys();
-  if (!normals || !points || normals->GetNumberOfComponents() != 3)
-  {
-    return;
-  }
-  const vtkIdType count = triangles->GetNumberOfPoints();
-  std::vector<double> sum(3 * count, 0.0);
-  auto cells = vtk::TakeSmartPointer(polys->NewIterator());
-  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
-  {
-    vtkIdType npts;
-    const vtkIdType* pts;
-    cells->GetCurrentCell(npts, pts);
-    if (npts != 3)
-    {
-      continue;
-    }
-    double p[3][3];
-    for (int k = 0; k < 3; ++k)
-    {
-      points->GetPoint(pts[k], p[k]);
-    }
-    double e[3][3]; // e[k]: from corner k to corner k + 1
-    for (int k = 0; k < 3; ++k)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        e[k][c] = p[(k + 1) % 3][c] - p[k][c];
-      }
-    }
-    double n[3];
-    vtkMath::Cross(e[0], e[1], n);
-    if (vtkMath::Normalize(n) <= 0.0)
-    {
-      continue;
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      // The angle at corner k, between the edges to corners k + 1 and k - 1.
-      const double* out = e[k];
-      const double* in = e[(k + 2) % 3];
-      double cross[3];
-      vtkMath::Cross(out, in, cross);
-      const double angle = std::atan2(vtkMath::Norm(cross), -vtkMath::Dot(out, in));
-      for (int c = 0; c < 3; ++c)
-      {
-        sum[3 * pts[k] + c] += angle * n[c];
-      }
-    }
-  }
-  vtkSmartPointer<vtkDataArray> weighted =
-    vtkSmartPointer<vtkDataArray>::Take(normals->NewInstance());
-  weighted->DeepCopy(normals);
-  for (vtkIdType i = 0; i < count; ++i)
-  {
-    double* v = sum.data() + 3 * i;
-    if (vtkMath::Normalize(v) > 0.0)
-    {
-      weighted->SetTuple(i, v);
-    }
-  }
-  triangles->GetPointData()->SetNormals(weighted);
-}
-
 // Names of the id arrays that the mixed-dimension path asks vtkDataSetSurfaceFilter for;
 // removed before anything leaves the filter.
 constexpr const char* CellIdsName = "vtkToonSurfaceFilterCellIds";
@@ -770,6 +695,31 @@ vtkSmartPointer<vtkPolyData> MixedDimensionSurface(vtkUnstructuredGrid* grid)
   surface->GetPointData()->RemoveArray(PointIdsName);
   return surface;
 }
+
+/**
+ * What vtkPolyDataNormals (SplittingOff, ConsistencyOn, point normals only) gives merged, into
+ * topology: the same turned polygons and averaged normals, from vtkToonSurfaceKernels.
+ */
+void OrientAndAverage(vtkPolyData* merged, vtkPolyData* topology)
+{
+  vtkNew<vtkCellArray> polys;
+  polys->DeepCopy(merged->GetPolys());
+  polys->ConvertTo64BitStorage();
+  vtkToonSurfaceKernels::PointPolygons links;
+  links.Build(polys, merged->GetNumberOfPoints());
+  vtkToonSurfaceKernels::OrientConsistently(polys, links);
+  vtkSmartPointer<vtkFloatArray> normals =
+    vtkToonSurfaceKernels::AveragedNormals(merged->GetPoints(), polys, links);
+  topology->Initialize();
+  topology->SetPoints(merged->GetPoints());
+  topology->GetPointData()->CopyNormalsOff();
+  topology->GetPointData()->PassData(merged->GetPointData());
+  topology->GetPointData()->SetNormals(normals);
+  topology->GetCellData()->PassData(merged->GetCellData());
+  topology->SetVerts(merged->GetVerts());
+  topology->SetLines(merged->GetLines());
+  topology->SetPolys(polys);
+}
 }
 
 //------------------------------------------------------------------------------
@@ -924,6 +874,10 @@ void vtkToonSurfaceFilter::ProcessLeaf(vtkDataSet* input,
   vtkSmartPointer<vtkPolyData> triangles = surface;
   if (!IsTriangulated(surface))
   {
+    triangles = this->UseFastPaths ? vtkToonSurfaceKernels::Triangulate(surface) : nullptr;
+  }
+  if (!triangles)
+  {
     vtkNew<vtkTriangleFilter> triangulate;
     triangulate->SetInputData(surface);
     triangulate->PassVertsOn();
@@ -935,16 +889,22 @@ void vtkToonSurfaceFilter::ProcessLeaf(vtkDataSet* input,
 
   // Exact merging: only points with identical coordinates become one. Degenerate cells that
   // the merge might make are dropped rather than turned into lower-dimensional cells, so the
-  // topology surface has no stray lines.
-  vtkNew<vtkStaticCleanPolyData> merge;
-  merge->SetInputData(triangles);
-  merge->ToleranceIsAbsoluteOn();
-  merge->SetAbsoluteTolerance(0.0);
-  merge->ConvertLinesToPointsOff();
-  merge->ConvertPolysToLinesOff();
-  merge->ConvertStripsToPolysOff();
-  merge->Update();
-  vtkSmartPointer<vtkPolyData> merged = merge->GetOutput();
+  // topology surface has no stray lines. A surface with nothing to merge is its own merge.
+  const bool cleanAlready =
+    this->UseFastPaths && hasTriangles && vtkToonSurfaceKernels::IsCleanAlready(triangles);
+  vtkSmartPointer<vtkPolyData> merged = triangles;
+  if (!cleanAlready)
+  {
+    vtkNew<vtkStaticCleanPolyData> merge;
+    merge->SetInputData(triangles);
+    merge->ToleranceIsAbsoluteOn();
+    merge->SetAbsoluteTolerance(0.0);
+    merge->ConvertLinesToPointsOff();
+    merge->ConvertPolysToLinesOff();
+    merge->ConvertStripsToPolysOff();
+    merge->Update();
+    merged = merge->GetOutput();
+  }
 
   if (!hasTriangles)
   {
@@ -959,19 +919,37 @@ void vtkToonSurfaceFilter::ProcessLeaf(vtkDataSet* input,
 
   // The winding is made consistent once, on the merged surface, where it can pass from a
   // triangle to its neighbours even when the input gives each triangle points of its own.
-  vtkNew<vtkPolyDataNormals> averaged;
-  averaged->SetInputData(merged);
-  averaged->SplittingOff();
-  averaged->ConsistencyOn();
-  averaged->SetAutoOrientNormals(this->AutoOrientNormals);
-  averaged->ComputePointNormalsOn();
-  averaged->ComputeCellNormalsOff();
-  averaged->Update();
-  topology->ShallowCopy(averaged->GetOutput());
+  if (this->UseFastPaths && !this->AutoOrientNormals)
+  {
+    OrientAndAverage(merged, topology);
+  }
+  else
+  {
+    vtkNew<vtkPolyDataNormals> averaged;
+    averaged->SetInputData(merged);
+    averaged->SplittingOff();
+    averaged->ConsistencyOn();
+    averaged->SetAutoOrientNormals(this->AutoOrientNormals);
+    averaged->ComputePointNormalsOn();
+    averaged->ComputeCellNormalsOff();
+    averaged->Update();
+    topology->ShallowCopy(averaged->GetOutput());
+  }
 
   // The shading triangles take the topology surface's winding, so both outputs agree on
-  // which side of each triangle is out, and the shading normals follow that winding.
-  vtkSmartPointer<vtkPolyData> oriented = WoundLike(triangles, topology);
+  // which side of each triangle is out, and the shading normals follow that winding. When
+  // nothing merged, the topology's triangles are the shading triangles, turned.
+  vtkSmartPointer<vtkPolyData> oriented;
+  if (cleanAlready)
+  {
+    oriented = vtkSmartPointer<vtkPolyData>::New();
+    oriented->ShallowCopy(triangles);
+    oriented->SetPolys(topology->GetPolys());
+  }
+  else
+  {
+    oriented = WoundLike(triangles, topology);
+  }
   if (this->ComputeNormals)
   {
     vtkNew<vtkPolyDataNormals> normals;
@@ -986,7 +964,7 @@ void vtkToonSurfaceFilter::ProcessLeaf(vtkDataSet* input,
     shading->ShallowCopy(normals->GetOutput());
     if (this->AngleWeightedNormals)
     {
-      WeightNormalsByAngle(shading);
+      vtkToonSurfaceKernels::WeightNormalsByAngle(shading);
     }
   }
   else

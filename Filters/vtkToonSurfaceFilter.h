@@ -182,6 +182,12 @@ protected:
   vtkTypeBool AutoOrientNormals = 0;
   vtkTypeBool AngleWeightedNormals = 1;
 
+  /**
+   * Whether the stages that vtkToonSurfaceKernels does faster than VTK's filters (and with
+   * the same result) use them. Off only in the tests that compare both ways.
+   */
+  bool UseFastPaths = true;
+
 private:
   vtkToonSurfaceFilter(const vtkToonSurfaceFilter&) = delete;
   void operator=(const vtkToonSurfaceFilter&) = delete;

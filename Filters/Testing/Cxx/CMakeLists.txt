@@ -8,6 +8,7 @@ vtk_add_test_cxx(ToonVTKFiltersCxxTests tests
   TestTeapotSource.cxx
   TestToonSurfaceFilter.cxx
   TestToonSurfaceFilterComposite.cxx
+  TestToonSurfaceFilterFastPaths.cxx
   TestToonSurfaceFilterInputs.cxx
   TestToonSurfaceFilterMixedDimensions.cxx)
 vtk_test_cxx_executable(ToonVTKFiltersCxxTests tests)

@@ -1,0 +1,457 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+//
+// Why these exist: on Debian's VTK 9.1, vtkPolyDataNormals and vtkTriangleFilter run on one
+// thread and go through vtkIdList and virtual point access per cell. Profiled on a 2M-triangle
+// sphere (2 cores, TBB), the surface filter spent most of its time in a consistency-only
+// vtkPolyDataNormals (about 3 s), vtkStaticCleanPolyData on a mesh with nothing to merge
+// (1 s) and, on image volumes, vtkTriangleFilter on quads (0.5 s for 240k quads). The kernels
+// below give the same polygons, in the same order, with raw cell arrays and vtkSMPTools.
+#include "vtkToonSurfaceKernels.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolygon.h"
+#include "vtkSMPThreadLocalObject.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <numeric>
+
+namespace vtkToonSurfaceKernels
+{
+namespace
+{
+/// Raw views of a cell array with 64-bit storage.
+struct Cells
+{
+  const vtkTypeInt64* Offsets;
+  vtkTypeInt64* Ids;
+  vtkIdType Count;
+  explicit Cells(vtkCellArray* polys)
+    : Offsets(polys->GetOffsetsArray64()->GetPointer(0))
+    , Ids(polys->GetConnectivityArray64()->GetPointer(0))
+    , Count(polys->GetNumberOfCells())
+  {
+  }
+  vtkIdType Size(vtkIdType c) const { return this->Offsets[c + 1] - this->Offsets[c]; }
+  vtkTypeInt64* Begin(vtkIdType c) const { return this->Ids + this->Offsets[c]; }
+};
+
+static_assert(sizeof(vtkIdType) == sizeof(vtkTypeInt64), "64-bit vtkIdType expected");
+
+/// The point coordinates as doubles (a copy when they are stored otherwise).
+std::vector<double> Coordinates(vtkPoints* points)
+{
+  const vtkIdType count = points->GetNumberOfPoints();
+  std::vector<double> xyz(3 * count);
+  vtkDataArray* data = points->GetData();
+  vtkSMPTools::For(0,
+    count,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType p = begin; p < end; ++p)
+      {
+        data->GetTuple(p, xyz.data() + 3 * p);
+      }
+    });
+  return xyz;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkCellArray> With64BitStorage(vtkCellArray* polys)
+{
+  if (polys->IsStorage64Bit())
+  {
+    return polys;
+  }
+  auto copy = vtkSmartPointer<vtkCellArray>::New();
+  copy->DeepCopy(polys);
+  copy->ConvertTo64BitStorage();
+  return copy;
+}
+
+//------------------------------------------------------------------------------
+void PointPolygons::Build(vtkCellArray* polys, vtkIdType numberOfPoints)
+{
+  const Cells cells(polys);
+  this->Offsets.assign(numberOfPoints + 1, 0);
+  const vtkIdType total = cells.Offsets[cells.Count];
+  for (vtkIdType k = 0; k < total; ++k)
+  {
+    ++this->Offsets[cells.Ids[k] + 1];
+  }
+  for (vtkIdType p = 0; p < numberOfPoints; ++p)
+  {
+    this->Offsets[p + 1] += this->Offsets[p];
+  }
+  this->Polygons.resize(total);
+  std::vector<vtkIdType> next(this->Offsets.begin(), this->Offsets.end() - 1);
+  for (vtkIdType c = 0; c < cells.Count; ++c)
+  {
+    for (vtkIdType k = cells.Offsets[c]; k < cells.Offsets[c + 1]; ++k)
+    {
+      this->Polygons[next[cells.Ids[k]]++] = c;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkPolyData> Triangulate(vtkPolyData* surface)
+{
+  if (surface->GetNumberOfVerts() + surface->GetNumberOfLines() + surface->GetNumberOfStrips() >
+      0 ||
+    !surface->GetPoints())
+  {
+    return nullptr;
+  }
+  vtkSmartPointer<vtkCellArray> polys = With64BitStorage(surface->GetPolys());
+  const Cells in(polys);
+  // Triangle t of the output comes from polygon source[t]; a polygon of n points gives n - 2
+  // triangles (vtkPolygon's ear cut), checked below.
+  std::vector<vtkIdType> first(in.Count + 1, 0);
+  for (vtkIdType c = 0; c < in.Count; ++c)
+  {
+    const vtkIdType n = in.Size(c);
+    if (n < 3)
+    {
+      return nullptr; // vtkTriangleFilter's own handling of degenerate polygons applies
+    }
+    first[c + 1] = first[c] + n - 2;
+  }
+  const vtkIdType triangleCount = first[in.Count];
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfValues(triangleCount + 1);
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfValues(3 * triangleCount);
+  vtkIdType* outOffsets = offsets->GetPointer(0);
+  vtkIdType* outIds = connectivity->GetPointer(0);
+  vtkNew<vtkIdList> source;
+  source->SetNumberOfIds(triangleCount);
+  vtkIdType* sourceIds = source->GetPointer(0);
+  vtkPoints* points = surface->GetPoints();
+  std::atomic<bool> failed(false);
+
+  vtkSMPThreadLocalObject<vtkPolygon> polygons;
+  vtkSMPThreadLocalObject<vtkIdList> localIds;
+  vtkSMPTools::For(0,
+    in.Count,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      vtkPolygon* polygon = polygons.Local();
+      vtkIdList* local = localIds.Local();
+      for (vtkIdType c = begin; c < end; ++c)
+      {
+        const vtkIdType n = in.Size(c);
+        const vtkIdType* pts = in.Begin(c);
+        vtkIdType t = first[c];
+        if (n == 3)
+        {
+          std::copy(pts, pts + 3, outIds + 3 * t);
+          sourceIds[t] = c;
+          continue;
+        }
+        polygon->Initialize(static_cast<int>(n), pts, points);
+        polygon->Triangulate(local);
+        if (local->GetNumberOfIds() != 3 * (n - 2))
+        {
+          failed = true;
+          continue;
+        }
+        for (vtkIdType k = 0; k < local->GetNumberOfIds(); ++k)
+        {
+          outIds[3 * t + k] = pts[local->GetId(k)];
+        }
+        for (vtkIdType k = 0; k < n - 2; ++k)
+        {
+          sourceIds[t + k] = c;
+        }
+      }
+    });
+  if (failed)
+  {
+    return nullptr;
+  }
+  for (vtkIdType t = 0; t <= triangleCount; ++t)
+  {
+    outOffsets[t] = 3 * t;
+  }
+  vtkNew<vtkCellArray> triangles;
+  triangles->SetData(offsets, connectivity);
+
+  auto output = vtkSmartPointer<vtkPolyData>::New();
+  output->SetPoints(points);
+  output->GetPointData()->PassData(surface->GetPointData());
+  output->SetPolys(triangles);
+  vtkNew<vtkIdList> to;
+  to->SetNumberOfIds(triangleCount);
+  std::iota(to->begin(), to->end(), 0);
+  output->GetCellData()->CopyAllocate(surface->GetCellData(), triangleCount);
+  output->GetCellData()->CopyData(surface->GetCellData(), source, to);
+  return output;
+}
+
+//------------------------------------------------------------------------------
+bool IsCleanAlready(vtkPolyData* triangles)
+{
+  vtkPoints* points = triangles->GetPoints();
+  if (!points || triangles->GetNumberOfCells() != triangles->GetNumberOfPolys() ||
+    triangles->GetPolys()->IsHomogeneous() != 3)
+  {
+    return false;
+  }
+  const vtkIdType count = points->GetNumberOfPoints();
+  vtkSmartPointer<vtkCellArray> polys = With64BitStorage(triangles->GetPolys());
+  const Cells cells(polys);
+  std::vector<unsigned char> used(count, 0);
+  for (vtkIdType c = 0; c < cells.Count; ++c)
+  {
+    const vtkIdType* t = cells.Begin(c);
+    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0])
+    {
+      return false;
+    }
+    used[t[0]] = used[t[1]] = used[t[2]] = 1;
+  }
+  if (std::find(used.begin(), used.end(), 0) != used.end())
+  {
+    return false;
+  }
+  const std::vector<double> xyz = Coordinates(points);
+  std::vector<vtkIdType> order(count);
+  std::iota(order.begin(), order.end(), 0);
+  const auto less = [&xyz](vtkIdType a, vtkIdType b)
+  {
+    const double* p = xyz.data() + 3 * a;
+    const double* q = xyz.data() + 3 * b;
+    return std::lexicographical_compare(p, p + 3, q, q + 3);
+  };
+  vtkSMPTools::Sort(order.begin(), order.end(), less);
+  std::atomic<bool> coincident(false);
+  vtkSMPTools::For(1,
+    count,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType i = begin; i < end && !coincident; ++i)
+      {
+        const double* p = xyz.data() + 3 * order[i - 1];
+        const double* q = xyz.data() + 3 * order[i];
+        if (p[0] == q[0] && p[1] == q[1] && p[2] == q[2])
+        {
+          coincident = true;
+        }
+      }
+    });
+  return !coincident;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType OrientConsistently(vtkCellArray* polys, const PointPolygons& links)
+{
+  const Cells cells(polys);
+  // The links give the original point sets; turning a polygon keeps its points, so whether a
+  // polygon holds a point is read from the (turned) connectivity itself.
+  const auto holds = [&cells](vtkIdType c, vtkIdType p)
+  {
+    const vtkIdType* b = cells.Begin(c);
+    return std::find(b, b + cells.Size(c), p) != b + cells.Size(c);
+  };
+  std::vector<unsigned char> visited(cells.Count, 0);
+  std::vector<vtkIdType> queue;
+  queue.reserve(cells.Count);
+  vtkIdType flips = 0;
+  for (vtkIdType seed = 0; seed < cells.Count; ++seed)
+  {
+    if (visited[seed])
+    {
+      continue;
+    }
+    visited[seed] = 1;
+    queue.clear();
+    queue.push_back(seed);
+    // vtkPolyDataNormals' waves, one after the other, visit the polygons in this FIFO order.
+    for (size_t head = 0; head < queue.size(); ++head)
+    {
+      const vtkIdType cell = queue[head];
+      const vtkIdType n = cells.Size(cell);
+      const vtkIdType* pts = cells.Begin(cell);
+      for (vtkIdType j = 0; j < n; ++j)
+      {
+        const vtkIdType p1 = pts[j];
+        const vtkIdType p2 = pts[(j + 1) % n];
+        // vtkPolyData::GetCellEdgeNeighbors(): the other polygons at p1 that hold p2.
+        for (vtkIdType l = links.Offsets[p1]; l < links.Offsets[p1 + 1]; ++l)
+        {
+          const vtkIdType neighbor = links.Polygons[l];
+          if (neighbor == cell || visited[neighbor] || !holds(neighbor, p2))
+          {
+            continue;
+          }
+          vtkTypeInt64* nei = cells.Begin(neighbor);
+          const vtkIdType m = cells.Size(neighbor);
+          vtkIdType at = 0;
+          while (at < m && nei[at] != p2)
+          {
+            ++at;
+          }
+          if (nei[(at + 1) % m] != p1)
+          {
+            std::reverse(nei, nei + m);
+            ++flips;
+          }
+          visited[neighbor] = 1;
+          queue.push_back(neighbor);
+        }
+      }
+    }
+  }
+  if (flips > 0)
+  {
+    polys->Modified();
+  }
+  return flips;
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkFloatArray> AveragedNormals(
+  vtkPoints* points, vtkCellArray* polys, const PointPolygons& links)
+{
+  const Cells cells(polys);
+  std::vector<float> cellNormals(3 * cells.Count);
+  vtkSMPTools::For(0,
+    cells.Count,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      double n[3];
+      for (vtkIdType c = begin; c < end; ++c)
+      {
+        vtkPolygon::ComputeNormal(points, static_cast<int>(cells.Size(c)), cells.Begin(c), n);
+        for (int k = 0; k < 3; ++k)
+        {
+          cellNormals[3 * c + k] = static_cast<float>(n[k]);
+        }
+      }
+    });
+  const vtkIdType count = points->GetNumberOfPoints();
+  auto normals = vtkSmartPointer<vtkFloatArray>::New();
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(count);
+  float* out = normals->GetPointer(0);
+  vtkSMPTools::For(0,
+    count,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType p = begin; p < end; ++p)
+      {
+        // Summed in polygon order, in float, as vtkPolyDataNormals accumulates them.
+        float sum[3] = { 0.0f, 0.0f, 0.0f };
+        for (vtkIdType l = links.Offsets[p]; l < links.Offsets[p + 1]; ++l)
+        {
+          const float* n = cellNormals.data() + 3 * links.Polygons[l];
+          sum[0] += n[0];
+          sum[1] += n[1];
+          sum[2] += n[2];
+        }
+        const double length = std::sqrt(static_cast<double>(sum[0]) * sum[0] +
+          static_cast<double>(sum[1]) * sum[1] + static_cast<double>(sum[2]) * sum[2]);
+        for (int k = 0; k < 3; ++k)
+        {
+          out[3 * p + k] = length != 0.0 ? static_cast<float>(sum[k] / length) : sum[k];
+        }
+      }
+    });
+  return normals;
+}
+
+//------------------------------------------------------------------------------
+void WeightNormalsByAngle(vtkPolyData* triangles)
+{
+  vtkDataArray* normals = triangles->GetPointData()->GetNormals();
+  vtkPoints* points = triangles->GetPoints();
+  if (!normals || !points || normals->GetNumberOfComponents() != 3)
+  {
+    return;
+  }
+  vtkSmartPointer<vtkCellArray> polys = With64BitStorage(triangles->GetPolys());
+  const Cells cells(polys);
+  const vtkIdType count = triangles->GetNumberOfPoints();
+  PointPolygons links;
+  links.Build(polys, count);
+  const std::vector<double> xyz = Coordinates(points);
+
+  vtkSmartPointer<vtkDataArray> weighted =
+    vtkSmartPointer<vtkDataArray>::Take(normals->NewInstance());
+  weighted->DeepCopy(normals);
+  // Each point gathers from its triangles in triangle order, so the sum is the one a serial
+  // pass over the triangles makes, whatever the threads.
+  vtkSMPTools::For(0,
+    count,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType point = begin; point < end; ++point)
+      {
+        double sum[3] = { 0.0, 0.0, 0.0 };
+        for (vtkIdType l = links.Offsets[point]; l < links.Offsets[point + 1]; ++l)
+        {
+          const vtkIdType c = links.Polygons[l];
+          // A triangle that uses the point twice is listed twice; its corners count once.
+          if (cells.Size(c) != 3 || (l > links.Offsets[point] && links.Polygons[l - 1] == c))
+          {
+            continue;
+          }
+          const vtkIdType* pts = cells.Begin(c);
+          const double* p[3] = { xyz.data() + 3 * pts[0], xyz.data() + 3 * pts[1],
+            xyz.data() + 3 * pts[2] };
+          double e[3][3]; // e[k]: from corner k to corner k + 1
+          for (int k = 0; k < 3; ++k)
+          {
+            for (int i = 0; i < 3; ++i)
+            {
+              e[k][i] = p[(k + 1) % 3][i] - p[k][i];
+            }
+          }
+          double n[3];
+          vtkMath::Cross(e[0], e[1], n);
+          if (vtkMath::Normalize(n) <= 0.0)
+          {
+            continue;
+          }
+          for (int k = 0; k < 3; ++k)
+          {
+            if (pts[k] != point)
+            {
+              continue;
+            }
+            // The angle at corner k, between the edges to corners k + 1 and k - 1.
+            const double* out = e[k];
+            const double* in = e[(k + 2) % 3];
+            double cross[3];
+            vtkMath::Cross(out, in, cross);
+            const double angle = std::atan2(vtkMath::Norm(cross), -vtkMath::Dot(out, in));
+            for (int i = 0; i < 3; ++i)
+            {
+              sum[i] += angle * n[i];
+            }
+          }
+        }
+        if (vtkMath::Normalize(sum) > 0.0)
+        {
+          weighted->SetTuple(point, sum);
+        }
+      }
+    });
+  triangles->GetPointData()->SetNormals(weighted);
+}
+}

@@ -1,0 +1,92 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file    vtkToonSurfaceKernels.h
+ * @brief   Fast equivalents of the VTK filter stages that vtkToonSurfaceFilter runs on
+ *          triangle meshes, each giving what the VTK stage gives.
+ *
+ * Private to ToonVTK's Filters module (not installed). Each function states which VTK 9.1
+ * filter, with which settings, it stands for; Filters/Testing/Cxx/TestToonSurfaceKernels.cxx
+ * compares them with that filter. They read and write the cell arrays directly (64-bit
+ * storage; other storage is converted first) and run in parallel (vtkSMPTools) where the
+ * work allows.
+ *
+ * - Triangulate(): vtkTriangleFilter on a surface of polygons only, in parallel.
+ * - IsCleanAlready(): whether vtkStaticCleanPolyData with tolerance 0 would give the surface
+ *   back unchanged (no two points at the same coordinates, every point used, no triangle
+ *   with a repeated point), so that the merge can be skipped.
+ * - OrientConsistently(): the winding of vtkPolyDataNormals with ConsistencyOn (and
+ *   AutoOrientNormals, FlipNormals off, NonManifoldTraversal on): the same polygons turn.
+ * - AveragedNormals(): vtkPolyDataNormals' point normals without splitting.
+ * - WeightNormalsByAngle(): the angle-weighted point normals of vtkToonSurfaceFilter.
+ */
+#ifndef vtkToonSurfaceKernels_h
+#define vtkToonSurfaceKernels_h
+
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
+
+#include <vector>
+
+class vtkCellArray;
+class vtkFloatArray;
+class vtkPoints;
+class vtkPolyData;
+
+namespace vtkToonSurfaceKernels
+{
+/**
+ * The polygons that use each point, in increasing polygon id, as vtkPolyData::BuildLinks()
+ * lists them (a polygon that uses a point twice is listed twice).
+ */
+struct PointPolygons
+{
+  std::vector<vtkIdType> Offsets; // polygons of point p: Polygons[Offsets[p], Offsets[p + 1])
+  std::vector<vtkIdType> Polygons;
+  void Build(vtkCellArray* polys, vtkIdType numberOfPoints);
+};
+
+/**
+ * polys with 64-bit storage: polys itself when it has it, a converted copy otherwise.
+ */
+vtkSmartPointer<vtkCellArray> With64BitStorage(vtkCellArray* polys);
+
+/**
+ * vtkTriangleFilter of surface, which must hold polygons only (no vertices, lines or strips):
+ * the same triangles in the same order, with the same cell data. Returns nullptr when the
+ * surface holds other cells.
+ */
+vtkSmartPointer<vtkPolyData> Triangulate(vtkPolyData* surface);
+
+/**
+ * Whether vtkStaticCleanPolyData with an absolute tolerance of 0 would give triangles back as
+ * they are: triangles holds triangles only, no two of its points have the same coordinates,
+ * every point is used and no triangle uses a point twice.
+ */
+bool IsCleanAlready(vtkPolyData* triangles);
+
+/**
+ * Turns polygons of polys (in place) as vtkPolyDataNormals does with ConsistencyOn,
+ * AutoOrientNormalsOff, FlipNormalsOff and NonManifoldTraversalOn: waves from the
+ * lowest-numbered unvisited polygon to its edge neighbours, each neighbour turned to run
+ * against the edge it was reached through. polys must have 64-bit storage. Returns how many
+ * polygons turned.
+ */
+vtkIdType OrientConsistently(vtkCellArray* polys, const PointPolygons& links);
+
+/**
+ * The point normals that vtkPolyDataNormals with SplittingOff gives polys on points: the sum
+ * of the incident polygons' unit normals, normalised ("Normals", float).
+ */
+vtkSmartPointer<vtkFloatArray> AveragedNormals(
+  vtkPoints* points, vtkCellArray* polys, const PointPolygons& links);
+
+/**
+ * Replaces the point normals of triangles by the sum of the incident triangles' unit normals,
+ * each weighted by the triangle's angle at that point; a point that only triangles without
+ * area use keeps its normal. See vtkToonSurfaceFilter::AngleWeightedNormals.
+ */
+void WeightNormalsByAngle(vtkPolyData* triangles);
+}
+
+#endif
