@@ -950,7 +950,20 @@ void vtkToonSurfaceFilter::ProcessLeaf(vtkDataSet* input,
   {
     oriented = WoundLike(triangles, topology);
   }
-  if (this->ComputeNormals)
+  vtkSmartPointer<vtkPolyData> split;
+  if (this->ComputeNormals && this->UseFastPaths)
+  {
+    split = vtkToonSurfaceKernels::SplitNormals(oriented, this->Splitting, this->FeatureAngle);
+  }
+  if (split)
+  {
+    shading->ShallowCopy(split);
+    if (this->AngleWeightedNormals)
+    {
+      vtkToonSurfaceKernels::WeightNormalsByAngle(shading);
+    }
+  }
+  else if (this->ComputeNormals)
   {
     vtkNew<vtkPolyDataNormals> normals;
     normals->SetInputData(oriented);

@@ -323,9 +323,10 @@ vtkIdType OrientConsistently(vtkCellArray* polys, const PointPolygons& links)
   return flips;
 }
 
-//------------------------------------------------------------------------------
-vtkSmartPointer<vtkFloatArray> AveragedNormals(
-  vtkPoints* points, vtkCellArray* polys, const PointPolygons& links)
+namespace
+{
+/// vtkPolyDataNormals' polygon normals: vtkPolygon::ComputeNormal(), stored as float.
+std::vector<float> PolygonNormals(vtkPoints* points, vtkCellArray* polys)
 {
   const Cells cells(polys);
   std::vector<float> cellNormals(3 * cells.Count);
@@ -343,7 +344,12 @@ vtkSmartPointer<vtkFloatArray> AveragedNormals(
         }
       }
     });
-  const vtkIdType count = points->GetNumberOfPoints();
+  return cellNormals;
+}
+
+vtkSmartPointer<vtkFloatArray> SumNormals(
+  vtkIdType count, const PointPolygons& links, const std::vector<float>& cellNormals)
+{
   auto normals = vtkSmartPointer<vtkFloatArray>::New();
   normals->SetName("Normals");
   normals->SetNumberOfComponents(3);
@@ -373,6 +379,227 @@ vtkSmartPointer<vtkFloatArray> AveragedNormals(
       }
     });
   return normals;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkFloatArray> AveragedNormals(
+  vtkPoints* points, vtkCellArray* polys, const PointPolygons& links)
+{
+  return SumNormals(points->GetNumberOfPoints(), links, PolygonNormals(points, polys));
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkPolyData> SplitNormals(vtkPolyData* surface, bool splitting, double featureAngle)
+{
+  vtkPoints* inPoints = surface->GetPoints();
+  if (!inPoints || surface->GetNumberOfCells() != surface->GetNumberOfPolys())
+  {
+    return nullptr;
+  }
+  const vtkIdType numPoints = surface->GetNumberOfPoints();
+  vtkNew<vtkCellArray> polys;
+  polys->DeepCopy(surface->GetPolys());
+  polys->ConvertTo64BitStorage();
+  const Cells cells(polys);
+  PointPolygons links;
+  links.Build(polys, numPoints);
+
+  auto output = vtkSmartPointer<vtkPolyData>::New();
+  output->GetCellData()->PassData(surface->GetCellData());
+  vtkPointData* outPD = output->GetPointData();
+  outPD->CopyNormalsOff();
+  if (!splitting)
+  {
+    outPD->PassData(surface->GetPointData());
+    output->SetPoints(inPoints);
+    output->SetPolys(polys);
+    outPD->SetNormals(AveragedNormals(inPoints, polys, links));
+    return output;
+  }
+
+  // Splitting moves no point, so the polygons keep these normals on the split points.
+  const std::vector<float> cellNormals = PolygonNormals(inPoints, polys);
+  const double cosAngle = std::cos(vtkMath::RadiansFromDegrees(featureAngle));
+
+  // vtkPolyDataNormals::MarkAndSplit: around each point, the polygons are grouped into
+  // regions that meet across manifold edges whose normals differ by less than the feature
+  // angle; region[j] is the region of the point's j-th polygon. Regions after the first get
+  // new points.
+  std::vector<std::vector<std::pair<vtkIdType, int>>> replace(numPoints);
+  vtkSMPTools::For(0,
+    numPoints,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      std::vector<int> region;
+      for (vtkIdType point = begin; point < end; ++point)
+      {
+        const vtkIdType* around = links.Polygons.data() + links.Offsets[point];
+        const vtkIdType count = links.Offsets[point + 1] - links.Offsets[point];
+        if (count <= 1)
+        {
+          continue;
+        }
+        region.assign(count, -1);
+        const auto indexOf = [&](vtkIdType cell)
+        { return std::find(around, around + count, cell) - around; };
+        // The one other polygon at point that holds other, or -1 when none or several.
+        const auto edgeNeighbor = [&](vtkIdType cell, vtkIdType other)
+        {
+          vtkIdType found = -1;
+          int number = 0;
+          for (vtkIdType j = 0; j < count; ++j)
+          {
+            const vtkIdType c = around[j];
+            if (c == cell)
+            {
+              continue;
+            }
+            const vtkIdType* b = cells.Begin(c);
+            if (std::find(b, b + cells.Size(c), other) != b + cells.Size(c))
+            {
+              found = c;
+              ++number;
+            }
+          }
+          return number == 1 ? found : -1;
+        };
+        // The point of cell next to point other than not (the first found when both are).
+        const auto spotOf = [&](vtkIdType cell)
+        {
+          const vtkIdType* b = cells.Begin(cell);
+          return std::find(b, b + cells.Size(cell), point) - b;
+        };
+        int regions = 0;
+        for (vtkIdType j = 0; j < count; ++j)
+        {
+          if (region[j] >= 0)
+          {
+            continue;
+          }
+          region[j] = regions;
+          const vtkIdType seed = around[j];
+          const vtkIdType* pts = cells.Begin(seed);
+          const vtkIdType n = cells.Size(seed);
+          const vtkIdType spot = spotOf(seed);
+          vtkIdType neighbors[2];
+          if (spot == 0)
+          {
+            neighbors[0] = pts[1];
+            neighbors[1] = pts[n - 1];
+          }
+          else if (spot == n - 1)
+          {
+            neighbors[0] = pts[spot - 1];
+            neighbors[1] = pts[0];
+          }
+          else
+          {
+            neighbors[0] = pts[spot + 1];
+            neighbors[1] = pts[spot - 1];
+          }
+          for (const vtkIdType start : neighbors)
+          {
+            vtkIdType cell = seed;
+            vtkIdType nei = start;
+            while (cell >= 0)
+            {
+              const vtkIdType next = edgeNeighbor(cell, nei);
+              const vtkIdType at = next >= 0 ? indexOf(next) : -1;
+              if (next < 0 || region[at] >= 0)
+              {
+                break; // a border, a non-manifold edge, or visited already
+              }
+              const float* a = cellNormals.data() + 3 * cell;
+              const float* b = cellNormals.data() + 3 * next;
+              if (!(static_cast<double>(a[0]) * b[0] + static_cast<double>(a[1]) * b[1] +
+                      static_cast<double>(a[2]) * b[2] >
+                    cosAngle))
+              {
+                break; // a feature edge
+              }
+              region[at] = regions;
+              cell = next;
+              const vtkIdType* q = cells.Begin(cell);
+              const vtkIdType m = cells.Size(cell);
+              const vtkIdType s = spotOf(cell);
+              if (s == 0)
+              {
+                nei = q[1] != nei ? q[1] : q[m - 1];
+              }
+              else if (s == m - 1)
+              {
+                nei = q[s - 1] != nei ? q[s - 1] : q[0];
+              }
+              else
+              {
+                nei = q[s + 1] != nei ? q[s + 1] : q[s - 1];
+              }
+            }
+          }
+          ++regions;
+        }
+        if (regions <= 1)
+        {
+          continue;
+        }
+        for (vtkIdType j = 0; j < count; ++j)
+        {
+          if (region[j] > 0)
+          {
+            replace[point].emplace_back(around[j], region[j]);
+          }
+        }
+      }
+    });
+
+  // New points in point order, as vtkPolyDataNormals numbers them.
+  std::vector<vtkIdType> from(numPoints);
+  std::iota(from.begin(), from.end(), 0);
+  for (vtkIdType point = 0; point < numPoints; ++point)
+  {
+    const vtkIdType last = static_cast<vtkIdType>(from.size());
+    for (const auto& entry : replace[point])
+    {
+      const vtkIdType id = last + entry.second - 1;
+      if (id >= static_cast<vtkIdType>(from.size()))
+      {
+        from.resize(id + 1, point);
+      }
+      vtkTypeInt64* b = cells.Begin(entry.first);
+      *std::find(b, b + cells.Size(entry.first), point) = id;
+    }
+  }
+  const vtkIdType numNew = static_cast<vtkIdType>(from.size());
+  vtkNew<vtkPoints> newPoints;
+  newPoints->SetDataType(inPoints->GetDataType());
+  newPoints->SetNumberOfPoints(numNew);
+  vtkDataArray* inData = inPoints->GetData();
+  vtkDataArray* outData = newPoints->GetData();
+  vtkSMPTools::For(0,
+    numNew,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType p = begin; p < end; ++p)
+      {
+        outData->SetTuple(p, from[p], inData);
+      }
+    });
+  vtkNew<vtkIdList> fromIds;
+  fromIds->SetNumberOfIds(numNew);
+  std::copy(from.begin(), from.end(), fromIds->begin());
+  vtkNew<vtkIdList> toIds;
+  toIds->SetNumberOfIds(numNew);
+  std::iota(toIds->begin(), toIds->end(), 0);
+  outPD->CopyAllocate(surface->GetPointData(), numNew);
+  outPD->CopyData(surface->GetPointData(), fromIds, toIds);
+  polys->Modified();
+  output->SetPoints(newPoints);
+  output->SetPolys(polys);
+  PointPolygons newLinks;
+  newLinks.Build(polys, numNew);
+  outPD->SetNormals(SumNormals(numNew, newLinks, cellNormals));
+  return output;
 }
 
 //------------------------------------------------------------------------------

@@ -82,6 +82,15 @@ vtkSmartPointer<vtkFloatArray> AveragedNormals(
   vtkPoints* points, vtkCellArray* polys, const PointPolygons& links);
 
 /**
+ * What vtkPolyDataNormals with ConsistencyOff, AutoOrientNormalsOff, ComputeCellNormalsOff
+ * and the given Splitting and FeatureAngle gives surface (polygons only): the same points,
+ * split points appended in the same order, the same polygons, point data copied to the split
+ * points, cell data passed, and the averaged point normals ("Normals", float). nullptr when
+ * surface holds other cells.
+ */
+vtkSmartPointer<vtkPolyData> SplitNormals(vtkPolyData* surface, bool splitting, double featureAngle);
+
+/**
  * Replaces the point normals of triangles by the sum of the incident triangles' unit normals,
  * each weighted by the triangle's angle at that point; a point that only triangles without
  * area use keeps its normal. See vtkToonSurfaceFilter::AngleWeightedNormals.
