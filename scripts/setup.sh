@@ -14,7 +14,7 @@ packages="
   libgtest-dev
   libcli11-dev
   ffmpeg
-  libbenchmark-dev
+  python3-matplotlib
   xvfb
   xauth
   libgl1-mesa-dri

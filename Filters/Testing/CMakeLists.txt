@@ -1,4 +1,3 @@
 # SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
 # SPDX-License-Identifier: BSD-3-Clause
 add_subdirectory(Cxx)
-add_subdirectory(Benchmarks)

@@ -1,0 +1,21 @@
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
+# toon-bench: the benchmark of the whole library (rendering, surface filter, toon-render).
+# Not a test: scripts/bench.sh runs it (see README, Benchmarks).
+add_executable(toon-bench ToonBenchmark.cxx)
+target_link_libraries(toon-bench
+  PRIVATE
+    ToonVTK::FiltersToon
+    ToonVTK::RenderingToon
+    VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::FiltersCore
+    VTK::FiltersGeometry
+    VTK::FiltersSources
+    VTK::IOXML
+    VTK::RenderingCore
+    VTK::RenderingOpenGL2)
+target_include_directories(toon-bench
+  PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Support")
+vtk_module_autoinit(TARGETS toon-bench
+  MODULES ToonVTK::RenderingToon VTK::RenderingOpenGL2)

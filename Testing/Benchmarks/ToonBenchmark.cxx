@@ -1,0 +1,801 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+// toon-bench: the one benchmark of ToonVTK. Every comparison (a table group and a size) is
+// a set of kinds measured in the same run: after one warm-up run of each, the repetitions go
+// round the kinds in turn (the order rotated every repetition), so a load that comes and goes
+// on a shared machine falls on all of them. For each kind it prints the median, min and max
+// of the wall time and the CPU time (all threads of this process, or the child's), and the
+// ratio to the comparison's baseline kind: the median of the per-repetition ratios, each
+// from a pair measured one after the other.
+//
+//   build/toon-run build/bin/toon-bench [--quick] [--repetitions=N] [--csv=FILE]
+//                                       [--only=GROUP[,GROUP]] [--toon-render=PATH]
+//                                       [--data=DIR]
+//
+// Groups: frame (frame time, camera turning), first (time to the first picture), filter
+// (vtkToonSurfaceFilter against vtkDataSetSurfaceFilter + vtkPolyDataNormals), toon-render
+// (the tool end to end on a generated file, with the child's peak memory).
+//
+// To add a row: a rendering kind is one entry of RenderKinds() (a name and what it adds to
+// a scene of shaded actors); a surface kind is one entry of FilterKinds(); a toon-render
+// kind is one entry of ToolKinds() (its command-line options). Sizes are in main().
+#include "vtkToonFiniteElementGrids.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkDataSetSurfaceFilter.h"
+#include "vtkDistanceBinnedToonPainter.h"
+#include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkPolyDataNormals.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSMPTools.h"
+#include "vtkSphereSource.h"
+#include "vtkToonOutline.h"
+#include "vtkToonOutlineActor.h"
+#include "vtkToonRenderEnvironment.h"
+#include "vtkToonSurfaceFilter.h"
+#include "vtkVersion.h"
+#include "vtkXMLPolyDataWriter.h"
+
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace
+{
+//------------------------------------------------------------------------------
+// Measuring
+//------------------------------------------------------------------------------
+
+/// One timed run of one kind.
+struct Sample
+{
+  double WallMs = 0.0;
+  double CpuMs = 0.0;
+  double PeakMiB = 0.0; // the child's ru_maxrss; 0 when nothing was spawned
+};
+
+double CpuMsOfSelf()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return 1e3 * (usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+    1e-3 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+/**
+ * One kind of one comparison: Prepare() once (not timed), then Run() once per repetition,
+ * timed by the caller unless it fills the sample itself (a child process), then After(),
+ * not timed.
+ */
+class Trial
+{
+public:
+  virtual ~Trial() = default;
+  virtual void Prepare() {}
+  /// Runs once; returns true when it measured sample itself.
+  virtual bool Run(Sample& sample) = 0;
+  virtual void After() {}
+};
+
+struct Kind
+{
+  std::string Name;
+  std::function<std::unique_ptr<Trial>()> Make;
+};
+
+struct Result
+{
+  std::string Group, Case, Kind, Baseline;
+  double X = 0.0; // the size plotted: triangles, actors or cells
+  std::vector<Sample> Samples;
+  std::vector<double> WallRatios, CpuRatios; // per repetition, to the baseline's
+};
+
+double Median(std::vector<double> v)
+{
+  if (v.empty())
+  {
+    return 0.0;
+  }
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::vector<double> Field(const std::vector<Sample>& samples, double Sample::*field)
+{
+  std::vector<double> values;
+  for (const auto& s : samples)
+  {
+    values.push_back(s.*field);
+  }
+  return values;
+}
+
+std::vector<Result> Results;
+
+/**
+ * Measures kinds against kinds[0] (the baseline): a warm-up run of each, then repetitions
+ * rounds, each running every kind once, starting one further along every round.
+ */
+void Compare(const std::string& group, const std::string& name, double x,
+  const std::vector<Kind>& kinds, int repetitions)
+{
+  std::cerr << "toon-bench: " << group << " " << name << " ..." << std::endl;
+  std::vector<std::unique_ptr<Trial>> trials;
+  for (const auto& kind : kinds)
+  {
+    trials.push_back(kind.Make());
+    trials.back()->Prepare();
+  }
+  const auto runOnce = [&](size_t k)
+  {
+    Sample sample;
+    const double cpu = CpuMsOfSelf();
+    const auto start = std::chrono::steady_clock::now();
+    const bool own = trials[k]->Run(sample);
+    if (!own)
+    {
+      sample.WallMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+          .count();
+      sample.CpuMs = CpuMsOfSelf() - cpu;
+    }
+    trials[k]->After();
+    return sample;
+  };
+  for (size_t k = 0; k < trials.size(); ++k)
+  {
+    runOnce(k); // warm-up
+  }
+  std::vector<Result> results(kinds.size());
+  for (size_t k = 0; k < kinds.size(); ++k)
+  {
+    results[k].Group = group;
+    results[k].Case = name;
+    results[k].Kind = kinds[k].Name;
+    results[k].Baseline = kinds[0].Name;
+    results[k].X = x;
+  }
+  for (int r = 0; r < repetitions; ++r)
+  {
+    std::vector<Sample> round(kinds.size());
+    for (size_t i = 0; i < kinds.size(); ++i)
+    {
+      const size_t k = (i + r) % kinds.size();
+      round[k] = runOnce(k);
+    }
+    for (size_t k = 0; k < kinds.size(); ++k)
+    {
+      results[k].Samples.push_back(round[k]);
+      results[k].WallRatios.push_back(round[k].WallMs / std::max(round[0].WallMs, 1e-9));
+      results[k].CpuRatios.push_back(round[k].CpuMs / std::max(round[0].CpuMs, 1e-9));
+    }
+  }
+  trials.clear();
+  Results.insert(Results.end(), results.begin(), results.end());
+}
+
+//------------------------------------------------------------------------------
+// Rendering rows
+//------------------------------------------------------------------------------
+
+vtkSmartPointer<vtkPolyData> Sphere(vtkIdType triangles)
+{
+  // vtkSphereSource with resolution r in theta and phi gives 2 r (r - 2) + 2 r triangles.
+  const int r = std::max(8, static_cast<int>(std::lround(std::sqrt(triangles / 2.0)) + 1));
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(r);
+  sphere->SetPhiResolution(r);
+  sphere->Update();
+  return sphere->GetOutput();
+}
+
+/// What a scene is made of: count actors of one surface, on a grid.
+struct SceneSpec
+{
+  vtkSmartPointer<vtkPolyData> Shading;
+  vtkSmartPointer<vtkPolyData> Topology;
+  int Actors = 1;
+};
+
+/// A window with the actors of a spec, shaded as VTK shades them.
+struct Scene
+{
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderer> Renderer;
+  std::vector<vtkSmartPointer<vtkActor>> Actors;
+  vtkNew<vtkDistanceBinnedToonPainter> Painter;
+
+  explicit Scene(const SceneSpec& spec)
+  {
+    this->Window->SetOffScreenRendering(1);
+    this->Window->SetSize(800, 600);
+    this->Window->AddRenderer(this->Renderer);
+    const int side = static_cast<int>(std::ceil(std::cbrt(static_cast<double>(spec.Actors))));
+    for (int i = 0; i < spec.Actors; ++i)
+    {
+      vtkNew<vtkPolyDataMapper> mapper;
+      mapper->SetInputData(spec.Shading);
+      mapper->ScalarVisibilityOff();
+      auto actor = vtkSmartPointer<vtkActor>::New();
+      actor->SetMapper(mapper);
+      actor->SetPosition(2.5 * (i % side), 2.5 * ((i / side) % side), 2.5 * (i / (side * side)));
+      this->Renderer->AddActor(actor);
+      this->Actors.push_back(actor);
+    }
+    this->Renderer->ResetCamera();
+  }
+
+  void AttachPainter()
+  {
+    for (auto& actor : this->Actors)
+    {
+      this->Painter->Attach(actor);
+    }
+  }
+
+  void AddOutlines(const SceneSpec& spec, int kind)
+  {
+    for (auto& actor : this->Actors)
+    {
+      vtkToonOutlineActor* outline = vtkToonOutline::AddOutline(this->Renderer, actor, kind);
+      outline->SetTopologyInputData(spec.Topology);
+      outline->SetDistanceReference(this->Painter->GetDistanceReference());
+    }
+  }
+
+  void Draw()
+  {
+    this->Window->Render();
+    this->Window->WaitForCompletion();
+  }
+};
+
+/// A rendering kind: its name and what it adds to a scene of VTK-shaded actors.
+struct RenderKind
+{
+  std::string Name;
+  std::function<void(Scene&, const SceneSpec&)> Dress;
+};
+
+/// The rendering kinds compared in every frame and first-picture row, the baseline first.
+std::vector<RenderKind> RenderKinds()
+{
+  return {
+    { "plain", [](Scene&, const SceneSpec&) {} },
+    { "painter", [](Scene& s, const SceneSpec&) { s.AttachPainter(); } },
+    { "painter+hull",
+      [](Scene& s, const SceneSpec& spec)
+      {
+        s.AttachPainter();
+        s.AddOutlines(spec, vtkToonOutline::Hull);
+      } },
+    { "painter+silhouette",
+      [](Scene& s, const SceneSpec& spec)
+      {
+        s.AttachPainter();
+        s.AddOutlines(spec, vtkToonOutline::Silhouette);
+      } },
+  };
+}
+
+/// Frame time: Frames frames, the camera turning a degree before each; per frame.
+class FrameTrial : public Trial
+{
+public:
+  FrameTrial(std::shared_ptr<SceneSpec> spec, RenderKind kind, int frames)
+    : Spec(std::move(spec))
+    , Dress(std::move(kind))
+    , Frames(frames)
+  {
+  }
+  void Prepare() override
+  {
+    this->View = std::make_unique<Scene>(*this->Spec);
+    this->Dress.Dress(*this->View, *this->Spec);
+    this->View->Draw(); // shaders, buffers and edge tables are made here, not timed
+  }
+  bool Run(Sample& sample) override
+  {
+    const double cpu = CpuMsOfSelf();
+    const auto start = std::chrono::steady_clock::now();
+    for (int f = 0; f < this->Frames; ++f)
+    {
+      this->View->Renderer->GetActiveCamera()->Azimuth(1.0);
+      this->View->Draw();
+    }
+    sample.WallMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() /
+      this->Frames;
+    sample.CpuMs = (CpuMsOfSelf() - cpu) / this->Frames;
+    return true;
+  }
+
+private:
+  std::shared_ptr<SceneSpec> Spec;
+  RenderKind Dress;
+  int Frames;
+  std::unique_ptr<Scene> View;
+};
+
+/// Time to the first picture: a new window, its actors and their first frame.
+class FirstFrameTrial : public Trial
+{
+public:
+  FirstFrameTrial(std::shared_ptr<SceneSpec> spec, RenderKind kind)
+    : Spec(std::move(spec))
+    , Dress(std::move(kind))
+  {
+  }
+  bool Run(Sample&) override
+  {
+    this->View = std::make_unique<Scene>(*this->Spec);
+    this->Dress.Dress(*this->View, *this->Spec);
+    this->View->Draw();
+    return false;
+  }
+  void After() override { this->View.reset(); }
+
+private:
+  std::shared_ptr<SceneSpec> Spec;
+  RenderKind Dress;
+  std::unique_ptr<Scene> View;
+};
+
+std::shared_ptr<SceneSpec> MakeSpec(vtkIdType triangles, int actors)
+{
+  auto spec = std::make_shared<SceneSpec>();
+  vtkNew<vtkToonSurfaceFilter> surface;
+  surface->SetInputData(Sphere(triangles));
+  surface->Update();
+  spec->Shading = surface->GetShadingSurface();
+  spec->Topology = surface->GetTopologySurface();
+  spec->Actors = actors;
+  return spec;
+}
+
+void CompareRendering(
+  const std::string& group, const std::string& name, double x, vtkIdType triangles, int actors,
+  int repetitions, int frames)
+{
+  std::shared_ptr<SceneSpec> spec = MakeSpec(triangles, actors);
+  std::vector<Kind> kinds;
+  for (const RenderKind& kind : RenderKinds())
+  {
+    if (group == "frame")
+    {
+      kinds.push_back({ kind.Name,
+        [=]() { return std::unique_ptr<Trial>(new FrameTrial(spec, kind, frames)); } });
+    }
+    else
+    {
+      kinds.push_back(
+        { kind.Name, [=]() { return std::unique_ptr<Trial>(new FirstFrameTrial(spec, kind)); } });
+    }
+  }
+  Compare(group, name, x, kinds, repetitions);
+}
+
+//------------------------------------------------------------------------------
+// Surface filter rows
+//------------------------------------------------------------------------------
+
+/// A surface kind: what it runs on a data set; the baseline first.
+struct FilterKind
+{
+  std::string Name;
+  std::function<void(vtkDataSet*)> Run;
+};
+
+std::vector<FilterKind> FilterKinds()
+{
+  return {
+    { "vtk",
+      [](vtkDataSet* input)
+      {
+        vtkNew<vtkDataSetSurfaceFilter> surface;
+        surface->SetInputData(input);
+        vtkNew<vtkPolyDataNormals> normals;
+        normals->SetInputConnection(surface->GetOutputPort());
+        normals->Update();
+      } },
+    { "toon",
+      [](vtkDataSet* input)
+      {
+        vtkNew<vtkToonSurfaceFilter> filter;
+        filter->SetInputData(input);
+        filter->Update();
+      } },
+  };
+}
+
+class FilterTrial : public Trial
+{
+public:
+  FilterTrial(vtkSmartPointer<vtkDataSet> input, FilterKind kind)
+    : Input(std::move(input))
+    , Filter(std::move(kind))
+  {
+  }
+  bool Run(Sample&) override
+  {
+    this->Filter.Run(this->Input);
+    return false;
+  }
+
+private:
+  vtkSmartPointer<vtkDataSet> Input;
+  FilterKind Filter;
+};
+
+void CompareFilters(const std::string& name, vtkSmartPointer<vtkDataSet> input, int repetitions)
+{
+  std::vector<Kind> kinds;
+  for (const FilterKind& kind : FilterKinds())
+  {
+    kinds.push_back(
+      { kind.Name, [=]() { return std::unique_ptr<Trial>(new FilterTrial(input, kind)); } });
+  }
+  Compare("filter", name, static_cast<double>(input->GetNumberOfCells()), kinds, repetitions);
+}
+
+//------------------------------------------------------------------------------
+// toon-render rows
+//------------------------------------------------------------------------------
+
+/// A toon-render kind: its options; the baseline first.
+std::vector<std::pair<std::string, std::vector<std::string>>> ToolKinds()
+{
+  return {
+    { "--plain", { "--plain" } },
+    { "--outline none", { "--outline", "none" } },
+    { "--outline hull", { "--outline", "hull" } },
+    { "--outline silhouette", { "--outline", "silhouette" } },
+  };
+}
+
+class ToolTrial : public Trial
+{
+public:
+  ToolTrial(std::vector<std::string> command)
+    : Command(std::move(command))
+  {
+  }
+  bool Run(Sample& sample) override
+  {
+    std::vector<char*> argv;
+    for (auto& arg : this->Command)
+    {
+      argv.push_back(&arg[0]);
+    }
+    argv.push_back(nullptr);
+    const auto start = std::chrono::steady_clock::now();
+    const pid_t child = fork();
+    if (child == 0)
+    {
+      execv(argv[0], argv.data());
+      _exit(127);
+    }
+    int status = 0;
+    rusage usage{};
+    wait4(child, &status, 0, &usage);
+    sample.WallMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    sample.CpuMs = 1e3 * (usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+      1e-3 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+    sample.PeakMiB = usage.ru_maxrss / 1024.0;
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    {
+      std::cerr << "toon-bench: " << this->Command[0] << " failed (status " << status << ")"
+                << std::endl;
+    }
+    return true;
+  }
+
+private:
+  std::vector<std::string> Command;
+};
+
+std::string MakeSphereFile(const std::string& folder, vtkIdType triangles)
+{
+  const std::string path = folder + "/sphere-" + std::to_string(triangles) + ".vtp";
+  struct stat info;
+  if (stat(path.c_str(), &info) == 0)
+  {
+    return path;
+  }
+  std::cerr << "toon-bench: writing " << path << std::endl;
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputData(Sphere(triangles));
+  writer->SetFileName(path.c_str());
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  writer->SetCompressorTypeToNone();
+  writer->Write();
+  return path;
+}
+
+void CompareTool(const std::string& tool, const std::string& file, double triangles,
+  const std::string& name, const std::string& folder, int repetitions)
+{
+  std::vector<Kind> kinds;
+  for (const auto& kind : ToolKinds())
+  {
+    std::vector<std::string> command = { tool, file, "-o", folder + "/toon-bench.png" };
+    command.insert(command.end(), kind.second.begin(), kind.second.end());
+    kinds.push_back(
+      { kind.first, [=]() { return std::unique_ptr<Trial>(new ToolTrial(command)); } });
+  }
+  Compare("toon-render", name, triangles, kinds, repetitions);
+}
+
+//------------------------------------------------------------------------------
+// Report
+//------------------------------------------------------------------------------
+
+std::string Fixed(double value, int digits)
+{
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.*f", digits, value);
+  return text;
+}
+
+void PrintTable(std::ostream& os)
+{
+  char line[512];
+  std::snprintf(line, sizeof(line), "%-12s %-22s %-22s %5s %10s %10s %10s %10s %8s %8s %8s\n",
+    "group", "case", "kind", "reps", "median ms", "min ms", "max ms", "CPU ms", "ratio",
+    "CPU rat.", "peak MiB");
+  os << line;
+  for (const Result& r : Results)
+  {
+    const auto wall = Field(r.Samples, &Sample::WallMs);
+    const auto cpu = Field(r.Samples, &Sample::CpuMs);
+    const double peak = Median(Field(r.Samples, &Sample::PeakMiB));
+    std::snprintf(line, sizeof(line),
+      "%-12s %-22s %-22s %5zu %10.2f %10.2f %10.2f %10.2f %8s %8s %8s\n", r.Group.c_str(),
+      r.Case.c_str(), r.Kind.c_str(), r.Samples.size(), Median(wall),
+      *std::min_element(wall.begin(), wall.end()), *std::max_element(wall.begin(), wall.end()),
+      Median(cpu), r.Kind == r.Baseline ? "1" : Fixed(Median(r.WallRatios), 3).c_str(),
+      r.Kind == r.Baseline ? "1" : Fixed(Median(r.CpuRatios), 3).c_str(),
+      peak > 0 ? Fixed(peak, 0).c_str() : "");
+    os << line;
+  }
+}
+
+/// The ratio lines: each kind against its baseline, with the target where there is one.
+void PrintRatios(std::ostream& os)
+{
+  os << "\nratios (median of per-repetition ratios to the row's baseline; wall, then CPU):\n";
+  for (const Result& r : Results)
+  {
+    if (r.Kind == r.Baseline)
+    {
+      continue;
+    }
+    double target = 0.0;
+    if (r.Group == "frame" && r.Kind == "painter")
+    {
+      target = 1.05;
+    }
+    else if (r.Group == "filter" && r.Kind == "toon")
+    {
+      target = 1.2;
+    }
+    else if (r.Group == "toon-render" && r.Kind == "--outline none")
+    {
+      target = 1.3;
+    }
+    const double wall = Median(r.WallRatios);
+    const double cpu = Median(r.CpuRatios);
+    os << "  " << r.Group << " " << r.Case << ": " << r.Kind << " / " << r.Baseline << " = "
+       << Fixed(wall, 3) << " (CPU " << Fixed(cpu, 3) << ")";
+    if (target > 0)
+    {
+      os << "  target <= " << Fixed(target, 2) << ": "
+         << (std::min(wall, cpu) <= target ? "met" : "MISSED");
+    }
+    os << "\n";
+  }
+}
+
+void WriteCsv(const std::string& path)
+{
+  std::ofstream csv(path);
+  csv << "group,case,x,kind,baseline,reps,wall_median_ms,wall_min_ms,wall_max_ms,cpu_median_ms,"
+         "cpu_min_ms,cpu_max_ms,ratio_wall,ratio_cpu,peak_mib\n";
+  for (const Result& r : Results)
+  {
+    const auto wall = Field(r.Samples, &Sample::WallMs);
+    const auto cpu = Field(r.Samples, &Sample::CpuMs);
+    csv << r.Group << "," << r.Case << "," << r.X << "," << r.Kind << "," << r.Baseline << ","
+        << r.Samples.size() << "," << Median(wall) << ","
+        << *std::min_element(wall.begin(), wall.end()) << ","
+        << *std::max_element(wall.begin(), wall.end()) << "," << Median(cpu) << ","
+        << *std::min_element(cpu.begin(), cpu.end()) << ","
+        << *std::max_element(cpu.begin(), cpu.end()) << "," << Median(r.WallRatios) << ","
+        << Median(r.CpuRatios) << "," << Median(Field(r.Samples, &Sample::PeakMiB)) << "\n";
+  }
+}
+
+std::string GLRenderer()
+{
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(16, 16);
+  window->Render();
+  std::string info = window->ReportCapabilities();
+  const auto at = info.find("OpenGL renderer string: ");
+  if (at == std::string::npos)
+  {
+    return "unknown";
+  }
+  const auto end = info.find('\n', at);
+  std::string name = info.substr(at + 24, end - at - 24);
+  name.erase(0, name.find_first_not_of(' '));
+  return name;
+}
+
+bool Wanted(const std::string& only, const std::string& group)
+{
+  return only.empty() || ("," + only + ",").find("," + group + ",") != std::string::npos;
+}
+
+std::string Value(const char* arg, const char* option)
+{
+  const size_t n = std::strlen(option);
+  return std::strncmp(arg, option, n) == 0 ? std::string(arg + n) : std::string();
+}
+}
+
+int main(int argc, char* argv[])
+{
+  bool quick = false;
+  int repetitions = 5;
+  std::string csv, only, data = ".", tool;
+  for (int i = 1; i < argc; ++i)
+  {
+    const char* a = argv[i];
+    if (std::strcmp(a, "--quick") == 0)
+    {
+      quick = true;
+    }
+    else if (!Value(a, "--repetitions=").empty())
+    {
+      repetitions = std::max(1, std::atoi(a + 14));
+    }
+    else if (!Value(a, "--csv=").empty())
+    {
+      csv = Value(a, "--csv=");
+    }
+    else if (!Value(a, "--only=").empty())
+    {
+      only = Value(a, "--only=");
+    }
+    else if (!Value(a, "--data=").empty())
+    {
+      data = Value(a, "--data=");
+    }
+    else if (!Value(a, "--toon-render=").empty())
+    {
+      tool = Value(a, "--toon-render=");
+    }
+    else
+    {
+      std::cerr << "toon-bench: unknown argument " << a << " (see the top of ToonBenchmark.cxx)"
+                << std::endl;
+      return EXIT_FAILURE;
+    }
+  }
+
+  const bool canRender = vtkToonRenderEnvironment::CanRender();
+  std::ostringstream machine;
+  machine << "machine: " << std::thread::hardware_concurrency() << " hardware threads; VTK "
+          << vtkVersion::GetVTKVersion() << "; vtkSMPTools " << vtkSMPTools::GetBackend()
+          << " with " << vtkSMPTools::GetEstimatedNumberOfThreads() << " threads; OpenGL "
+          << (canRender ? GLRenderer() : "none (" +
+                  std::string(vtkToonRenderEnvironment::GetCannotRenderReason()) + ")")
+          << "; " << (quick ? "--quick" : "full") << " run, " << repetitions
+          << " repetitions after a warm-up\n";
+  std::cerr << machine.str();
+
+  const std::vector<vtkIdType> triangles =
+    quick ? std::vector<vtkIdType>{ 10000, 100000 }
+          : std::vector<vtkIdType>{ 10000, 100000, 1000000, 2000000 };
+  const std::vector<int> actors = quick ? std::vector<int>{ 1, 10, 100 }
+                                        : std::vector<int>{ 1, 10, 100, 1000 };
+  const vtkIdType trianglesPerActor = 1000;
+  for (const std::string group : { "frame", "first" })
+  {
+    if (!Wanted(only, group))
+    {
+      continue;
+    }
+    if (!canRender)
+    {
+      std::cerr << "toon-bench: no " << group << " rows: cannot render ("
+                << vtkToonRenderEnvironment::GetCannotRenderReason()
+                << "); run through build/toon-run" << std::endl;
+      continue;
+    }
+    for (const vtkIdType t : triangles)
+    {
+      const int frames = quick ? 3 : (t >= 1000000 ? 5 : 20);
+      CompareRendering(group, std::to_string(t / 1000) + "k triangles", static_cast<double>(t), t,
+        1, repetitions, frames);
+    }
+    for (const int n : actors)
+    {
+      CompareRendering(group, std::to_string(n) + (n == 1 ? " actor" : " actors"), n,
+        trianglesPerActor, n, repetitions, quick ? 3 : 10);
+    }
+  }
+
+  if (Wanted(only, "filter"))
+  {
+    const std::vector<vtkIdType> spheres =
+      quick ? std::vector<vtkIdType>{ 200000 } : std::vector<vtkIdType>{ 2000000, 8000000 };
+    for (const vtkIdType t : spheres)
+    {
+      CompareFilters("poly data " + std::to_string(t / 1000) + "k tri", Sphere(t), repetitions);
+    }
+    toonfem::Block block;
+    block.Nx = block.Ny = block.Nz = quick ? 25 : 55; // 6 tetrahedra per cube: 94k or 1M
+    CompareFilters("tetrahedra " +
+        std::to_string(6 * block.Nx * block.Ny * block.Nz / 1000) + "k",
+      toonfem::MakeBlock(toonfem::Cells::Tetrahedra, block), repetitions);
+    const int side = quick ? 64 : 200;
+    vtkNew<vtkImageData> image;
+    image->SetDimensions(side, side, side);
+    CompareFilters("image " + std::to_string(side) + "^3", image.Get(), repetitions);
+  }
+
+  if (Wanted(only, "toon-render"))
+  {
+    if (tool.empty() || !canRender)
+    {
+      std::cerr << "toon-bench: no toon-render rows (give --toon-render=PATH, and a display)"
+                << std::endl;
+    }
+    else
+    {
+      const vtkIdType t = quick ? 200000 : 8000000;
+      const std::string file = MakeSphereFile(data, t);
+      CompareTool(tool, file, static_cast<double>(t), std::to_string(t / 1000) + "k tri .vtp",
+        data, quick ? std::min(repetitions, 5) : repetitions);
+    }
+  }
+
+  std::cout << machine.str() << "\n";
+  PrintTable(std::cout);
+  PrintRatios(std::cout);
+  if (!csv.empty())
+  {
+    std::ofstream(csv + ".machine") << machine.str();
+    WriteCsv(csv);
+  }
+  return EXIT_SUCCESS;
+}
