@@ -13,6 +13,27 @@ endif ()
 
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 
+# Sanitizers for the library, toon-render and the tests, e.g. -DTOONVTK_SANITIZE=address,undefined
+# (scripts/test-sanitizers.sh; suppressions in Testing/Sanitizers).
+set(TOONVTK_SANITIZE "" CACHE STRING "Sanitizers to build with (-fsanitize=...), empty for none")
+if (TOONVTK_SANITIZE)
+  set(TOONVTK_SANITIZE_FLAGS -fsanitize=${TOONVTK_SANITIZE} -fno-omit-frame-pointer)
+  if (TOONVTK_SANITIZE MATCHES "undefined")
+    list(APPEND TOONVTK_SANITIZE_FLAGS -fno-sanitize-recover=undefined)
+  endif ()
+  add_compile_options(${TOONVTK_SANITIZE_FLAGS})
+  add_link_options(${TOONVTK_SANITIZE_FLAGS})
+endif ()
+# libFuzzer targets (Testing/Fuzz): clang only; the library is built with libFuzzer's
+# coverage instrumentation too.
+option(TOONVTK_BUILD_FUZZERS "Build the libFuzzer targets and their bounded runs as tests" OFF)
+if (TOONVTK_BUILD_FUZZERS)
+  if (NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TOONVTK_BUILD_FUZZERS needs clang (CC=clang CXX=clang++).")
+  endif ()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif ()
+
 include(GNUInstallDirs)
 include(CTest)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
@@ -25,6 +46,7 @@ set(toonvtk_vtk_components
   CommonColor CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc
   CommonSystem CommonTransforms
   FiltersCore FiltersExtraction FiltersGeneral FiltersGeometry FiltersHybrid FiltersModeling
+  FiltersParallel
   FiltersSources
   ImagingCore ImagingSources
   IOCore IOGeometry IOImage IOLegacy IOPLY IOXML

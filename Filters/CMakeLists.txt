@@ -7,6 +7,10 @@ set(classes
   vtkToonSurfaceFilter
   vtkToonTopologySurfaceFilter)
 
+set(private_classes
+  vtkToonSurfaceKernels)
+
 vtk_module_add_module(ToonVTK::FiltersToon
   CLASSES ${classes}
+  PRIVATE_CLASSES ${private_classes}
   PRIVATE_HEADERS vtkToonFaceHash.h)

@@ -14,7 +14,7 @@ packages="
   libgtest-dev
   libcli11-dev
   ffmpeg
-  libbenchmark-dev
+  python3-matplotlib
   xvfb
   xauth
   libgl1-mesa-dri
@@ -22,7 +22,10 @@ packages="
   paraview
   paraview-dev
   python3-dev
+  clang
+  libclang-rt-14-dev
   python3-numpy
+  openmpi-bin
 "
 
 missing=""

@@ -1,0 +1,34 @@
+# SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+# SPDX-License-Identifier: BSD-3-Clause
+# toon-bench: the benchmark of the whole library (rendering, surface filter, toon-render).
+# Not a test: scripts/bench.sh runs it (see README, Benchmarks).
+add_executable(toon-bench ToonBenchmark.cxx)
+target_link_libraries(toon-bench
+  PRIVATE
+    ToonVTK::FiltersToon
+    ToonVTK::RenderingToon
+    VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::FiltersCore
+    VTK::FiltersGeometry
+    VTK::FiltersSources
+    VTK::IOXML
+    VTK::RenderingCore
+    VTK::RenderingOpenGL2)
+target_include_directories(toon-bench
+  PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Support")
+vtk_module_autoinit(TARGETS toon-bench
+  MODULES ToonVTK::RenderingToon VTK::RenderingOpenGL2)
+
+# The silhouette extractors side by side (vtkPolyDataSilhouette against
+# vtkToonCPUSilhouetteExtractor), with its own main: not a test, printed as ratios.
+add_executable(BenchmarkToonSilhouette BenchmarkToonSilhouette.cxx)
+target_link_libraries(BenchmarkToonSilhouette
+  PRIVATE
+    ToonVTK::RenderingToon
+    ToonVTK::FiltersToon
+    VTK::FiltersHybrid
+    VTK::FiltersSources
+    VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS BenchmarkToonSilhouette
+  MODULES ToonVTK::RenderingToon VTK::RenderingOpenGL2)
