@@ -162,7 +162,17 @@ vtkSmartPointer<vtkPolyData> Triangulate(vtkPolyData* surface)
           sourceIds[t] = c;
           continue;
         }
-        polygon->Initialize(static_cast<int>(n), pts, points);
+        // Not vtkPolygon::Initialize(n, ids, points): it reads points through
+        // vtkPoints::GetPoint(id), which returns a buffer shared by all threads.
+        polygon->PointIds->SetNumberOfIds(n);
+        polygon->Points->SetNumberOfPoints(n);
+        for (vtkIdType k = 0; k < n; ++k)
+        {
+          double x[3];
+          points->GetPoint(pts[k], x);
+          polygon->PointIds->SetId(k, pts[k]);
+          polygon->Points->SetPoint(k, x);
+        }
         polygon->Triangulate(local);
         if (local->GetNumberOfIds() != 3 * (n - 2))
         {
