@@ -10,6 +10,7 @@ set(classes
   vtkToonOutlineActor
   vtkToonPolyDataSilhouetteExtractor
   vtkToonRenderEnvironment
+  vtkToonScreenOutlinePass
   vtkToonSilhouetteActor)
 
 set(private_classes
@@ -26,6 +27,11 @@ set(shader_files
   glsl/vtkToonBandsImpl.glsl
   glsl/vtkToonHullDec.glsl
   glsl/vtkToonHullImpl.glsl
+  glsl/vtkToonScreenCommon.glsl
+  glsl/vtkToonScreenEdgesFS.glsl
+  glsl/vtkToonScreenInkFS.glsl
+  glsl/vtkToonScreenNormalsFS.glsl
+  glsl/vtkToonScreenSpreadFS.glsl
   glsl/vtkToonSilhouetteDec.glsl
   glsl/vtkToonSilhouetteImpl.glsl)
 

@@ -3,9 +3,12 @@
 #include "vtkToonOutline.h"
 
 #include "vtkActor.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkRenderStepsPass.h"
 #include "vtkRenderer.h"
 #include "vtkToonHullActor.h"
+#include "vtkToonScreenOutlinePass.h"
 #include "vtkToonSilhouetteActor.h"
 
 #include <cctype>
@@ -15,13 +18,13 @@ vtkStandardNewMacro(vtkToonOutline);
 
 namespace
 {
-constexpr const char* KindNames[] = { "none", "silhouette", "hull" };
+constexpr const char* KindNames[] = { "none", "silhouette", "hull", "screen" };
 }
 
 //------------------------------------------------------------------------------
 const char* vtkToonOutline::GetKindAsString(int kind)
 {
-  return kind >= NoOutline && kind <= Hull ? KindNames[kind] : nullptr;
+  return kind >= NoOutline && kind <= Screen ? KindNames[kind] : nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -36,7 +39,7 @@ int vtkToonOutline::GetKindFromString(const char* name)
   {
     c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   }
-  for (int kind = NoOutline; kind <= Hull; ++kind)
+  for (int kind = NoOutline; kind <= Screen; ++kind)
   {
     if (lower == KindNames[kind])
     {
@@ -66,19 +69,33 @@ vtkToonOutlineActor* vtkToonOutline::AddOutline(vtkRenderer* renderer,
   int kind)
 {
   vtkObject* reporter = renderer ? static_cast<vtkObject*>(renderer) : shaded;
-  if (kind != NoOutline && kind != Silhouette && kind != Hull)
+  if (kind < NoOutline || kind > Screen)
   {
     if (reporter)
     {
       vtkErrorWithObjectMacro(reporter,
         "vtkToonOutline::AddOutline: unknown outline kind " << kind
-                                                            << " (none 0, silhouette 1, hull 2).");
+                                                            << " (none 0, silhouette 1, hull 2, screen 3).");
     }
     return nullptr;
   }
   if (kind == NoOutline)
   {
     return nullptr;
+  }
+  if (kind == Screen)
+  {
+    if (!renderer)
+    {
+      if (reporter)
+      {
+        vtkErrorWithObjectMacro(
+          reporter, "vtkToonOutline::AddOutline: no renderer given; no screen outline added.");
+      }
+      return nullptr;
+    }
+    AddScreenOutline(renderer);
+    return nullptr; // a pass of the renderer, not an actor
   }
   if (!renderer || !shaded)
   {
@@ -94,6 +111,43 @@ vtkToonOutlineActor* vtkToonOutline::AddOutline(vtkRenderer* renderer,
   outline->SetShadedActor(shaded);
   renderer->AddActor(outline); // the renderer keeps it
   return outline;
+}
+
+//------------------------------------------------------------------------------
+vtkToonScreenOutlinePass* vtkToonOutline::AddScreenOutline(vtkRenderer* renderer)
+{
+  if (!renderer)
+  {
+    return nullptr;
+  }
+  if (auto* existing = vtkToonScreenOutlinePass::SafeDownCast(renderer->GetPass()))
+  {
+    return existing;
+  }
+  vtkNew<vtkToonScreenOutlinePass> pass;
+  if (vtkRenderPass* previous = renderer->GetPass())
+  {
+    pass->SetDelegatePass(previous);
+  }
+  else
+  {
+    vtkNew<vtkRenderStepsPass> steps;
+    pass->SetDelegatePass(steps);
+  }
+  renderer->SetPass(pass); // the renderer keeps it
+  return pass;
+}
+
+//------------------------------------------------------------------------------
+bool vtkToonOutline::RemoveScreenOutline(vtkRenderer* renderer)
+{
+  auto* pass = renderer ? vtkToonScreenOutlinePass::SafeDownCast(renderer->GetPass()) : nullptr;
+  if (!pass)
+  {
+    return false;
+  }
+  renderer->SetPass(pass->GetDelegatePass());
+  return true;
 }
 
 //------------------------------------------------------------------------------

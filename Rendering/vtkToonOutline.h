@@ -2,9 +2,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkToonOutline
- * @brief   One call that gives an actor its outline: silhouette edges, inverted hull or none.
+ * @brief   One call that gives an actor its outline (silhouette edges, inverted hull) or a
+ *          renderer its screen-space outline.
  *
- * The outline kinds by name, for command-line tools (`--outline silhouette|hull|none`):
+ * The outline kinds by name, for command-line tools
+ * (`--outline silhouette|hull|screen|none`):
  * @code
  * int kind = vtkToonOutline::GetKindFromString(argument); // -1 when unknown
  * vtkToonOutlineActor* outline = vtkToonOutline::AddOutline(renderer, shadedActor, kind);
@@ -16,6 +18,13 @@
  * distance reference of vtkToonOutlineActor. Kind NoOutline adds nothing and returns
  * nullptr, as does a call with a null renderer or actor or an unknown kind (with an error on
  * the renderer or the actor, whichever there is).
+ *
+ * The Screen kind is not an actor but a render pass of the whole renderer
+ * (vtkToonScreenOutlinePass): it outlines everything the renderer draws, at a cost set by
+ * the picture's size, not the triangle count. AddScreenOutline() installs it and returns it;
+ * AddOutline(renderer, actor, Screen) does the same (the actor is not needed, and may be
+ * nullptr) and returns nullptr, as there is no outline actor. Set its width mapping, distance
+ * reference and colour on the pass.
  */
 #ifndef vtkToonOutline_h
 #define vtkToonOutline_h
@@ -27,6 +36,7 @@
 
 class vtkActor;
 class vtkRenderer;
+class vtkToonScreenOutlinePass;
 
 class TOONVTKRENDERINGTOON_EXPORT vtkToonOutline : public vtkObject
 {
@@ -41,23 +51,24 @@ public:
   {
     NoOutline = 0,
     Silhouette = 1,
-    Hull = 2
+    Hull = 2,
+    Screen = 3
   };
 
   /**
-   * "none", "silhouette", "hull"; nullptr for any other value.
+   * "none", "silhouette", "hull", "screen"; nullptr for any other value.
    */
   static const char* GetKindAsString(int kind);
 
   /**
-   * The kind named by "none", "silhouette" or "hull", in any letter case; -1 for any other
+   * The kind named by "none", "silhouette", "hull" or "screen", in any letter case; -1 for any other
    * string, nullptr included.
    */
   static int GetKindFromString(const char* name);
 
 #ifndef __VTK_WRAP__
   /**
-   * A new outline actor of the kind (nullptr for NoOutline or an unknown kind), not yet
+   * A new outline actor of the kind (nullptr for NoOutline, Screen or an unknown kind), not yet
    * following any actor. (C++ only; from Python, make a vtkToonSilhouetteActor or a
    * vtkToonHullActor, or call AddOutline().)
    */
@@ -66,10 +77,30 @@ public:
 
   /**
    * Makes an outline of the kind for the shaded actor and adds it to the renderer, which
-   * keeps it. Returns it, or nullptr for NoOutline and for bad arguments (see the class
+   * keeps it. Returns it, or nullptr for NoOutline, for Screen (which installs the
+   * renderer's screen outline, see AddScreenOutline()) and for bad arguments (see the class
    * description).
    */
   static vtkToonOutlineActor* AddOutline(vtkRenderer* renderer, vtkActor* shaded, int kind);
+
+  /**
+   * Makes the renderer draw through a vtkToonScreenOutlinePass and returns the pass, which
+   * the renderer keeps. The renderer's existing pass, if it has one, becomes the outline
+   * pass's delegate, so the outline is drawn over what that pass renders (a vtkSSAOPass, a
+   * vtkRenderStepsPass of one's own...); without one, a new vtkRenderStepsPass (what the
+   * renderer draws by default) is the delegate. A renderer whose pass is already a screen
+   * outline gets that pass back, unchanged. nullptr renderer: nullptr, with no error.
+   * RemoveScreenOutline() undoes it.
+   */
+  static vtkToonScreenOutlinePass* AddScreenOutline(vtkRenderer* renderer);
+
+  /**
+   * Takes the screen outline off the renderer: its pass becomes the outline pass's
+   * delegate again (when AddScreenOutline() made that, a vtkRenderStepsPass, which draws
+   * what the renderer's default passes draw). Returns whether there was a screen outline.
+   * nullptr does nothing.
+   */
+  static bool RemoveScreenOutline(vtkRenderer* renderer);
 
 protected:
   vtkToonOutline() = default;

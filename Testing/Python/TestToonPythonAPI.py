@@ -18,6 +18,7 @@ from toonvtk import (
     vtkToonDistanceReference,
     vtkToonOutline,
     vtkToonOutlineActor,
+    vtkToonScreenOutlinePass,
     vtkToonSurfaceFilter,
 )
 
@@ -28,20 +29,24 @@ check = Checks()
 public = [
     "vtkDistanceBinnedToonPainter", "vtkToonDistanceMapping", "vtkToonDistanceReference",
     "vtkToonEdgeExtractor", "vtkToonHullActor", "vtkToonOutline", "vtkToonOutlineActor",
-    "vtkToonPolyDataSilhouetteExtractor", "vtkToonRenderEnvironment", "vtkToonSilhouetteActor",
-    "vtkOFFReader", "vtkTeapotSource", "vtkToonSurfaceFilter",
+    "vtkToonPolyDataSilhouetteExtractor", "vtkToonRenderEnvironment", "vtkToonScreenOutlinePass",
+    "vtkToonSilhouetteActor", "vtkOFFReader", "vtkTeapotSource", "vtkToonSurfaceFilter",
 ]
 missing = [name for name in public if not hasattr(toonvtk, name)]
 check(not missing, "every public class is at the package's top level (missing: %s)" % missing)
-check(not any(name.startswith("vtkToon") and name.endswith("Pass") for name in dir(toonvtk)),
-      "the private shader passes are not")
+private = ["vtkToonHullPass", "vtkToonPainterPass", "vtkToonPropShaderPass",
+           "vtkToonSilhouettePass"]
+check(not any(hasattr(toonvtk, name) for name in private),
+      "the private shader passes are not (the screen outline pass is public)")
 
 # Enums and static helpers.
-check(vtkToonOutline.NoOutline == 0 and vtkToonOutline.Silhouette == 1 and vtkToonOutline.Hull == 2,
-      "the outline kinds are wrapped (NoOutline, Silhouette, Hull)")
+check(vtkToonOutline.NoOutline == 0 and vtkToonOutline.Silhouette == 1 and vtkToonOutline.Hull == 2
+      and vtkToonOutline.Screen == 3,
+      "the outline kinds are wrapped (NoOutline, Silhouette, Hull, Screen)")
 check(vtkToonOutline.GetKindFromString("hull") == vtkToonOutline.Hull
       and vtkToonOutline.GetKindFromString("SILHOUETTE") == vtkToonOutline.Silhouette
       and vtkToonOutline.GetKindFromString("none") == vtkToonOutline.NoOutline
+      and vtkToonOutline.GetKindFromString("Screen") == vtkToonOutline.Screen
       and vtkToonOutline.GetKindFromString("blob") == -1,
       "GetKindFromString names every kind, in any case, and -1 for others")
 check(vtkToonOutline.GetKindAsString(vtkToonOutline.Hull) == "hull",
@@ -50,6 +55,11 @@ check(vtkDistanceBinnedToonPainter.MinimumBandCount == 1
       and vtkDistanceBinnedToonPainter.MaximumBandCount == 64
       and vtkDistanceBinnedToonPainter.MaximumSpecularBands == 16,
       "the painter's limits are readable")
+screen = vtkToonScreenOutlinePass()
+screen.GetWidthMapping().SetRange(2.0, 6.0)
+screen.SetMaximumWidth(5.0)
+check(screen.ComputeWidth(1.0) == 5.0 and screen.GetFeatureAngle() == 30.0,
+      "the screen outline pass: width clamped to its maximum, feature angle 30 by default")
 check(vtkToonOutlineActor.LowestWidth == 1 and vtkToonOutlineActor.HighestWidth == 64,
       "the outline's width limits are readable")
 

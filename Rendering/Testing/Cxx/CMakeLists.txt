@@ -22,6 +22,7 @@ vtk_add_test_cxx(ToonVTKRenderingCxxTests tests
   TestToonOutlineBadInput.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineTwoRenderers.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineTeapot.cxx,NO_DATA
+  TestToonOutlineScreen.cxx,NO_DATA
   )
 vtk_test_cxx_executable(ToonVTKRenderingCxxTests tests RENDERING_FACTORY)
 target_include_directories(ToonVTKRenderingCxxTests

@@ -13,7 +13,8 @@
  * - RunLength(): consecutive accepted pixels from a start pixel in one direction (the
  *   line-width measurement).
  * - ObjectMask(): renders the shaded actors flat white on black with the outlines hidden
- *   and returns their mask, restoring everything afterwards.
+ *   (outline actors, and a screen outline pass: the renderer's pass is set aside) and
+ *   returns their mask, restoring everything afterwards.
  *
  * Scene set-up shared by the outline tests:
  *
@@ -44,6 +45,7 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
+#include "vtkRenderPass.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
@@ -230,7 +232,8 @@ inline bool FindFirst(const Image& image,
 
 /**
  * The mask of the shaded actors alone: rendered unlit white on black with every other
- * visible prop of the renderer hidden. Restores properties, visibility and background.
+ * visible prop of the renderer hidden and without the renderer's pass (a screen outline).
+ * Restores properties, visibility, pass and background.
  */
 inline Mask ObjectMask(vtkRenderWindow* window,
   vtkRenderer* renderer,
@@ -270,9 +273,12 @@ inline Mask ObjectMask(vtkRenderWindow* window,
   double background[3];
   renderer->GetBackground(background);
   renderer->SetBackground(0.0, 0.0, 0.0);
+  vtkSmartPointer<vtkRenderPass> pass = renderer->GetPass();
+  renderer->SetPass(nullptr);
 
   const Image image = toontest::Capture(window);
 
+  renderer->SetPass(pass);
   renderer->SetBackground(background);
   for (vtkProp* prop : hidden)
   {

@@ -1,0 +1,274 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+// The screen outline (vtkToonOutline::Screen, a vtkToonScreenOutlinePass) on the shapes of
+// the silhouette and hull tests: a capped cylinder, a sphere with a slice cut away and a
+// cube; then a cube, a torus and an L-shaped block. The checks, in words:
+// - AddOutline(renderer, actor, Screen) installs the pass on the renderer and returns no
+//   actor; AddScreenOutline() then returns that same pass, and RemoveScreenOutline() takes
+//   it off again, leaving the renderer's pass as it was;
+// - the outline covers at least 95% of each object's contour (every contour pixel of the
+//   object drawn alone has an outline pixel within 2 pixels), in the front view, after the
+//   camera turns by 90 degrees (when the outline pixels change) and under a parallel
+//   projection;
+// - with the pass taken off, no outline pixel is left (the control: the coverage comes
+//   from the pass);
+// - the picture of the silhouette kind (left) beside the screen kind (right), one renderer
+//   each in one window, matches the baseline TestToonOutlineScreen.png, and the screen
+//   outline covers 95% of each contour in its half too (a renderer that is not the whole
+//   window).
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCylinderSource.h"
+#include "vtkDistanceBinnedToonPainter.h"
+#include "vtkLinearExtrusionFilter.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSphereSource.h"
+#include "vtkSuperquadricSource.h"
+#include "vtkToonOutline.h"
+#include "vtkToonScreenOutlinePass.h"
+#include "vtkToonSilhouetteActor.h"
+#include "vtkTriangleFilter.h"
+
+#include "vtkToonOutlineTestUtilities.h"
+
+namespace
+{
+using toonoutline::MakeShadedActor;
+
+// An L-shaped polygon in the xy plane, as in TestToonOutlineHull.
+vtkSmartPointer<vtkPolyData> MakeLShape()
+{
+  const double corners[6][2] = {
+    { 0.0, 0.0 }, { 1.4, 0.0 }, { 1.4, 0.5 }, { 0.5, 0.5 }, { 0.5, 1.4 }, { 0.0, 1.4 }
+  };
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> polys;
+  polys->InsertNextCell(6);
+  for (int i = 5; i >= 0; --i)
+  {
+    polys->InsertCellPoint(points->InsertNextPoint(corners[i][0] - 0.7, corners[i][1] - 0.7, -0.3));
+  }
+  auto shape = vtkSmartPointer<vtkPolyData>::New();
+  shape->SetPoints(points);
+  shape->SetPolys(polys);
+  return shape;
+}
+
+// The three shapes of one test, placed left, middle and right.
+struct Shapes
+{
+  std::vector<vtkSmartPointer<vtkActor>> Actors;
+  std::vector<const char*> Names;
+  std::vector<vtkSmartPointer<vtkObject>> Sources;
+};
+
+Shapes SilhouetteShapes()
+{
+  Shapes shapes;
+  vtkNew<vtkCylinderSource> cylinderSource;
+  cylinderSource->SetRadius(0.8);
+  cylinderSource->SetHeight(1.5);
+  cylinderSource->SetResolution(24);
+  cylinderSource->CappingOn();
+  vtkNew<vtkSphereSource> sphereSource;
+  sphereSource->SetRadius(0.9);
+  sphereSource->SetThetaResolution(32);
+  sphereSource->SetPhiResolution(24);
+  sphereSource->SetStartTheta(40.0);
+  sphereSource->SetEndTheta(320.0);
+  auto cubeSource = toonoutline::MakeCubeSource(1.3);
+  auto cylinder = MakeShadedActor(cylinderSource->GetOutputPort(), 0.3, 0.6, 0.9);
+  cylinder->SetPosition(-2.3, 0.0, 0.0);
+  cylinder->RotateX(25.0);
+  auto sphere = MakeShadedActor(sphereSource->GetOutputPort(), 0.3, 0.8, 0.4);
+  sphere->RotateY(-60.0);
+  auto cube = MakeShadedActor(cubeSource->GetOutputPort(), 0.9, 0.75, 0.2);
+  cube->SetPosition(2.3, 0.0, 0.0);
+  cube->RotateX(25.0);
+  cube->RotateY(35.0);
+  shapes.Actors = { cylinder, sphere, cube };
+  shapes.Names = { "cylinder", "cut sphere", "cube" };
+  shapes.Sources = { cylinderSource.Get(), sphereSource.Get(), cubeSource.Get() };
+  return shapes;
+}
+
+Shapes HullShapes()
+{
+  Shapes shapes;
+  auto cubeSource = toonoutline::MakeCubeSource(1.3);
+  vtkNew<vtkSuperquadricSource> torusSource;
+  torusSource->ToroidalOn();
+  torusSource->SetThetaRoundness(1.0);
+  torusSource->SetPhiRoundness(1.0);
+  torusSource->SetSize(1.0);
+  torusSource->SetThickness(0.4);
+  torusSource->SetThetaResolution(48);
+  torusSource->SetPhiResolution(24);
+  vtkNew<vtkTriangleFilter> lTriangles;
+  lTriangles->SetInputData(MakeLShape());
+  vtkNew<vtkLinearExtrusionFilter> lSource;
+  lSource->SetInputConnection(lTriangles->GetOutputPort());
+  lSource->SetExtrusionTypeToNormalExtrusion();
+  lSource->SetVector(0.0, 0.0, 1.0);
+  lSource->SetScaleFactor(0.6);
+  lSource->CappingOn();
+  auto cube = MakeShadedActor(cubeSource->GetOutputPort(), 0.9, 0.75, 0.2);
+  cube->SetPosition(-2.4, 0.0, 0.0);
+  cube->RotateX(25.0);
+  cube->RotateY(35.0);
+  auto torus = MakeShadedActor(torusSource->GetOutputPort(), 0.3, 0.8, 0.4);
+  torus->RotateX(25.0);
+  auto lShape = MakeShadedActor(lSource->GetOutputPort(), 0.3, 0.6, 0.9);
+  lShape->SetPosition(2.4, 0.0, 0.0);
+  lShape->RotateX(-30.0);
+  lShape->RotateY(30.0);
+  shapes.Actors = { cube, torus, lShape };
+  shapes.Names = { "cube", "torus", "L-shape" };
+  shapes.Sources = { cubeSource.Get(), torusSource.Get(), lSource.Get(), lTriangles.Get() };
+  return shapes;
+}
+
+// The screen outline's look in these tests, as AddOutlines() sets the actors': K = 30, at
+// most 5 pixels, red.
+void Configure(vtkToonScreenOutlinePass* pass)
+{
+  pass->GetWidthMapping()->SetK(30.0);
+  pass->GetWidthMapping()->SetMaximum(5.0);
+  pass->SetOutlineColor(1.0, 0.0, 0.0);
+}
+
+// "The screen outline covers at least 95% of each object's contour <when>", printed per
+// object.
+bool CheckCoverage(vtkRenderWindow* window,
+  vtkRenderer* renderer,
+  const Shapes& shapes,
+  const char* when)
+{
+  const toontest::RGB red = { 255, 0, 0 };
+  const toontest::Image image = toontest::Capture(window);
+  const toonoutline::Mask outline = toonoutline::MaskOf(image, toonoutline::IsColour(red));
+  bool all = true;
+  for (size_t i = 0; i < shapes.Actors.size(); ++i)
+  {
+    const toonoutline::Mask object = toonoutline::ObjectMask(window, renderer, { shapes.Actors[i] });
+    const auto boundary = toonoutline::Boundary(object);
+    const double coverage = toonoutline::Coverage(boundary, outline, 2);
+    std::cout << "  " << shapes.Names[i] << " " << when << ": " << boundary.size()
+              << " contour pixels, " << 100.0 * coverage << "% within 2 px of the outline\n";
+    all &= toontest::Check(coverage >= 0.95,
+      std::string("the screen outline covers at least 95% of the ") + shapes.Names[i] +
+        "'s contour " + when);
+  }
+  return all;
+}
+
+bool RunShapes(const Shapes& shapes, const char* what)
+{
+  std::cout << what << ":\n";
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1.0, 1.0, 1.0);
+  auto window = toonoutline::MakeWindowWith(renderer, 600, 300);
+  vtkNew<vtkDistanceBinnedToonPainter> painter;
+  bool ok = true;
+  for (vtkActor* actor : shapes.Actors)
+  {
+    renderer->AddActor(actor);
+    ok &= painter->Attach(actor);
+  }
+  ok &= toontest::Check(
+    vtkToonOutline::AddOutline(renderer, nullptr, vtkToonOutline::Screen) == nullptr,
+    "AddOutline(screen) returns no actor");
+  vtkToonScreenOutlinePass* pass = vtkToonOutline::AddScreenOutline(renderer);
+  ok &= toontest::Check(pass && renderer->GetPass() == pass &&
+      vtkRenderStepsPass::SafeDownCast(pass->GetDelegatePass()) != nullptr,
+    "AddOutline(screen) installed a screen outline pass wrapping the default passes, which "
+    "AddScreenOutline() returns");
+  if (!pass)
+  {
+    return false;
+  }
+  Configure(pass);
+  toonoutline::AimAtOrigin(renderer, 0.0, 2.0, 9.0);
+
+  ok &= CheckCoverage(window, renderer, shapes, "(front view)");
+  const toontest::Image before = toontest::Capture(window);
+  toonoutline::TurnOver(renderer);
+  const toontest::Image after = toontest::Capture(window);
+  const toonoutline::OutlineChange change = toonoutline::CompareOutlines(before, after);
+  std::cout << "  outline pixels " << change.Before << " before, " << change.After << " after, "
+            << change.Changed << " changed\n";
+  ok &= toontest::Check(change.Changed > change.Before / 2,
+    "after a 90 degree turn, more than half as many outline pixels changed as there were");
+  ok &= CheckCoverage(window, renderer, shapes, "(after the turn)");
+  toonoutline::ViewParallel(renderer, 0.0, 2.0, 9.0, 2.5);
+  ok &= CheckCoverage(window, renderer, shapes, "(parallel projection)");
+
+  // The control: without the pass, no red pixel.
+  vtkSmartPointer<vtkToonScreenOutlinePass> kept = pass;
+  ok &= toontest::Check(vtkToonOutline::RemoveScreenOutline(renderer) &&
+      renderer->GetPass() == kept->GetDelegatePass(),
+    "RemoveScreenOutline() gives the renderer its delegate back");
+  const toontest::RGB red = { 255, 0, 0 };
+  const int left =
+    toonoutline::MaskOf(toontest::Capture(window), toonoutline::IsColour(red)).Count();
+  std::cout << "  without the pass: " << left << " outline pixels\n";
+  ok &= toontest::Check(left == 0, "control: without the pass there is no outline pixel");
+  return ok;
+}
+}
+
+int TestToonOutlineScreen(int argc, char* argv[])
+{
+  if (toontest::SkipWithoutDisplay())
+  {
+    return toontest::SkipReturnCode;
+  }
+  bool ok = true;
+  ok &= RunShapes(SilhouetteShapes(), "the silhouette test's shapes");
+  ok &= RunShapes(HullShapes(), "the hull test's shapes");
+
+  // The picture: silhouette actors on the left, the screen pass on the right.
+  std::cout << "side by side:\n";
+  const Shapes left = HullShapes();
+  const Shapes right = HullShapes();
+  vtkNew<vtkRenderer> silhouetteRenderer;
+  vtkNew<vtkRenderer> screenRenderer;
+  silhouetteRenderer->SetViewport(0.0, 0.0, 0.5, 1.0);
+  screenRenderer->SetViewport(0.5, 0.0, 1.0, 1.0);
+  auto window = toonoutline::MakeWindowWith(silhouetteRenderer, 800, 260);
+  window->AddRenderer(screenRenderer);
+  vtkNew<vtkDistanceBinnedToonPainter> painter;
+  for (vtkRenderer* renderer : { silhouetteRenderer.Get(), screenRenderer.Get() })
+  {
+    renderer->SetBackground(1.0, 1.0, 1.0);
+    for (vtkActor* actor : (renderer == silhouetteRenderer ? left : right).Actors)
+    {
+      renderer->AddActor(actor);
+      ok &= painter->Attach(actor);
+      vtkToonOutlineActor* outline = vtkToonOutline::AddOutline(renderer, actor,
+        renderer == silhouetteRenderer ? vtkToonOutline::Silhouette : vtkToonOutline::Screen);
+      if (outline)
+      {
+        outline->GetWidthMapping()->SetK(30.0);
+        outline->SetMaximumWidth(5.0);
+        outline->SetOutlineColor(1.0, 0.0, 0.0);
+      }
+    }
+    toonoutline::AimAtOrigin(renderer, 0.0, 2.0, 9.0);
+  }
+  Configure(vtkToonOutline::AddScreenOutline(screenRenderer));
+  // The masks are of the whole window: the left renderer sits this check out.
+  silhouetteRenderer->DrawOff();
+  ok &= CheckCoverage(window, screenRenderer, right, "(right half of a window)");
+  silhouetteRenderer->DrawOn();
+  window->Render();
+  ok &= toontest::Check(toontest::CompareWithBaseline(argc, argv, window),
+    "the picture matches the baseline TestToonOutlineScreen.png");
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}

@@ -1,0 +1,112 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+// ToonVTK screen outline, stage 2 of 4: the seeds of the lines. A pixel is a seed when,
+// towards one of its four neighbours, the picture has an edge and this pixel is the nearer
+// side of it:
+// - a contour: this pixel is on a surface and the neighbour is background;
+// - a depth jump: the neighbour lies off this pixel's tangent plane (or this pixel off the
+//   neighbour's) by more than toonDepthThreshold times the camera distance, a test in view
+//   space, relative to depth, so neither the depth buffer's non-linearity nor a dolly
+//   changes which jumps count;
+// - a crease: the two normals differ by more than the feature angle.
+// Output (r): the line width in pixels from the seed's camera distance, through the width
+// mapping (vtkToonDistanceMapping::Evaluate()), clamped to [1, toonMaximumWidth]; 0 for
+// no seed.
+//VTK::System::Dec
+in vec2 texCoord;
+//VTK::Output::Dec
+//TOON::ScreenCommon::Dec
+
+// Stage 1's normals (xyz, w 1 on a surface).
+uniform sampler2D toonNormalTexture;
+// Relative depth jump that makes an edge, and cos(feature angle).
+uniform float toonDepthThreshold;
+uniform float toonCosFeatureAngle;
+// The world length of one distance unit (vtkToonDistanceReference::GetUnitLength()).
+uniform float toonUnitLength;
+// The width mapping: mode (0 K/d, 1 linear, 2 logarithmic), K, near and far distances, and
+// its clamp range; and the widest line drawn.
+uniform int toonMappingMode;
+uniform vec3 toonMappingKNearFar;
+uniform vec2 toonMappingRange;
+uniform float toonMaximumWidth;
+
+// vtkToonDistanceMapping::Evaluate(): the mapped value at distance d, clamped.
+float toonEvaluateMapping(float d)
+{
+  float lo = toonMappingRange.x;
+  float hi = toonMappingRange.y;
+  if (d <= 0.0)
+  {
+    return hi;
+  }
+  float value;
+  if (toonMappingMode == 0)
+  {
+    value = toonMappingKNearFar.x / d;
+  }
+  else
+  {
+    float nearD = toonMappingKNearFar.y;
+    float farD = toonMappingKNearFar.z;
+    float t; // 1 at the near distance, 0 at the far one
+    if (farD <= nearD)
+    {
+      t = d <= nearD ? 1.0 : 0.0;
+    }
+    else if (toonMappingMode == 1)
+    {
+      t = (farD - d) / (farD - nearD);
+    }
+    else
+    {
+      t = 1.0 - log(d / nearD) / log(farD / nearD);
+    }
+    value = lo + clamp(t, 0.0, 1.0) * (hi - lo);
+  }
+  return clamp(value, lo, hi);
+}
+
+float toonWidthAt(float viewDistance)
+{
+  return clamp(toonEvaluateMapping(viewDistance / toonUnitLength), 1.0, toonMaximumWidth);
+}
+
+void main()
+{
+  ivec2 p = toonPixel();
+  float d0 = toonDepthAt(p);
+  if (toonIsBackground(d0))
+  {
+    gl_FragData[0] = vec4(0.0);
+    return;
+  }
+  vec3 p0 = toonViewPosition(p, d0);
+  vec3 n0 = texelFetch(toonNormalTexture, p, 0).xyz;
+  float r0 = length(p0);
+  bool seed = false;
+  const ivec2 steps[4] = ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1));
+  for (int i = 0; i < 4; ++i)
+  {
+    ivec2 q = p + steps[i];
+    if (!toonInside(q))
+    {
+      continue;
+    }
+    float dq = toonDepthAt(q);
+    if (toonIsBackground(dq))
+    {
+      seed = true;
+      continue;
+    }
+    vec3 pq = toonViewPosition(q, dq);
+    if (length(pq) < r0)
+    {
+      continue; // the neighbour is the nearer side: the seed is there
+    }
+    vec3 nq = texelFetch(toonNormalTexture, q, 0).xyz;
+    float gap = max(abs(dot(n0, pq - p0)), abs(dot(nq, p0 - pq)));
+    seed = seed || gap > toonDepthThreshold * r0 || dot(n0, nq) < toonCosFeatureAngle;
+  }
+  gl_FragData[0] = vec4(seed ? toonWidthAt(r0) : 0.0, 0.0, 0.0, 0.0);
+}

@@ -1,0 +1,464 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkToonScreenOutlinePass.h"
+
+#include "vtkCamera.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderUtilities.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkRenderState.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtkToonDistanceMapping.h"
+#include "vtkToonDistanceReference.h"
+
+#include "vtkToonScreenCommon.h"
+#include "vtkToonScreenEdgesFS.h"
+#include "vtkToonScreenInkFS.h"
+#include "vtkToonScreenNormalsFS.h"
+#include "vtkToonScreenSpreadFS.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
+#include <string>
+
+// How the lines are found, and why this way (the header states what they are):
+//
+// - Normals come from the depth picture, not from the mappers: the pass then adds nothing
+//   to any prop's shader (the painter and the outline actors keep their shaders, none is
+//   rebuilt when the pass is installed), and the normal is the surface's geometric one, so
+//   flat and smooth shading give the same lines. The one-sided differences are taken from
+//   the side where window depth continues straight (it is affine over a plane), so pixels
+//   next to an edge keep their own facet's normal.
+// - Depth jumps are judged as distances off the tangent plane, in view space, relative to
+//   the camera distance: a surface seen at a grazing angle has large depth steps between
+//   pixels but none off its plane, and the raw depth buffer's non-linear scale never enters.
+// - The widening is a separable disc dilation (stages 3 and 4): exact for any mix of
+//   widths, with a cost of 2 (2R + 1) texel reads per pixel for the widest radius R. Jump
+//   flooding would cost log2(R) passes of 9 reads whatever the width, but keeps only the
+//   nearest seed, which is wrong where a thin line passes near a thick one; for the widths
+//   outlines use (up to 16 pixels by default, 64 at most) the dilation is cheaper or even.
+//
+// Five textures at the renderer's size: the delegate's colour (RGBA8) and depth (32-bit
+// float, so that the linearized depth is good to the far plane), normals (RGBA16F), seeds
+// and row budgets (R32F).
+
+vtkStandardNewMacro(vtkToonScreenOutlinePass);
+
+namespace
+{
+// The default width mapping, as vtkToonOutlineActor's: K / d pixels clamped to [1, 4].
+constexpr double DefaultWidthK = 12.0;
+constexpr double DefaultMinimumWidth = 1.0;
+constexpr double DefaultMaximumWidth = 4.0;
+// The tag each stage's source has for vtkToonScreenCommon.glsl.
+constexpr const char* CommonTag = "//TOON::ScreenCommon::Dec";
+
+enum Stage
+{
+  NormalsStage = 0,
+  EdgesStage,
+  SpreadStage,
+  InkStage,
+  NumberOfStages
+};
+
+const char* StageSource(int stage)
+{
+  switch (stage)
+  {
+    case NormalsStage:
+      return vtkToonScreenNormalsFS;
+    case EdgesStage:
+      return vtkToonScreenEdgesFS;
+    case SpreadStage:
+      return vtkToonScreenSpreadFS;
+    default:
+      return vtkToonScreenInkFS;
+  }
+}
+
+const char* StageName(int stage)
+{
+  static const char* const names[] = { "normals", "edges", "spread", "ink" };
+  return names[stage];
+}
+
+vtkSmartPointer<vtkTextureObject> MakeTexture(vtkOpenGLRenderWindow* window,
+  unsigned int internalFormat,
+  unsigned int format,
+  int dataType,
+  int components,
+  int vtkType,
+  int w,
+  int h)
+{
+  auto texture = vtkSmartPointer<vtkTextureObject>::New();
+  texture->SetContext(window);
+  texture->SetFormat(format);
+  texture->SetInternalFormat(internalFormat);
+  texture->SetDataType(dataType);
+  texture->SetMinificationFilter(vtkTextureObject::Nearest);
+  texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  texture->Allocate2D(w, h, components, vtkType);
+  return texture;
+}
+}
+
+struct vtkToonScreenOutlinePass::Internals
+{
+  vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
+  vtkSmartPointer<vtkTextureObject> Color;
+  vtkSmartPointer<vtkTextureObject> Depth;
+  vtkSmartPointer<vtkTextureObject> Normals;
+  vtkSmartPointer<vtkTextureObject> Seeds;
+  vtkSmartPointer<vtkTextureObject> Budgets;
+  std::array<std::unique_ptr<vtkOpenGLQuadHelper>, NumberOfStages> Stages;
+  vtkNew<vtkMatrix4x4> DCVC;
+
+  void Allocate(vtkOpenGLRenderWindow* window, int w, int h)
+  {
+    if (!this->Framebuffer)
+    {
+      this->Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+      this->Framebuffer->SetContext(window);
+      this->Color = MakeTexture(window, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, VTK_UNSIGNED_CHAR, w, h);
+      this->Depth = vtkSmartPointer<vtkTextureObject>::New();
+      this->Depth->SetContext(window);
+      this->Depth->SetMinificationFilter(vtkTextureObject::Nearest);
+      this->Depth->SetMagnificationFilter(vtkTextureObject::Nearest);
+      this->Depth->AllocateDepth(w, h, vtkTextureObject::Float32);
+      this->Normals = MakeTexture(window, GL_RGBA16F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, w, h);
+      this->Seeds = MakeTexture(window, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, w, h);
+      this->Budgets = MakeTexture(window, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, w, h);
+    }
+    for (vtkTextureObject* texture :
+      { this->Color.Get(), this->Depth.Get(), this->Normals.Get(), this->Seeds.Get(),
+        this->Budgets.Get() })
+    {
+      texture->Resize(w, h);
+    }
+  }
+
+  /// The stage's program, made current; nullptr (with the reason in `error`) if it does not
+  /// build.
+  vtkShaderProgram* Ready(vtkOpenGLRenderWindow* window, int stage)
+  {
+    std::unique_ptr<vtkOpenGLQuadHelper>& quad = this->Stages[stage];
+    if (!quad)
+    {
+      std::string fragment = StageSource(stage);
+      vtkShaderProgram::Substitute(fragment, CommonTag, vtkToonScreenCommon);
+      quad.reset(new vtkOpenGLQuadHelper(window,
+        vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fragment.c_str(), ""));
+    }
+    else
+    {
+      window->GetShaderCache()->ReadyShaderProgram(quad->Program);
+    }
+    return quad->Program && quad->Program->GetCompiled() ? quad->Program : nullptr;
+  }
+
+  /// Draws the stage into `target` (a texture of the renderer's size).
+  void DrawInto(vtkTextureObject* target, int stage, int w, int h)
+  {
+    this->Framebuffer->SaveCurrentBindingsAndBuffers();
+    this->Framebuffer->Bind();
+    this->Framebuffer->AddColorAttachment(0, target);
+    this->Framebuffer->ActivateDrawBuffers(1);
+    this->Framebuffer->StartNonOrtho(w, h);
+    this->Stages[stage]->Render();
+    this->Framebuffer->UnBind();
+    this->Framebuffer->RestorePreviousBindingsAndBuffers();
+  }
+
+  void Release(vtkWindow* window)
+  {
+    for (auto& quad : this->Stages)
+    {
+      if (quad)
+      {
+        quad->ReleaseGraphicsResources(window);
+      }
+      quad.reset();
+    }
+    for (vtkTextureObject* texture :
+      { this->Color.Get(), this->Depth.Get(), this->Normals.Get(), this->Seeds.Get(),
+        this->Budgets.Get() })
+    {
+      if (texture)
+      {
+        texture->ReleaseGraphicsResources(window);
+      }
+    }
+    if (this->Framebuffer)
+    {
+      this->Framebuffer->ReleaseGraphicsResources(window);
+    }
+    this->Framebuffer = nullptr;
+    this->Color = this->Depth = this->Normals = this->Seeds = this->Budgets = nullptr;
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkToonScreenOutlinePass::vtkToonScreenOutlinePass()
+  : Internal(new Internals)
+  , WidthMapping(vtkSmartPointer<vtkToonDistanceMapping>::New())
+  , DistanceReference(vtkSmartPointer<vtkToonDistanceReference>::New())
+{
+  this->WidthMapping->SetK(DefaultWidthK);
+  this->WidthMapping->SetRange(DefaultMinimumWidth, DefaultMaximumWidth);
+}
+
+//------------------------------------------------------------------------------
+vtkToonScreenOutlinePass::~vtkToonScreenOutlinePass() = default;
+
+//------------------------------------------------------------------------------
+vtkToonDistanceMapping* vtkToonScreenOutlinePass::GetWidthMapping()
+{
+  return this->WidthMapping;
+}
+
+//------------------------------------------------------------------------------
+void vtkToonScreenOutlinePass::SetWidthMapping(vtkToonDistanceMapping* mapping)
+{
+  if (!mapping)
+  {
+    vtkErrorMacro("SetWidthMapping: the screen outline needs a mapping; nullptr refused.");
+    return;
+  }
+  if (mapping != this->WidthMapping)
+  {
+    this->WidthMapping = mapping;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkToonDistanceReference* vtkToonScreenOutlinePass::GetDistanceReference()
+{
+  return this->DistanceReference;
+}
+
+//------------------------------------------------------------------------------
+void vtkToonScreenOutlinePass::SetDistanceReference(vtkToonDistanceReference* reference)
+{
+  if (!reference)
+  {
+    vtkErrorMacro("SetDistanceReference: the screen outline needs a reference; nullptr refused.");
+    return;
+  }
+  if (reference != this->DistanceReference)
+  {
+    this->DistanceReference = reference;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+double vtkToonScreenOutlinePass::ComputeWidth(double distance) const
+{
+  return std::min(
+    std::max(this->WidthMapping->Evaluate(distance), static_cast<double>(LowestWidth)),
+    this->MaximumWidth);
+}
+
+//------------------------------------------------------------------------------
+void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
+{
+  vtkOpenGLClearErrorMacro();
+  this->NumberOfRenderedProps = 0;
+  if (!this->DelegatePass)
+  {
+    vtkWarningMacro("Render: no delegate pass; nothing drawn.");
+    return;
+  }
+  vtkRenderer* renderer = s->GetRenderer();
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
+  if (!window)
+  {
+    vtkErrorMacro("Render: needs an OpenGL render window.");
+    return;
+  }
+  vtkOpenGLState* state = window->GetState();
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglDepthMask depthMaskSaver(state);
+  vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(state);
+  vtkOpenGLState::ScopedglViewport viewportSaver(state);
+  vtkOpenGLState::ScopedglScissor scissorSaver(state);
+
+  // The picture's size and where it goes: the renderer's tile, or all of an outer pass's
+  // framebuffer.
+  int x = 0;
+  int y = 0;
+  int w = 0;
+  int h = 0;
+  if (auto* outer = vtkOpenGLFramebufferObject::SafeDownCast(s->GetFrameBuffer()))
+  {
+    int size[2];
+    outer->GetLastSize(size);
+    w = size[0];
+    h = size[1];
+  }
+  else
+  {
+    renderer->GetTiledSizeAndOrigin(&w, &h, &x, &y);
+  }
+  if (w <= 0 || h <= 0)
+  {
+    return;
+  }
+  Internals& internal = *this->Internal;
+  internal.Allocate(window, w, h);
+
+  // 1. The delegate's picture, with its depth.
+  internal.Framebuffer->SaveCurrentBindingsAndBuffers();
+  internal.Framebuffer->Bind();
+  internal.Framebuffer->AddColorAttachment(0, internal.Color);
+  internal.Framebuffer->ActivateDrawBuffers(1);
+  internal.Framebuffer->AddDepthAttachment(internal.Depth);
+  internal.Framebuffer->StartNonOrtho(w, h);
+  vtkRenderState inner(renderer);
+  inner.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
+  inner.SetFrameBuffer(internal.Framebuffer);
+  inner.SetRequiredKeys(s->GetRequiredKeys());
+  this->DelegatePass->Render(&inner);
+  this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
+  // The stages read the depth texture: it must not stay attached while they draw.
+  internal.Framebuffer->RemoveDepthAttachment();
+  internal.Framebuffer->UnBind();
+  internal.Framebuffer->RestorePreviousBindingsAndBuffers();
+
+  std::array<vtkShaderProgram*, NumberOfStages> programs;
+  for (int stage = 0; stage < NumberOfStages; ++stage)
+  {
+    programs[stage] = internal.Ready(window, stage);
+    if (!programs[stage])
+    {
+      vtkErrorMacro("Render: the " << StageName(stage)
+                                   << " stage's shader does not build; no outline drawn.");
+      return;
+    }
+  }
+
+  // The inverse projection, transposed as vtkShaderProgram::SetUniformMatrix() takes it.
+  vtkCamera* camera = renderer->GetActiveCamera();
+  internal.DCVC->DeepCopy(
+    camera->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1.0, 1.0));
+  internal.DCVC->Invert();
+  internal.DCVC->Transpose();
+  const int size[2] = { w, h };
+  auto common = [&](vtkShaderProgram* program)
+  {
+    internal.Depth->Activate();
+    program->SetUniformi("toonDepthTexture", internal.Depth->GetTextureUnit());
+    program->SetUniform2i("toonSize", size);
+    program->SetUniformMatrix("toonDCVCMatrix", internal.DCVC);
+  };
+  const double widest = std::min(this->MaximumWidth,
+    std::max(static_cast<double>(LowestWidth), this->WidthMapping->GetMaximum()));
+  const int radius = static_cast<int>(std::ceil(0.5 * widest));
+
+  state->vtkglDisable(GL_BLEND);
+  state->vtkglDisable(GL_DEPTH_TEST);
+
+  // 2. Normals.
+  common(internal.Ready(window, NormalsStage));
+  internal.DrawInto(internal.Normals, NormalsStage, w, h);
+
+  // 3. Seeds, with their widths.
+  {
+    vtkShaderProgram* program = internal.Ready(window, EdgesStage);
+    common(program);
+    internal.Normals->Activate();
+    program->SetUniformi("toonNormalTexture", internal.Normals->GetTextureUnit());
+    program->SetUniformf("toonDepthThreshold", static_cast<float>(this->DepthThreshold));
+    program->SetUniformf("toonCosFeatureAngle",
+      static_cast<float>(std::cos(vtkMath::RadiansFromDegrees(this->FeatureAngle))));
+    program->SetUniformf("toonUnitLength",
+      static_cast<float>(this->DistanceReference->GetUnitLength(nullptr)));
+    vtkToonDistanceMapping* mapping = this->WidthMapping;
+    program->SetUniformi("toonMappingMode", mapping->GetMode());
+    const float kNearFar[3] = { static_cast<float>(mapping->GetK()),
+      static_cast<float>(mapping->GetNearDistance()),
+      static_cast<float>(mapping->GetFarDistance()) };
+    program->SetUniform3f("toonMappingKNearFar", kNearFar);
+    const float range[2] = { static_cast<float>(mapping->GetMinimum()),
+      static_cast<float>(mapping->GetMaximum()) };
+    program->SetUniform2f("toonMappingRange", range);
+    program->SetUniformf("toonMaximumWidth", static_cast<float>(this->MaximumWidth));
+    internal.DrawInto(internal.Seeds, EdgesStage, w, h);
+    internal.Normals->Deactivate();
+  }
+
+  // 4. The dilation's rows.
+  {
+    vtkShaderProgram* program = internal.Ready(window, SpreadStage);
+    common(program);
+    internal.Seeds->Activate();
+    program->SetUniformi("toonSeedTexture", internal.Seeds->GetTextureUnit());
+    program->SetUniformi("toonRadius", radius);
+    internal.DrawInto(internal.Budgets, SpreadStage, w, h);
+    internal.Seeds->Deactivate();
+  }
+
+  // 5. The dilation's columns, composed into the renderer's framebuffer with the depth.
+  {
+    vtkShaderProgram* program = internal.Ready(window, InkStage);
+    common(program);
+    internal.Color->Activate();
+    internal.Budgets->Activate();
+    program->SetUniformi("toonColorTexture", internal.Color->GetTextureUnit());
+    program->SetUniformi("toonBudgetTexture", internal.Budgets->GetTextureUnit());
+    program->SetUniformi("toonRadius", radius);
+    const float color[3] = { static_cast<float>(this->OutlineColor[0]),
+      static_cast<float>(this->OutlineColor[1]), static_cast<float>(this->OutlineColor[2]) };
+    program->SetUniform3f("toonOutlineColor", color);
+    state->vtkglViewport(x, y, w, h);
+    state->vtkglScissor(x, y, w, h);
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthFunc(GL_ALWAYS);
+    state->vtkglDepthMask(GL_TRUE);
+    internal.Stages[InkStage]->Render();
+    internal.Budgets->Deactivate();
+    internal.Color->Deactivate();
+  }
+  internal.Depth->Deactivate();
+  vtkOpenGLCheckErrorMacro("failed after Render");
+}
+
+//------------------------------------------------------------------------------
+void vtkToonScreenOutlinePass::ReleaseGraphicsResources(vtkWindow* w)
+{
+  this->Superclass::ReleaseGraphicsResources(w);
+  this->Internal->Release(w);
+}
+
+//------------------------------------------------------------------------------
+void vtkToonScreenOutlinePass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "MaximumWidth: " << this->MaximumWidth << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "DepthThreshold: " << this->DepthThreshold << "\n";
+  os << indent << "OutlineColor: " << this->OutlineColor[0] << " " << this->OutlineColor[1]
+     << " " << this->OutlineColor[2] << "\n";
+  os << indent << "WidthMapping:\n";
+  this->WidthMapping->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "DistanceReference:\n";
+  this->DistanceReference->PrintSelf(os, indent.GetNextIndent());
+}
