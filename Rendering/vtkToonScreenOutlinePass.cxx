@@ -389,6 +389,13 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
     program->SetUniformf("toonDepthThreshold", static_cast<float>(this->DepthThreshold));
     program->SetUniformf("toonCosFeatureAngle",
       static_cast<float>(std::cos(vtkMath::RadiansFromDegrees(this->FeatureAngle))));
+    // Under a parallel projection the camera's distance changes nothing in the picture: the
+    // threshold is relative to the distance at which a perspective camera of the same view
+    // angle would show it, so a dolly there changes no line either.
+    const double parallelDistance = camera->GetParallelProjection()
+      ? camera->GetParallelScale() / std::tan(vtkMath::RadiansFromDegrees(0.5 * camera->GetViewAngle()))
+      : 0.0;
+    program->SetUniformf("toonParallelDistance", static_cast<float>(parallelDistance));
     program->SetUniformf("toonUnitLength",
       static_cast<float>(this->DistanceReference->GetUnitLength(nullptr)));
     vtkToonDistanceMapping* mapping = this->WidthMapping;

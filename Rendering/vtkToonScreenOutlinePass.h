@@ -16,8 +16,11 @@
  * - a surface meets the background (the contour of an object);
  * - the depth jumps: the neighbour lies farther off this pixel's tangent plane than
  *   DepthThreshold times the camera distance (an object in front of another). The test is
- *   in view space, relative to depth: the depth buffer's precision, a grazing angle or a
- *   dolly do not change which jumps count;
+ *   in view space, relative to depth: the depth buffer's precision, a grazing angle, a
+ *   zoom or a dolly do not change which jumps count. Under a parallel projection, where
+ *   the camera's distance changes nothing in the picture, the threshold is relative to
+ *   ParallelScale / tan(ViewAngle / 2), the distance at which a perspective camera shows
+ *   the same picture;
  * - the surface folds: the geometric normals, rebuilt from the depth picture, differ by
  *   more than FeatureAngle (a crease). Geometric normals are those of the facets, so a
  *   flat-shaded surface shows no lines between facets that meet below the feature angle,

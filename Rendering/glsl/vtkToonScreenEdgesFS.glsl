@@ -6,8 +6,10 @@
 // - a contour: this pixel is on a surface and the neighbour is background;
 // - a depth jump: the neighbour lies off this pixel's tangent plane (or this pixel off the
 //   neighbour's) by more than toonDepthThreshold times the camera distance, a test in view
-//   space, relative to depth, so neither the depth buffer's non-linearity nor a dolly
-//   changes which jumps count;
+//   space, relative to depth, so neither the depth buffer's non-linearity nor a dolly or a
+//   zoom changes which jumps count. Under a parallel projection, where the camera's
+//   distance changes nothing in the picture, the distance is toonParallelDistance (the
+//   distance at which a perspective camera of the same view angle shows the same picture);
 // - a crease: the two normals differ by more than the feature angle.
 // Output (r): the line width in pixels from the seed's camera distance, through the width
 // mapping (vtkToonDistanceMapping::Evaluate()), clamped to [1, toonMaximumWidth]; 0 for
@@ -22,6 +24,8 @@ uniform sampler2D toonNormalTexture;
 // Relative depth jump that makes an edge, and cos(feature angle).
 uniform float toonDepthThreshold;
 uniform float toonCosFeatureAngle;
+// 0 under a perspective projection; else the distance the depth threshold is relative to.
+uniform float toonParallelDistance;
 // The world length of one distance unit (vtkToonDistanceReference::GetUnitLength()).
 uniform float toonUnitLength;
 // The width mapping: mode (0 K/d, 1 linear, 2 logarithmic), K, near and far distances, and
@@ -84,6 +88,7 @@ void main()
   vec3 p0 = toonViewPosition(p, d0);
   vec3 n0 = texelFetch(toonNormalTexture, p, 0).xyz;
   float r0 = length(p0);
+  float tolerance = toonDepthThreshold * (toonParallelDistance > 0.0 ? toonParallelDistance : r0);
   bool seed = false;
   const ivec2 steps[4] = ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1));
   for (int i = 0; i < 4; ++i)
@@ -106,7 +111,7 @@ void main()
     }
     vec3 nq = texelFetch(toonNormalTexture, q, 0).xyz;
     float gap = max(abs(dot(n0, pq - p0)), abs(dot(nq, p0 - pq)));
-    seed = seed || gap > toonDepthThreshold * r0 || dot(n0, nq) < toonCosFeatureAngle;
+    seed = seed || gap > tolerance || dot(n0, nq) < toonCosFeatureAngle;
   }
   gl_FragData[0] = vec4(seed ? toonWidthAt(r0) : 0.0, 0.0, 0.0, 0.0);
 }

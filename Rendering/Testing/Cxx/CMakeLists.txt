@@ -23,6 +23,8 @@ vtk_add_test_cxx(ToonVTKRenderingCxxTests tests
   TestToonOutlineTwoRenderers.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineTeapot.cxx,NO_DATA
   TestToonOutlineScreen.cxx,NO_DATA
+  TestToonOutlineScreenLines.cxx,NO_VALID,NO_DATA,NO_OUTPUT
+  TestToonOutlineScreenWidth.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   )
 vtk_test_cxx_executable(ToonVTKRenderingCxxTests tests RENDERING_FACTORY)
 target_include_directories(ToonVTKRenderingCxxTests
