@@ -13,6 +13,18 @@ endif ()
 
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 
+# Sanitizers for the library, toon-render and the tests, e.g. -DTOONVTK_SANITIZE=address,undefined
+# (scripts/test-sanitizers.sh; suppressions in Testing/Sanitizers).
+set(TOONVTK_SANITIZE "" CACHE STRING "Sanitizers to build with (-fsanitize=...), empty for none")
+if (TOONVTK_SANITIZE)
+  set(TOONVTK_SANITIZE_FLAGS -fsanitize=${TOONVTK_SANITIZE} -fno-omit-frame-pointer)
+  if (TOONVTK_SANITIZE MATCHES "undefined")
+    list(APPEND TOONVTK_SANITIZE_FLAGS -fno-sanitize-recover=undefined)
+  endif ()
+  add_compile_options(${TOONVTK_SANITIZE_FLAGS})
+  add_link_options(${TOONVTK_SANITIZE_FLAGS})
+endif ()
+
 include(GNUInstallDirs)
 include(CTest)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
@@ -43,6 +55,12 @@ option(TOONVTK_BUILD_EXAMPLES "Build toon-render and the other examples" ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+# The installed libraries find each other wherever the prefix lies: RenderingToon links
+# FiltersToon privately, and a consumer's RUNPATH does not serve its libraries' dependencies.
+if (NOT APPLE AND NOT WIN32 AND NOT DEFINED CMAKE_INSTALL_RPATH)
+  set(CMAKE_INSTALL_RPATH "$ORIGIN")
+endif ()
 
 vtk_module_find_modules(toonvtk_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_scan(

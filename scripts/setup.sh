@@ -12,6 +12,8 @@ packages="
   libvtk9-dev
   libglm-dev
   libgtest-dev
+  libcli11-dev
+  ffmpeg
   libbenchmark-dev
   xvfb
   xauth
@@ -20,6 +22,8 @@ packages="
   paraview
   paraview-dev
   python3-dev
+  clang
+  libclang-rt-14-dev
   python3-numpy
 "
 

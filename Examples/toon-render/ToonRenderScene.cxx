@@ -160,6 +160,9 @@ void Scene::AddActor(const Input& input)
     input.Surface->GetOutputPort(vtkToonSurfaceFilter::ShadingSurfacePort));
   item->Mapper->ScalarVisibilityOff();
   item->Actor->SetMapper(item->Mapper);
+  // VTK's default Gouraud interpolation: VTK's OpenGL2 mapper lights every fragment with the
+  // interpolated normal, so Phong gives the same picture (TestToonCoarseShellShading). Straight
+  // band boundaries on coarse meshes come from the surface filter's angle-weighted normals.
   vtkProperty* property = item->Actor->GetProperty();
   Vector3 color = ParseColor("--color", this->Opts.Color);
   property->SetColor(color.data());
@@ -275,6 +278,7 @@ void Scene::SetUpBands()
     mapping->SetFarDistance(o.Far);
   }
   bands->SetK(o.K);
+  this->Painter->SetSmoothTransitions(o.SmoothTransitions);
   if (o.Bands > 0)
   {
     bands->SetRange(o.Bands, o.Bands);
