@@ -50,6 +50,17 @@
 //   nearest seed, which is wrong where a thin line passes near a thick one; for the widths
 //   outlines use (up to 16 pixels by default, 64 at most) the dilation is cheaper or even.
 //
+// - Every draw into the pass's own textures sets the viewport to the whole texture, and the
+//   stages draw with the scissor test off. vtkOpenGLFramebufferObject::StartNonOrtho() (VTK
+//   9.1 and 9.2) binds and checks the framebuffer but leaves the viewport alone (Start()
+//   would set it), and vtkCameraPass puts the viewport back as it found it after the
+//   delegate. A window's first frame can find the viewport at 1 x 1 (read back from GL in
+//   an offscreen window on llvmpipe: cache and GL agree), so the stages drew one pixel each
+//   and the ink stage, which sets its viewport, read normals, seeds and row budgets never
+//   written: the whole picture inked. Later frames found the viewport the previous frame
+//   had left, the renderer's size, which hid it. TestToonOutlineScreenWidth measures the
+//   first frame, and compares it with the second.
+//
 // Five textures at the renderer's size: the delegate's colour (RGBA8) and depth (32-bit
 // float, so that the linearized depth is good to the far plane), normals (RGBA16F), seeds
 // and row budgets (R32F).
@@ -172,14 +183,16 @@ struct vtkToonScreenOutlinePass::Internals
     return quad->Program && quad->Program->GetCompiled() ? quad->Program : nullptr;
   }
 
-  /// Draws the stage into `target` (a texture of the renderer's size).
-  void DrawInto(vtkTextureObject* target, int stage, int w, int h)
+  /// Draws the stage into `target` (a texture of the renderer's size), all of it: the
+  /// viewport is set here (StartNonOrtho() leaves it as it is; see Render()).
+  void DrawInto(vtkOpenGLState* state, vtkTextureObject* target, int stage, int w, int h)
   {
     this->Framebuffer->SaveCurrentBindingsAndBuffers();
     this->Framebuffer->Bind();
     this->Framebuffer->AddColorAttachment(0, target);
     this->Framebuffer->ActivateDrawBuffers(1);
     this->Framebuffer->StartNonOrtho(w, h);
+    state->vtkglViewport(0, 0, w, h);
     this->Stages[stage]->Render();
     this->Framebuffer->UnBind();
     this->Framebuffer->RestorePreviousBindingsAndBuffers();
@@ -298,8 +311,8 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
   vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
   vtkOpenGLState::ScopedglDepthMask depthMaskSaver(state);
   vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(state);
+  vtkOpenGLState::ScopedglEnableDisable scissorTestSaver(state, GL_SCISSOR_TEST);
   vtkOpenGLState::ScopedglViewport viewportSaver(state);
-  vtkOpenGLState::ScopedglScissor scissorSaver(state);
 
   // The picture's size and where it goes: the renderer's tile, or all of an outer pass's
   // framebuffer.
@@ -332,6 +345,7 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
   internal.Framebuffer->ActivateDrawBuffers(1);
   internal.Framebuffer->AddDepthAttachment(internal.Depth);
   internal.Framebuffer->StartNonOrtho(w, h);
+  state->vtkglViewport(0, 0, w, h);
   vtkRenderState inner(renderer);
   inner.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
   inner.SetFrameBuffer(internal.Framebuffer);
@@ -375,10 +389,11 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
 
   state->vtkglDisable(GL_BLEND);
   state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDisable(GL_SCISSOR_TEST);
 
   // 2. Normals.
   common(internal.Ready(window, NormalsStage));
-  internal.DrawInto(internal.Normals, NormalsStage, w, h);
+  internal.DrawInto(state, internal.Normals, NormalsStage, w, h);
 
   // 3. Seeds, with their widths.
   {
@@ -408,7 +423,7 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
       static_cast<float>(mapping->GetMaximum()) };
     program->SetUniform2f("toonMappingRange", range);
     program->SetUniformf("toonMaximumWidth", static_cast<float>(this->MaximumWidth));
-    internal.DrawInto(internal.Seeds, EdgesStage, w, h);
+    internal.DrawInto(state, internal.Seeds, EdgesStage, w, h);
     internal.Normals->Deactivate();
   }
 
@@ -419,7 +434,7 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
     internal.Seeds->Activate();
     program->SetUniformi("toonSeedTexture", internal.Seeds->GetTextureUnit());
     program->SetUniformi("toonRadius", radius);
-    internal.DrawInto(internal.Budgets, SpreadStage, w, h);
+    internal.DrawInto(state, internal.Budgets, SpreadStage, w, h);
     internal.Seeds->Deactivate();
   }
 
@@ -436,7 +451,6 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
       static_cast<float>(this->OutlineColor[1]), static_cast<float>(this->OutlineColor[2]) };
     program->SetUniform3f("toonOutlineColor", color);
     state->vtkglViewport(x, y, w, h);
-    state->vtkglScissor(x, y, w, h);
     state->vtkglEnable(GL_DEPTH_TEST);
     state->vtkglDepthFunc(GL_ALWAYS);
     state->vtkglDepthMask(GL_TRUE);

@@ -9,7 +9,9 @@
 // - the outline covers at least 95% of each object's contour (every contour pixel of the
 //   object drawn alone has an outline pixel within 2 pixels), in the front view, after the
 //   camera turns by 90 degrees (when the outline pixels change) and under a parallel
-//   projection;
+//   projection; the front view is the window's first frame;
+// - no outline pixel lies more than 3 pixels from every object (lines are on the objects,
+//   widened by at most half the widest line): a frame inked all over fails here;
 // - with the pass taken off, no outline pixel is left (the control: the coverage comes
 //   from the pass);
 // - the picture of the silhouette kind (left) beside the screen kind (right), one renderer
@@ -154,6 +156,7 @@ bool CheckCoverage(vtkRenderWindow* window,
   const toontest::Image image = toontest::Capture(window);
   const toonoutline::Mask outline = toonoutline::MaskOf(image, toonoutline::IsColour(red));
   bool all = true;
+  toonoutline::Mask objects;
   for (size_t i = 0; i < shapes.Actors.size(); ++i)
   {
     const toonoutline::Mask object = toonoutline::ObjectMask(window, renderer, { shapes.Actors[i] });
@@ -164,7 +167,38 @@ bool CheckCoverage(vtkRenderWindow* window,
     all &= toontest::Check(coverage >= 0.95,
       std::string("the screen outline covers at least 95% of the ") + shapes.Names[i] +
         "'s contour " + when);
+    if (objects.Bits.empty())
+    {
+      objects = object;
+    }
+    for (size_t p = 0; p < object.Bits.size(); ++p)
+    {
+      objects.Bits[p] = objects.Bits[p] || object.Bits[p];
+    }
   }
+  // Lines lie on the objects, widened by at most half the widest line (5 px): an outline
+  // pixel farther than StrayDistance pixels from every object is a stray one.
+  constexpr int StrayDistance = 3;
+  int strays = 0;
+  for (int y = 0; y < outline.Height; ++y)
+  {
+    for (int x = 0; x < outline.Width; ++x)
+    {
+      bool near = false;
+      for (int dy = -StrayDistance; dy <= StrayDistance && !near; ++dy)
+      {
+        for (int dx = -StrayDistance; dx <= StrayDistance && !near; ++dx)
+        {
+          near = objects.At(x + dx, y + dy);
+        }
+      }
+      strays += outline.At(x, y) && !near ? 1 : 0;
+    }
+  }
+  std::cout << "  " << when << ": " << outline.Count() << " outline pixels, " << strays
+            << " of them more than " << StrayDistance << " px from every object\n";
+  all &= toontest::Check(strays == 0,
+    std::string("no outline pixel lies more than 3 px from every object ") + when);
   return all;
 }
 
@@ -196,7 +230,8 @@ bool RunShapes(const Shapes& shapes, const char* what)
   Configure(pass);
   toonoutline::AimAtOrigin(renderer, 0.0, 2.0, 9.0);
 
-  ok &= CheckCoverage(window, renderer, shapes, "(front view)");
+  // The window's first frame (Capture() renders): it once came out inked all over.
+  ok &= CheckCoverage(window, renderer, shapes, "(front view, the window's first frame)");
   const toontest::Image before = toontest::Capture(window);
   toonoutline::TurnOver(renderer);
   const toontest::Image after = toontest::Capture(window);

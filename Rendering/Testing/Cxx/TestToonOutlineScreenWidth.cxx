@@ -8,6 +8,8 @@
 //   (ComputeWidth()) to within 1 pixel (lines are an odd number of pixels wide);
 // - the near line is thicker than the far one by at least 3 pixels, and the mapping's
 //   near/far ratio lies within the measured widths' ratio, each +-1 px;
+// - the first check is made on the window's first frame, which is the same picture, pixel
+//   for pixel, as its second;
 // - in the distance reference's scene-size unit (a scene size of 2 world units), the
 //   distances halve and the widths double, clamped at 8: measured again, to within 1 px.
 #include "vtkCamera.h"
@@ -74,9 +76,8 @@ int TestToonOutlineScreenWidth(int, char*[])
   renderer->ResetCameraClippingRange();
 
   bool ok = true;
-  auto measure = [&](const char* when)
+  auto measure = [&](const toontest::Image& image, const char* when)
   {
-    const toontest::Image image = toontest::Capture(window);
     const double unit = pass->GetDistanceReference()->GetUnitLength(nullptr);
     struct Border
     {
@@ -113,11 +114,21 @@ int TestToonOutlineScreenWidth(int, char*[])
               << static_cast<double>(measured[0]) / std::max(1, measured[1]) << "\n";
     return all;
   };
-  // Known issue, not understood yet: in this scene the very first frame of the new window
-  // comes out inked all over (runs of hundreds of pixels); every later frame is right. The
-  // coverage tests' first frames are right. Rendered once before measuring.
-  window->Render();
-  ok &= measure("(world units)");
+  // The first measurement is of the window's first frame (Capture() renders): it once came
+  // out inked all over (see vtkToonScreenOutlinePass.cxx on the viewport).
+  const toontest::Image first = toontest::Capture(window);
+  ok &= measure(first, "(world units, the window's first frame)");
+  {
+    const toontest::Image second = toontest::Capture(window);
+    size_t differ = 0;
+    for (size_t i = 0; i < first.Pixels.size(); ++i)
+    {
+      differ += first.Pixels[i] != second.Pixels[i] ? 1 : 0;
+    }
+    std::cout << "  first and second frames: " << differ << " pixels differ\n";
+    ok &= toontest::Check(
+      differ == 0, "the window's first frame is the same picture as its second");
+  }
   {
     const toontest::Image image = toontest::Capture(window);
     const toontest::Region rn = toontest::ScreenRegion(renderer, nearActor->GetBounds(), 0);
@@ -134,6 +145,6 @@ int TestToonOutlineScreenWidth(int, char*[])
   }
   pass->GetDistanceReference()->SetUnitToSceneSize();
   pass->GetDistanceReference()->SetSceneSize(2.0);
-  ok &= measure("(scene size 2)");
+  ok &= measure(toontest::Capture(window), "(scene size 2)");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
