@@ -27,6 +27,7 @@ set(shader_files
   glsl/vtkToonBandsImpl.glsl
   glsl/vtkToonHullDec.glsl
   glsl/vtkToonHullImpl.glsl
+  glsl/vtkToonMappingDec.glsl
   glsl/vtkToonScreenCommon.glsl
   glsl/vtkToonScreenEdgesFS.glsl
   glsl/vtkToonScreenInkFS.glsl

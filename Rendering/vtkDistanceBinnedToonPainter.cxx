@@ -18,6 +18,7 @@
 
 #include "vtkToonBandsDec.h"
 #include "vtkToonBandsImpl.h"
+#include "vtkToonMappingDec.h"
 
 #include <algorithm>
 #include <cmath>
@@ -367,6 +368,8 @@ bool vtkDistanceBinnedToonPainter::InjectShaderCode(std::string& fragmentShader)
     return false;
   }
   std::string declarations = vtkToonBandsDec;
+  // The mapping's GLSL is shared with vtkToonScreenOutlinePass.
+  vtkShaderProgram::Substitute(declarations, "//TOON::Mapping::Dec", vtkToonMappingDec);
   // The band count is measured with the draw's model-view matrix, a uniform the mapper sets
   // by name; positional lights already declare it in the fragment shader.
   if (fragmentShader.find("uniform mat4 MCVCMatrix") == std::string::npos)

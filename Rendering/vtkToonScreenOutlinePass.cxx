@@ -21,6 +21,7 @@
 #include "vtkToonDistanceMapping.h"
 #include "vtkToonDistanceReference.h"
 
+#include "vtkToonMappingDec.h"
 #include "vtkToonScreenCommon.h"
 #include "vtkToonScreenEdgesFS.h"
 #include "vtkToonScreenInkFS.h"
@@ -73,8 +74,10 @@ namespace
 constexpr double DefaultWidthK = 12.0;
 constexpr double DefaultMinimumWidth = 1.0;
 constexpr double DefaultMaximumWidth = 4.0;
-// The tag each stage's source has for vtkToonScreenCommon.glsl.
+// The tag each stage's source has for vtkToonScreenCommon.glsl, and the edges stage's for
+// the distance mapping (vtkToonMappingDec.glsl, shared with the painter).
 constexpr const char* CommonTag = "//TOON::ScreenCommon::Dec";
+constexpr const char* MappingTag = "//TOON::Mapping::Dec";
 
 enum Stage
 {
@@ -146,7 +149,8 @@ struct vtkToonScreenOutlinePass::Internals
     {
       this->Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
       this->Framebuffer->SetContext(window);
-      this->Color = MakeTexture(window, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, VTK_UNSIGNED_CHAR, w, h);
+      this->Color =
+        MakeTexture(window, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, VTK_UNSIGNED_CHAR, w, h);
       this->Depth = vtkSmartPointer<vtkTextureObject>::New();
       this->Depth->SetContext(window);
       this->Depth->SetMinificationFilter(vtkTextureObject::Nearest);
@@ -156,9 +160,11 @@ struct vtkToonScreenOutlinePass::Internals
       this->Seeds = MakeTexture(window, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, w, h);
       this->Budgets = MakeTexture(window, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, w, h);
     }
-    for (vtkTextureObject* texture :
-      { this->Color.Get(), this->Depth.Get(), this->Normals.Get(), this->Seeds.Get(),
-        this->Budgets.Get() })
+    for (vtkTextureObject* texture : { this->Color.Get(),
+           this->Depth.Get(),
+           this->Normals.Get(),
+           this->Seeds.Get(),
+           this->Budgets.Get() })
     {
       texture->Resize(w, h);
     }
@@ -173,8 +179,11 @@ struct vtkToonScreenOutlinePass::Internals
     {
       std::string fragment = StageSource(stage);
       vtkShaderProgram::Substitute(fragment, CommonTag, vtkToonScreenCommon);
+      vtkShaderProgram::Substitute(fragment, MappingTag, vtkToonMappingDec);
       quad.reset(new vtkOpenGLQuadHelper(window,
-        vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fragment.c_str(), ""));
+        vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(),
+        fragment.c_str(),
+        ""));
     }
     else
     {
@@ -208,9 +217,11 @@ struct vtkToonScreenOutlinePass::Internals
       }
       quad.reset();
     }
-    for (vtkTextureObject* texture :
-      { this->Color.Get(), this->Depth.Get(), this->Normals.Get(), this->Seeds.Get(),
-        this->Budgets.Get() })
+    for (vtkTextureObject* texture : { this->Color.Get(),
+           this->Depth.Get(),
+           this->Normals.Get(),
+           this->Seeds.Get(),
+           this->Budgets.Get() })
     {
       if (texture)
       {
@@ -363,8 +374,8 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
     programs[stage] = internal.Ready(window, stage);
     if (!programs[stage])
     {
-      vtkErrorMacro("Render: the " << StageName(stage)
-                                   << " stage's shader does not build; no outline drawn.");
+      vtkErrorMacro(
+        "Render: the " << StageName(stage) << " stage's shader does not build; no outline drawn.");
       return;
     }
   }
@@ -407,12 +418,12 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
     // Under a parallel projection the camera's distance changes nothing in the picture: the
     // threshold is relative to the distance at which a perspective camera of the same view
     // angle would show it, so a dolly there changes no line either.
-    const double parallelDistance = camera->GetParallelProjection()
-      ? camera->GetParallelScale() / std::tan(vtkMath::RadiansFromDegrees(0.5 * camera->GetViewAngle()))
-      : 0.0;
+    const double parallelDistance = camera->GetParallelProjection() ? camera->GetParallelScale() /
+        std::tan(vtkMath::RadiansFromDegrees(0.5 * camera->GetViewAngle()))
+                                                                    : 0.0;
     program->SetUniformf("toonParallelDistance", static_cast<float>(parallelDistance));
-    program->SetUniformf("toonUnitLength",
-      static_cast<float>(this->DistanceReference->GetUnitLength(nullptr)));
+    program->SetUniformf(
+      "toonUnitLength", static_cast<float>(this->DistanceReference->GetUnitLength(nullptr)));
     vtkToonDistanceMapping* mapping = this->WidthMapping;
     program->SetUniformi("toonMappingMode", mapping->GetMode());
     const float kNearFar[3] = { static_cast<float>(mapping->GetK()),
@@ -448,7 +459,8 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
     program->SetUniformi("toonBudgetTexture", internal.Budgets->GetTextureUnit());
     program->SetUniformi("toonRadius", radius);
     const float color[3] = { static_cast<float>(this->OutlineColor[0]),
-      static_cast<float>(this->OutlineColor[1]), static_cast<float>(this->OutlineColor[2]) };
+      static_cast<float>(this->OutlineColor[1]),
+      static_cast<float>(this->OutlineColor[2]) };
     program->SetUniform3f("toonOutlineColor", color);
     state->vtkglViewport(x, y, w, h);
     state->vtkglEnable(GL_DEPTH_TEST);
@@ -476,8 +488,8 @@ void vtkToonScreenOutlinePass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumWidth: " << this->MaximumWidth << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "DepthThreshold: " << this->DepthThreshold << "\n";
-  os << indent << "OutlineColor: " << this->OutlineColor[0] << " " << this->OutlineColor[1]
-     << " " << this->OutlineColor[2] << "\n";
+  os << indent << "OutlineColor: " << this->OutlineColor[0] << " " << this->OutlineColor[1] << " "
+     << this->OutlineColor[2] << "\n";
   os << indent << "WidthMapping:\n";
   this->WidthMapping->PrintSelf(os, indent.GetNextIndent());
   os << indent << "DistanceReference:\n";

@@ -30,8 +30,9 @@
  * clamped to [1, MaximumWidth]; d is that pixel's camera distance in the unit of
  * GetDistanceReference() (distance / GetUnitLength(nullptr): world units, or the scene size
  * set on the reference with SetSceneSize() or SetBounds()). Near lines are thick, far lines
- * thin, across one object too. Measured across a straight line, the width is the mapping's
- * width rounded up to an odd number of pixels. Lines are drawn opaque in OutlineColor, not
+ * thin, across one object too. Measured across a straight line, a width w gives the odd
+ * number of pixels 2 floor(w / 2) + 1 (7.3 gives 7, 2.4 gives 3, 1.6 gives 1). Lines are
+ * drawn opaque in OutlineColor, not
  * antialiased, over the delegate's picture, and are not in its depth.
  *
  * Caveats: lines come from what is visible; a translucent surface is seen through. Edges

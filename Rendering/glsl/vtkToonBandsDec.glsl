@@ -5,8 +5,9 @@
 
 // The band count comes from the distance of this draw, measured here with the draw's own
 // model-view matrix (MCVCMatrix, set by the mapper), so it is right for whichever renderer
-// or render pass draws. The mapping mirrors vtkToonDistanceMapping::Evaluate() and
-// Quantize() and vtkDistanceBinnedToonPainter::ComputeBandCount(); the painter sets:
+// or render pass draws. The mapping is vtkToonMappingDec.glsl's; the rest mirrors
+// vtkToonDistanceMapping::Quantize() and vtkDistanceBinnedToonPainter::ComputeBandCount();
+// the painter sets:
 // the reference point in the coordinates of the draw's vertices (model coordinates with
 // the mapper's VBO shift and scale applied),
 uniform vec3 toonReferenceMC;
@@ -24,48 +25,15 @@ uniform int toonSmoothTransitions;
 uniform float toonSpecularBands;
 uniform int toonQuantizeSpecular;
 
-// vtkToonDistanceMapping::Evaluate(): the mapped value at distance d, clamped.
-float toonEvaluateMapping(float d)
-{
-  float lo = toonMappingRange.x;
-  float hi = toonMappingRange.y;
-  if (d <= 0.0)
-  {
-    return hi;
-  }
-  float value;
-  if (toonMappingMode == 0)
-  {
-    value = toonMappingKNearFar.x / d;
-  }
-  else
-  {
-    float nearD = toonMappingKNearFar.y;
-    float farD = toonMappingKNearFar.z;
-    float t; // 1 at the near distance, 0 at the far one
-    if (farD <= nearD)
-    {
-      t = d <= nearD ? 1.0 : 0.0;
-    }
-    else if (toonMappingMode == 1)
-    {
-      t = (farD - d) / (farD - nearD);
-    }
-    else
-    {
-      t = 1.0 - log(d / nearD) / log(farD / nearD);
-    }
-    value = lo + clamp(t, 0.0, 1.0) * (hi - lo);
-  }
-  return clamp(value, lo, hi);
-}
+// toonEvaluateMapping(d, mode, kNearFar, range): vtkToonDistanceMapping::Evaluate().
+//TOON::Mapping::Dec
 
 // The band count of this draw (vtkDistanceBinnedToonPainter::ComputeBandCount()).
 float toonBandCount()
 {
   vec4 reference = MCVCMatrix * vec4(toonReferenceMC, 1.0);
   float d = length(reference.xyz / reference.w) / toonUnitLength;
-  float bands = toonEvaluateMapping(d);
+  float bands = toonEvaluateMapping(d, toonMappingMode, toonMappingKNearFar, toonMappingRange);
   if (toonSmoothTransitions == 0)
   {
     // vtkToonDistanceMapping::Quantize(): the nearest integer inside the clamp range.

@@ -35,45 +35,14 @@ uniform vec3 toonMappingKNearFar;
 uniform vec2 toonMappingRange;
 uniform float toonMaximumWidth;
 
-// vtkToonDistanceMapping::Evaluate(): the mapped value at distance d, clamped.
-float toonEvaluateMapping(float d)
-{
-  float lo = toonMappingRange.x;
-  float hi = toonMappingRange.y;
-  if (d <= 0.0)
-  {
-    return hi;
-  }
-  float value;
-  if (toonMappingMode == 0)
-  {
-    value = toonMappingKNearFar.x / d;
-  }
-  else
-  {
-    float nearD = toonMappingKNearFar.y;
-    float farD = toonMappingKNearFar.z;
-    float t; // 1 at the near distance, 0 at the far one
-    if (farD <= nearD)
-    {
-      t = d <= nearD ? 1.0 : 0.0;
-    }
-    else if (toonMappingMode == 1)
-    {
-      t = (farD - d) / (farD - nearD);
-    }
-    else
-    {
-      t = 1.0 - log(d / nearD) / log(farD / nearD);
-    }
-    value = lo + clamp(t, 0.0, 1.0) * (hi - lo);
-  }
-  return clamp(value, lo, hi);
-}
+// toonEvaluateMapping(d, mode, kNearFar, range): vtkToonDistanceMapping::Evaluate().
+//TOON::Mapping::Dec
 
 float toonWidthAt(float viewDistance)
 {
-  return clamp(toonEvaluateMapping(viewDistance / toonUnitLength), 1.0, toonMaximumWidth);
+  float width = toonEvaluateMapping(
+    viewDistance / toonUnitLength, toonMappingMode, toonMappingKNearFar, toonMappingRange);
+  return clamp(width, 1.0, toonMaximumWidth);
 }
 
 void main()

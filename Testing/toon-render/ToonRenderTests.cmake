@@ -397,9 +397,12 @@ endif ()
 
 # Bad camera paths and frame counts: exit code 2, one line, no frame left behind.
 file(MAKE_DIRECTORY "${toon_render_out}/frames-blocked-0002.png")
+# It renders two frames before the error: on a loaded machine that takes over the second
+# after which progress lines start, and the error would not be stderr's only line.
 toon_render_test(frames-blocked ERROR "cannot write '${toon_render_out}/frames-blocked-0002.png'"
   EXIT 1 FRAMES 4
-  ARGS -o @OUT@ --size 160x100 --frames 4 --orbit 30)
+  ARGS -o @OUT@ --size 160x100 --frames 4 --orbit 30
+  ENVIRONMENT TOON_RENDER_PROGRESS_DELAY=600)
 toon_render_test(frames-zero ERROR "--frames '0': must be 1 to 100000" EXIT 2
   ARGS -o @OUT@ --frames 0)
 toon_render_test(frames-not-number ERROR "--frames 'many': not a whole number" EXIT 2

@@ -159,7 +159,8 @@ bool CheckCoverage(vtkRenderWindow* window,
   toonoutline::Mask objects;
   for (size_t i = 0; i < shapes.Actors.size(); ++i)
   {
-    const toonoutline::Mask object = toonoutline::ObjectMask(window, renderer, { shapes.Actors[i] });
+    const toonoutline::Mask object =
+      toonoutline::ObjectMask(window, renderer, { shapes.Actors[i] });
     const auto boundary = toonoutline::Boundary(object);
     const double coverage = toonoutline::Coverage(boundary, outline, 2);
     std::cout << "  " << shapes.Names[i] << " " << when << ": " << boundary.size()
@@ -197,8 +198,8 @@ bool CheckCoverage(vtkRenderWindow* window,
   }
   std::cout << "  " << when << ": " << outline.Count() << " outline pixels, " << strays
             << " of them more than " << StrayDistance << " px from every object\n";
-  all &= toontest::Check(strays == 0,
-    std::string("no outline pixel lies more than 3 px from every object ") + when);
+  all &= toontest::Check(
+    strays == 0, std::string("no outline pixel lies more than 3 px from every object ") + when);
   return all;
 }
 
@@ -246,8 +247,8 @@ bool RunShapes(const Shapes& shapes, const char* what)
 
   // The control: without the pass, no red pixel.
   vtkSmartPointer<vtkToonScreenOutlinePass> kept = pass;
-  ok &= toontest::Check(vtkToonOutline::RemoveScreenOutline(renderer) &&
-      renderer->GetPass() == kept->GetDelegatePass(),
+  ok &= toontest::Check(
+    vtkToonOutline::RemoveScreenOutline(renderer) && renderer->GetPass() == kept->GetDelegatePass(),
     "RemoveScreenOutline() gives the renderer its delegate back");
   const toontest::RGB red = { 255, 0, 0 };
   const int left =
@@ -286,7 +287,8 @@ int TestToonOutlineScreen(int argc, char* argv[])
     {
       renderer->AddActor(actor);
       ok &= painter->Attach(actor);
-      vtkToonOutlineActor* outline = vtkToonOutline::AddOutline(renderer, actor,
+      vtkToonOutlineActor* outline = vtkToonOutline::AddOutline(renderer,
+        actor,
         renderer == silhouetteRenderer ? vtkToonOutline::Silhouette : vtkToonOutline::Screen);
       if (outline)
       {

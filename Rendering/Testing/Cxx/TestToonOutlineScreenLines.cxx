@@ -12,7 +12,8 @@
 // - a cube seen corner-on has its three creases inked (95% of the points along them have an
 //   outline pixel within 1 pixel); with a feature angle of 180 they are not (control);
 // - a square in front of a wall parallel to it (same normal, same colour): 95% of its
-//   contour, which lies over the wall everywhere, is inked; with a depth threshold of 1 (no depth jump counts) it is not (control);
+//   contour, which lies over the wall everywhere, is inked; with a depth threshold of 1 (no depth
+//   jump counts) it is not (control);
 // - dolly invariance: after the camera dollies 1.5 times closer and 1.5 times farther,
 //   all the checks above still hold (perspective); under a parallel projection, where a
 //   dolly leaves the picture as it is, fewer than 5% of the outline pixels change. (Not 0:
@@ -22,8 +23,8 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCubeSource.h"
-#include "vtkMatrix4x4.h"
 #include "vtkDistanceBinnedToonPainter.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
 #include "vtkProperty.h"
@@ -91,8 +92,8 @@ double SegmentCoverage(vtkRenderWindow* window,
     for (int i = 2; i <= 8; ++i)
     {
       const double t = 0.1 * i;
-      renderer->SetWorldPoint(s[0] + t * (s[3] - s[0]), s[1] + t * (s[4] - s[1]),
-        s[2] + t * (s[5] - s[2]), 1.0);
+      renderer->SetWorldPoint(
+        s[0] + t * (s[3] - s[0]), s[1] + t * (s[4] - s[1]), s[2] + t * (s[5] - s[2]), 1.0);
       renderer->WorldToDisplay();
       const double* d = renderer->GetDisplayPoint();
       const int px = static_cast<int>(std::floor(d[0]));
@@ -283,7 +284,8 @@ int TestToonOutlineScreenLines(int, char*[])
     const int drawn = CountInside(flat.Window, flat.Renderer, coarse, 6);
     std::cout << "  flat-shaded sphere (facets 22.5 degrees apart): " << facets
               << " outline pixels inside at feature angle 30, " << drawn << " at 10\n";
-    ok &= toontest::Check(facets == 0, "no line between flat-shaded facets below the feature angle");
+    ok &=
+      toontest::Check(facets == 0, "no line between flat-shaded facets below the feature angle");
     ok &= toontest::Check(drawn > 200, "control: facets above the feature angle are drawn");
   }
 
@@ -305,10 +307,11 @@ int TestToonOutlineScreenLines(int, char*[])
     grazing.Pass->SetDepthThreshold(0.0);
     grazingCamera->SetClippingRange(0.01, 100.0);
     const int noisy2 = CountInside(grazing.Window, grazing.Renderer, floor, 6);
-    std::cout << "  plane at 80 degrees, near plane 0.01: " << inside
-              << " outline pixels inside; " << noisy2 << " with depth threshold 0\n";
+    std::cout << "  plane at 80 degrees, near plane 0.01: " << inside << " outline pixels inside; "
+              << noisy2 << " with depth threshold 0\n";
     ok &= toontest::Check(inside == 0, "no outline pixel inside a plane seen at a grazing angle");
-    ok &= toontest::Check(noisy2 > 100, "control: with depth threshold 0, the grazing plane has noise lines");
+    ok &= toontest::Check(
+      noisy2 > 100, "control: with depth threshold 0, the grazing plane has noise lines");
   }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

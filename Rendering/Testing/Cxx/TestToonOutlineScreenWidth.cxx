@@ -11,7 +11,8 @@
 // - the first check is made on the window's first frame, which is the same picture, pixel
 //   for pixel, as its second;
 // - in the distance reference's scene-size unit (a scene size of 2 world units), the
-//   distances halve and the widths double, clamped at 8: measured again, to within 1 px.
+//   distances halve and the widths double, clamped at 8: measured again, to within 1 px;
+// - so are the linear and logarithmic mappings' widths (near 3, far 14, in world units).
 #include "vtkCamera.h"
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
@@ -98,14 +99,13 @@ int TestToonOutlineScreenWidth(int, char*[])
       const int top = Run(image, (r.X0 + r.X1) / 2, std::min(image.Height - 1, r.Y1 + 10), 0, -1);
       const int left = Run(image, std::max(0, r.X0 - 10), (r.Y0 + r.Y1) / 2, 1, 0);
       const double topWidth = pass->ComputeWidth(Distance(b.Top[0], b.Top[1], b.Top[2]) / unit);
-      const double leftWidth =
-        pass->ComputeWidth(Distance(b.Left[0], b.Left[1], b.Left[2]) / unit);
+      const double leftWidth = pass->ComputeWidth(Distance(b.Left[0], b.Left[1], b.Left[2]) / unit);
       std::cout << "  " << b.Name << " plane " << when << ": top border width " << topWidth
                 << " px, measured " << top << "; left border " << leftWidth << " px, measured "
                 << left << "\n";
       all &= toontest::Check(std::abs(top - topWidth) <= 1.0 && std::abs(left - leftWidth) <= 1.0,
-        std::string("the ") + b.Name + " plane's measured widths are the mapping's, to within 1 px " +
-          when);
+        std::string("the ") + b.Name +
+          " plane's measured widths are the mapping's, to within 1 px " + when);
       widths[i] = topWidth;
       measured[i] = top;
     }
@@ -126,19 +126,22 @@ int TestToonOutlineScreenWidth(int, char*[])
       differ += first.Pixels[i] != second.Pixels[i] ? 1 : 0;
     }
     std::cout << "  first and second frames: " << differ << " pixels differ\n";
-    ok &= toontest::Check(
-      differ == 0, "the window's first frame is the same picture as its second");
+    ok &=
+      toontest::Check(differ == 0, "the window's first frame is the same picture as its second");
   }
   {
     const toontest::Image image = toontest::Capture(window);
     const toontest::Region rn = toontest::ScreenRegion(renderer, nearActor->GetBounds(), 0);
     const toontest::Region rf = toontest::ScreenRegion(renderer, farActor->GetBounds(), 0);
-    const int nearTop = Run(image, (rn.X0 + rn.X1) / 2, std::min(image.Height - 1, rn.Y1 + 10), 0, -1);
-    const int farTop = Run(image, (rf.X0 + rf.X1) / 2, std::min(image.Height - 1, rf.Y1 + 10), 0, -1);
+    const int nearTop =
+      Run(image, (rn.X0 + rn.X1) / 2, std::min(image.Height - 1, rn.Y1 + 10), 0, -1);
+    const int farTop =
+      Run(image, (rf.X0 + rf.X1) / 2, std::min(image.Height - 1, rf.Y1 + 10), 0, -1);
     const double nearWidth = pass->ComputeWidth(Distance(-0.9, 0.5, -4.0));
     const double farWidth = pass->ComputeWidth(Distance(2.5, 1.0, -12.0));
     const double ratio = nearWidth / farWidth;
-    ok &= toontest::Check(nearTop >= farTop + 3, "the near line is thicker than the far by 3 px or more");
+    ok &= toontest::Check(
+      nearTop >= farTop + 3, "the near line is thicker than the far by 3 px or more");
     ok &= toontest::Check((nearTop - 1.0) / (farTop + 1.0) <= ratio &&
         (farTop <= 1 || ratio <= (nearTop + 1.0) / (farTop - 1.0)),
       "the mapping's near/far ratio lies within the measured widths' ratio, each +-1 px");
@@ -146,5 +149,13 @@ int TestToonOutlineScreenWidth(int, char*[])
   pass->GetDistanceReference()->SetUnitToSceneSize();
   pass->GetDistanceReference()->SetSceneSize(2.0);
   ok &= measure(toontest::Capture(window), "(scene size 2)");
+  // The other modes, through the GLSL mapping the painter shares (vtkToonMappingDec.glsl).
+  pass->GetDistanceReference()->SetUnitToWorld();
+  pass->GetWidthMapping()->SetModeToLinear();
+  pass->GetWidthMapping()->SetNearDistance(3.0);
+  pass->GetWidthMapping()->SetFarDistance(14.0);
+  ok &= measure(toontest::Capture(window), "(linear, 3 to 14)");
+  pass->GetWidthMapping()->SetModeToLogarithmic();
+  ok &= measure(toontest::Capture(window), "(logarithmic, 3 to 14)");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
