@@ -8,6 +8,7 @@
 
 #include "vtkNamedColors.h"
 #include "vtkNew.h"
+#include "vtkToonOutline.h"
 
 #include <algorithm>
 #include <cctype>
@@ -232,6 +233,26 @@ CLI::Validator Choice(const std::vector<std::string>& choices)
         return "must be one of " + Join(choices);
       }
       text = lower;
+      return "";
+    });
+}
+
+CLI::Validator OutlineKind()
+{
+  return Make(
+    [](std::string& text) -> std::string
+    {
+      const int kind = vtkToonOutline::GetKindFromString(text.c_str());
+      if (kind < 0)
+      {
+        std::vector<std::string> kinds;
+        for (int k = 0; vtkToonOutline::GetKindAsString(k); ++k)
+        {
+          kinds.emplace_back(vtkToonOutline::GetKindAsString(k));
+        }
+        return "must be one of " + Join(kinds);
+      }
+      text = vtkToonOutline::GetKindAsString(kind);
       return "";
     });
 }

@@ -7,7 +7,7 @@
  * Each check runs on the text before CLI11 converts it. A bad value is reported as
  * "'<value>': <what is wrong>" (the command line puts the option's name in front: "--bands
  * 'many': not a whole number"). A check may rewrite the text: Choice() gives the choice in
- * lower case, WholeNumber() the number in decimal.
+ * lower case (OutlineKind() too), WholeNumber() the number in decimal.
  */
 #ifndef ToonRenderOptionValues_h
 #define ToonRenderOptionValues_h
@@ -42,6 +42,8 @@ CLI::Validator PositivePair();
 CLI::Validator ImageSize();
 /// One of the choices, in any letter case.
 CLI::Validator Choice(const std::vector<std::string>& choices);
+/// An outline kind vtkToonOutline::GetKindFromString() knows, in any letter case.
+CLI::Validator OutlineKind();
 /// A colour: a name known to vtkNamedColors, #rrggbb, or r,g,b in [0, 1].
 CLI::Validator Color();
 

@@ -292,8 +292,9 @@ void Declare(CLI::App& app, Options& o)
   group = "Outline";
   value("--outline", o.Outline, "KIND",
     "silhouette (edges where the surface turns away), hull (an inverted, grown copy behind the "
-    "surface) or none",
-    Choice({ "silhouette", "hull", "none" }))
+    "surface), screen (lines found in the rendered picture, where depth jumps or the surface "
+    "folds, each pixel's line as wide as its own distance says) or none",
+    OutlineKind())
     ->group(group);
   value("--width-k", o.WidthK, "K",
     "K of the line width's K / d, in pixels at distance 1 (linear and log use --near and "

@@ -23,6 +23,7 @@
 #include "vtkToonDistanceReference.h"
 #include "vtkToonOutline.h"
 #include "vtkToonOutlineActor.h"
+#include "vtkToonScreenOutlinePass.h"
 #include "vtkToonSurfaceFilter.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -300,6 +301,18 @@ void Scene::SetUpOutlines()
 {
   const int kind = vtkToonOutline::GetKindFromString(this->Opts.Outline.c_str());
   Vector3 color = ParseColor("--outline-color", this->Opts.OutlineColor);
+  if (kind == vtkToonOutline::Screen)
+  {
+    // One pass for the whole picture; every pixel's width from its own camera distance,
+    // through the same mapping and distance unit as the outline actors'.
+    this->ScreenOutline = vtkToonOutline::AddScreenOutline(this->Renderer);
+    this->ScreenOutline->SetWidthMapping(this->WidthMapping);
+    this->ScreenOutline->SetDistanceReference(this->Painter->GetDistanceReference());
+    // --min-width and --max-width (the mapping's range) decide the widths, as for the actors.
+    this->ScreenOutline->SetMaximumWidth(vtkToonScreenOutlinePass::HighestWidth);
+    this->ScreenOutline->SetOutlineColor(color.data());
+    return;
+  }
   for (auto& item : this->Items)
   {
     item->Outline = vtkToonOutline::AddOutline(this->Renderer, item->Actor, kind);
@@ -347,6 +360,11 @@ std::vector<ActorState> Scene::GetActorStates() const
     if (item->Outline)
     {
       state.LineWidth = item->Outline->GetLastWidth(this->Renderer);
+    }
+    else if (this->ScreenOutline)
+    {
+      // The screen outline's width at the actor's distance (its lines vary per pixel).
+      state.LineWidth = this->ScreenOutline->ComputeWidth(state.Distance / this->DistanceUnit);
     }
     // The screen rectangle of the actor's bounds.
     double bounds[6];

@@ -32,6 +32,7 @@ class vtkActor;
 class vtkDistanceBinnedToonPainter;
 class vtkRenderer;
 class vtkToonDistanceMapping;
+class vtkToonScreenOutlinePass;
 
 namespace toonrender
 {
@@ -48,7 +49,7 @@ struct ActorState
                       // shading surface
   double Distance = 0.0;                // camera to the centre of the actor's bounds, world units
   double Bands = -1.0;                  // -1 with --plain
-  double LineWidth = -1.0;              // pixels; -1 without an outline
+  double LineWidth = -1.0;              // pixels (screen: at Distance); -1 without an outline
   double ScreenBox[4] = { 0, 0, 0, 0 }; // x0, y0, x1, y1 in pixels, y up from the bottom
 };
 
@@ -92,6 +93,7 @@ private:
   vtkSmartPointer<vtkRenderer> Renderer;
   vtkSmartPointer<vtkDistanceBinnedToonPainter> Painter;
   vtkSmartPointer<vtkToonDistanceMapping> WidthMapping;
+  vtkSmartPointer<vtkToonScreenOutlinePass> ScreenOutline; // --outline screen
   std::vector<std::unique_ptr<Item>> Items;
   double SceneSize = 1.0;
   double DistanceUnit = 1.0;

@@ -42,7 +42,8 @@
 // (the bottom-left pixel, which the framing leaves to the background), and for each actor, inside
 // its screenBox, actors.N.levels (distinct colours covering at least 12 pixels: its bands, its
 // specular spot, any colour-map shades; outline and background pixels left out) and
-// actors.N.outlinePixels (near-black pixels: the outline). With --frames and numbered PNGs,
+// actors.N.outlinePixels (near-black pixels: the outline) and actors.N.outlineWidth (their
+// lines' width in pixels, see MeasureLineWidth()). With --frames and numbered PNGs,
 // these are measured on frame 0, and sequence.changes holds, for each frame after the first,
 // the mean change from the frame before (over every pixel and channel, 0 to 255), and
 // sequence.maxChange the largest of them: a band count that changes at once shows as a peak.
@@ -66,6 +67,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -290,6 +292,61 @@ toontest::Image ReadPicture(const std::string& path)
   return image;
 }
 
+/**
+ * The outline's measured width inside the region, in pixels: 2 d - 1 for d the 90th
+ * percentile, over the outline pixels, of the chessboard distance to the nearest pixel
+ * that is not outline (1 in the middle of a 1-pixel line, 4 in the middle of a 7-pixel
+ * one). 0 without outline pixels.
+ */
+int MeasureLineWidth(const toontest::Image& image,
+  const toontest::Region& region,
+  const std::function<bool(const toontest::RGB&)>& isOutline)
+{
+  const int x0 = std::max(0, region.X0);
+  const int y0 = std::max(0, region.Y0);
+  const int w = std::min(image.Width, region.X1) - x0;
+  const int h = std::min(image.Height, region.Y1) - y0;
+  if (w <= 0 || h <= 0)
+  {
+    return 0;
+  }
+  // Two-pass chamfer distance, with every pixel outside the region counted as not outline.
+  std::vector<int> d(static_cast<std::size_t>(w) * h);
+  const auto at = [&](int x, int y) -> int
+  { return x < 0 || y < 0 || x >= w || y >= h ? 0 : d[static_cast<std::size_t>(y) * w + x]; };
+  for (int y = 0; y < h; ++y)
+  {
+    for (int x = 0; x < w; ++x)
+    {
+      int& v = d[static_cast<std::size_t>(y) * w + x];
+      v = isOutline(image.At(x0 + x, y0 + y))
+        ? 1 + std::min({ at(x - 1, y), at(x - 1, y - 1), at(x, y - 1), at(x + 1, y - 1) })
+        : 0;
+    }
+  }
+  std::vector<int> distances;
+  for (int y = h - 1; y >= 0; --y)
+  {
+    for (int x = w - 1; x >= 0; --x)
+    {
+      int& v = d[static_cast<std::size_t>(y) * w + x];
+      if (v > 0)
+      {
+        v = std::min(
+          v, 1 + std::min({ at(x + 1, y), at(x + 1, y + 1), at(x, y + 1), at(x - 1, y + 1) }));
+        distances.push_back(v);
+      }
+    }
+  }
+  if (distances.empty())
+  {
+    return 0;
+  }
+  const std::size_t k = distances.size() * 9 / 10;
+  std::nth_element(distances.begin(), distances.begin() + k, distances.end());
+  return 2 * distances[k] - 1;
+}
+
 /// Adds the picture's measurements to the report (see the top of this file).
 void Measure(const toontest::Image& image, Json::Value& report)
 {
@@ -320,8 +377,10 @@ void Measure(const toontest::Image& image, Json::Value& report)
       image, region, [&](const toontest::RGB& p) { return p != background && !isOutline(p); });
     actor["levels"] = static_cast<int>(levels.size());
     actor["outlinePixels"] = toontest::CountPixels(image, region, isOutline);
+    actor["outlineWidth"] = MeasureLineWidth(image, region, isOutline);
     std::cout << "measured " << actor["name"].asString() << ": " << levels.size() << " levels, "
-              << actor["outlinePixels"].asInt() << " outline pixels" << std::endl;
+              << actor["outlinePixels"].asInt() << " outline pixels, lines "
+              << actor["outlineWidth"].asInt() << " px wide" << std::endl;
   }
   std::cout << "measured the picture: coverage " << report["image"]["coverage"].asDouble()
             << std::endl;

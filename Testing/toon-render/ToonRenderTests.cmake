@@ -162,6 +162,21 @@ toon_render_test(outline-hull RENDER BASELINE
     "actors.0.outlinePixels > 300" "the near hull outline is drawn"
     "actors.1.outlinePixels > 50" "the far hull outline is drawn"
     "actors.0.lineWidth > actors.1.lineWidth" "the near outline is wider")
+# The screen kind: one pass over the picture. toon-render renders once, so this is the
+# window's first frame. The widths are measured in the picture (outlineWidth).
+toon_render_test(outline-screen RENDER BASELINE
+  ARGS -o @OUT@ --size 480x300 --report json --outline screen
+  CHECKS ${near_far}
+    "outline == 'screen'" "the report says screen"
+    "actors.0.outlinePixels > 300" "the near teapot's screen outline is drawn"
+    "actors.1.outlinePixels > 50" "the far teapot's screen outline is drawn"
+    "image.coverage > 0.1" "the teapots cover over a tenth of the picture, as without lines (a picture inked all over gives 0: its corner is outline)"
+    "actors.0.levels >= 8" "the near teapot's 8 bands still show between its lines"
+    "actors.0.lineWidth > actors.1.lineWidth*2" "the mapping's width at the near teapot is more than twice that at the far one"
+    "actors.0.outlineWidth >= actors.1.outlineWidth+2" "the near lines, measured, are at least 2 px wider than the far ones"
+    "actors.1.outlineWidth >= 1" "the far lines are measured too")
+toon_render_test(outline-unknown ERROR "--outline 'ink': must be one of none, silhouette, hull, screen"
+  EXIT 2 ARGS -o @OUT@ --outline ink)
 toon_render_test(outline-none RENDER
   ARGS -o @OUT@ --size 480x300 --report json --outline none
   CHECKS ${near_far}
@@ -248,7 +263,7 @@ toon_render_test(help
     "--side-step" "--keep-sizes" "--background" "--color " "--color-by" "--colormap" "--plain"
     "--band-mapping" "--k " "--near" "--far" "--min-bands" "--max-bands" "--bands "
     "--world-units" "--outline " "--width-k" "--min-width" "--max-width" "--outline-color"
-    "(default: 800x480)" "(default: silhouette)" ".vtp .vtu .vts .vtr .vti .vtm .vtk .stl .ply .obj .off")
+    "screen (lines found in the rendered" "(default: 800x480)" "(default: silhouette)" ".vtp .vtu .vts .vtr .vti .vtm .vtk .stl .ply .obj .off")
 
 #------------------------------------------------------------------------------
 # Bad input: one line on stderr naming the problem, a non-zero exit code, no picture.
