@@ -13,7 +13,9 @@
  *
  * All actors share one painter and so one band mapping: the band count differs between them
  * only through their distances. The line width has its own mapping, shared by all outlines,
- * with the same mode and near and far distances as the bands.
+ * with the same mode and near and far distances as the bands. --outline screen is one
+ * vtkToonScreenOutlinePass on the renderer instead of an outline actor per input, with that
+ * mapping and the painter's distance reference.
  */
 #ifndef ToonRenderScene_h
 #define ToonRenderScene_h

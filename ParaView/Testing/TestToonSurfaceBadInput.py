@@ -108,6 +108,14 @@ def main():
     tp.check("Band K must be a positive number, not -1" in text, "Band K -1 is refused by name")
     tp.check("Minimum Bands 100 is outside [1, 64]; using 64" in text,
              "Minimum Bands 100 is clamped, with a message")
+    # Screen (3) is the library's renderer-wide pass, not a representation's outline.
+    rep.GetProperty("OutlineKind").SetData(3)
+    rep.UpdateVTKObjects()
+    Render(view)
+    text = new_messages()
+    tp.check("outline kind 3 (screen) is a pass of the whole view" in text and
+             "The outline stays silhouette." in text,
+             "outline kind 3 (the library's screen kind) is refused by the representation")
     rep.MinimumBands = 2
     rep.BandK = 10.5
     Render(view)

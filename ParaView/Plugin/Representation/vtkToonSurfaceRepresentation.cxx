@@ -485,6 +485,16 @@ void vtkToonSurfaceRepresentation::SetSmoothTransitions(int smooth)
 //------------------------------------------------------------------------------
 void vtkToonSurfaceRepresentation::SetOutlineKind(int kind)
 {
+  // vtkToonOutline::Screen is a pass of the whole renderer, which the view owns, not an
+  // actor of this representation (see the header).
+  if (kind == vtkToonOutline::Screen)
+  {
+    vtkWarningMacro("Toon Surface: outline kind 3 (screen) is a pass of the whole view, not an "
+                    "outline of one representation; use 0 (none), 1 (silhouette) or 2 (hull). "
+                    "The outline stays "
+      << vtkToonOutline::GetKindAsString(this->OutlineKind) << ".");
+    return;
+  }
   if (!vtkToonOutline::GetKindAsString(kind))
   {
     vtkWarningMacro("Toon Surface: unknown outline kind "

@@ -110,7 +110,8 @@ public:
   ///@{
   /**
    * The outline: vtkToonOutline::Silhouette (1, the default), Hull (2) or None (0). Other
-   * values are refused with a warning.
+   * values are refused with a warning, Screen (3) among them: it is a pass of the whole
+   * renderer, which the view owns, not an outline of one representation.
    */
   void SetOutlineKind(int kind);
   int GetOutlineKind() const { return this->OutlineKind; }
