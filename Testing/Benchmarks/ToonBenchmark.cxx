@@ -36,6 +36,7 @@
 #include "vtkSMPTools.h"
 #include "vtkSphereSource.h"
 #include "vtkToonOutline.h"
+#include "vtkToonScreenOutlinePass.h"
 #include "vtkToonOutlineActor.h"
 #include "vtkToonRenderEnvironment.h"
 #include "vtkToonSurfaceFilter.h"
@@ -299,6 +300,13 @@ std::vector<RenderKind> RenderKinds()
         s.AttachPainter();
         s.AddOutlines(spec, vtkToonOutline::Silhouette);
       } },
+    { "painter+screen",
+      [](Scene& s, const SceneSpec&)
+      {
+        s.AttachPainter();
+        vtkToonOutline::AddScreenOutline(s.Renderer)
+          ->SetDistanceReference(s.Painter->GetDistanceReference());
+      } },
   };
 }
 
@@ -474,6 +482,7 @@ std::vector<std::pair<std::string, std::vector<std::string>>> ToolKinds()
     { "--outline none", { "--outline", "none" } },
     { "--outline hull", { "--outline", "hull" } },
     { "--outline silhouette", { "--outline", "silhouette" } },
+    { "--outline screen", { "--outline", "screen" } },
   };
 }
 

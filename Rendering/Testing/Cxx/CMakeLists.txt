@@ -26,6 +26,9 @@ vtk_add_test_cxx(ToonVTKRenderingCxxTests tests
   TestToonOutlineBadInput.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineTwoRenderers.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineTeapot.cxx,NO_DATA
+  TestToonOutlineScreen.cxx,NO_DATA
+  TestToonOutlineScreenLines.cxx,NO_VALID,NO_DATA,NO_OUTPUT
+  TestToonOutlineScreenWidth.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonMixedDimensionGrids.cxx,NO_DATA
   TestToonCoarseShellShading.cxx,NO_DATA
   TestToonCPUSilhouetteExtractor.cxx,NO_VALID,NO_DATA,NO_OUTPUT
