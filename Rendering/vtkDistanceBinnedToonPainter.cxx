@@ -257,11 +257,13 @@ int vtkDistanceBinnedToonPainter::GetNumberOfAttachedActors() const
 //------------------------------------------------------------------------------
 void vtkDistanceBinnedToonPainter::OnActorDeleted(vtkObject* caller, unsigned long, void*)
 {
-  // The actor is going away together with its property keys and our pass.
+  // The actor is going away together with its property keys (which would release the pass
+  // too); taken off them now, the pass is done with before the painter forgets it.
   auto* actor = static_cast<vtkActor*>(caller);
   auto found = this->Internal->Actors.find(actor);
   if (found != this->Internal->Actors.end())
   {
+    found->second.Pass->RemoveFrom(actor);
     this->Internal->ReleasePass(found->second);
   }
   this->Internal->ForgetActor(actor);

@@ -97,7 +97,10 @@ vtkToonHullActor::vtkToonHullActor()
 }
 
 //------------------------------------------------------------------------------
-vtkToonHullActor::~vtkToonHullActor() = default;
+vtkToonHullActor::~vtkToonHullActor()
+{
+  this->Internal->Pass->RemoveFrom(this);
+}
 
 //------------------------------------------------------------------------------
 void vtkToonHullActor::SetAutoOrientNormals(bool orient)

@@ -6,6 +6,9 @@
 #include "vtkInformationObjectBaseVectorKey.h"
 #include "vtkNew.h"
 #include "vtkProp.h"
+#include "vtkSmartPointer.h"
+
+#include <vector>
 
 //------------------------------------------------------------------------------
 void vtkToonPropShaderPass::Render(const vtkRenderState*) {}
@@ -33,21 +36,47 @@ void vtkToonPropShaderPass::InstallOn(vtkProp* prop)
       return;
     }
   }
-  keys->Append(passes, this);
+  // Set(), not Append(): in VTK 9.1 Append() takes two references and a vtkInformation
+  // deleted while holding the value gives back one, so keys that are deleted or replaced
+  // (vtkAssembly hands its own keys to its parts) would keep the pass alive for ever. Set()
+  // takes one, which the keys give back however they go.
+  passes->Set(keys, this, keys->Length(passes));
 }
 
 //------------------------------------------------------------------------------
 void vtkToonPropShaderPass::RemoveFrom(vtkProp* prop)
 {
   vtkInformation* keys = prop ? prop->GetPropertyKeys() : nullptr;
-  if (!keys)
+  vtkInformationObjectBaseVectorKey* passes = vtkOpenGLRenderPass::RenderPasses();
+  if (!keys || !keys->Has(passes))
   {
     return;
   }
-  keys->Remove(vtkOpenGLRenderPass::RenderPasses(), this);
-  if (keys->Length(vtkOpenGLRenderPass::RenderPasses()) == 0)
+  // Not Remove(keys, this), which gives back the two references Append() takes: this pass
+  // went on with Set() and holds one. The key is dropped (one reference per entry) and the
+  // other passes put back in order.
+  std::vector<vtkSmartPointer<vtkObjectBase>> others;
+  bool found = false;
+  for (int i = 0; i < keys->Length(passes); ++i)
   {
-    keys->Remove(vtkOpenGLRenderPass::RenderPasses());
+    vtkObjectBase* pass = keys->Get(passes, i);
+    if (pass == this)
+    {
+      found = true;
+    }
+    else
+    {
+      others.emplace_back(pass);
+    }
+  }
+  if (!found)
+  {
+    return;
+  }
+  keys->Remove(passes);
+  for (size_t i = 0; i < others.size(); ++i)
+  {
+    passes->Set(keys, others[i], static_cast<int>(i));
   }
 }
 

@@ -37,6 +37,12 @@ public:
    * already there (once: nothing happens when it is there already), first giving the prop a
    * vtkInformation when it has none; and takes it off
    * again, removing the key when no pass is left on it. nullptr does nothing.
+   * The keys hold one reference to the pass (it goes on with Set(), not VTK 9.1's
+   * Append(), which takes two that a deleted vtkInformation gives back only half of), so
+   * keys that are deleted or replaced release it. RemoveFrom() puts the other passes back
+   * with one reference each: a VTK pass that Append()ed itself and is taken off later with
+   * Remove() while this pass was removed in between would lose one reference too many, so
+   * do not detach while another pass is rendering.
    */
   void InstallOn(vtkProp* prop);
   void RemoveFrom(vtkProp* prop);

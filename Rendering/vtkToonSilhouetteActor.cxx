@@ -169,7 +169,10 @@ vtkToonSilhouetteActor::vtkToonSilhouetteActor()
 }
 
 //------------------------------------------------------------------------------
-vtkToonSilhouetteActor::~vtkToonSilhouetteActor() = default;
+vtkToonSilhouetteActor::~vtkToonSilhouetteActor()
+{
+  this->Internal->Pass->RemoveFrom(this);
+}
 
 //------------------------------------------------------------------------------
 vtkProperty* vtkToonSilhouetteActor::MakeProperty()

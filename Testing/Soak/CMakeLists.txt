@@ -2,8 +2,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
 #
 # toon-soak: memory and frame time over a long run (README, Tests). The full run is by hand
-# (build/toon-run build/bin/toon-soak); the test is a shorter one with the same bound on
-# memory growth, not a timing.
+# (build/toon-run build/bin/toon-soak); the test is a shorter one with a bound on memory
+# growth, not a timing: 10% over its two samples, where resident memory moves by
+# up to 5% from one sample to the next without a trend on this machine.
 add_executable(toon-soak ToonSoak.cxx)
 target_link_libraries(toon-soak
   PRIVATE
@@ -16,5 +17,6 @@ target_link_libraries(toon-soak
 vtk_module_autoinit(TARGETS toon-soak MODULES ToonVTK::RenderingToon VTK::RenderingOpenGL2)
 
 add_test(NAME ToonVTK-Soak
-  COMMAND "${TOONVTK_TEST_LAUNCHER}" $<TARGET_FILE:toon-soak> --frames 2000 --actors 300)
+  COMMAND "${TOONVTK_TEST_LAUNCHER}" $<TARGET_FILE:toon-soak> --frames 2000 --actors 300
+    --limit 10)
 set_tests_properties(ToonVTK-Soak PROPERTIES LABELS "ToonVTK::Soak")

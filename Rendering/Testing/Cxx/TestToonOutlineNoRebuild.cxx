@@ -29,6 +29,7 @@
 #include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkInformationObjectBaseVectorKey.h"
 #include "vtkOpenGLRenderPass.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -78,7 +79,9 @@ void Attach(vtkActor* actor, BuildCounter* counter)
     actor->SetPropertyKeys(newKeys);
     keys = newKeys;
   }
-  keys->Append(vtkOpenGLRenderPass::RenderPasses(), counter);
+  // Set() takes one reference, which the keys give back (VTK 9.1's Append() takes two).
+  vtkOpenGLRenderPass::RenderPasses()->Set(
+    keys, counter, keys->Length(vtkOpenGLRenderPass::RenderPasses()));
 }
 
 struct ProgramLog
