@@ -3,6 +3,7 @@
 #include "vtkToonTopologySurfaceFilter.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -327,6 +328,37 @@ vtkUnsignedCharArray* vtkToonTopologySurfaceFilter::GetEdgeFlags(vtkPolyData* su
     : nullptr;
 }
 
+namespace
+{
+/**
+ * The ghost flags (vtkGhostType) of the input's polygons and strips, the one cell array a
+ * topology surface keeps: the outlines read it for vtkToonEdgeExtractor's ghost rule (no line
+ * along a piece boundary under MPI). The input's cells run verts, lines, polys, strips.
+ */
+void PassPolygonGhosts(vtkPolyData* input, vtkPolyData* output)
+{
+  vtkUnsignedCharArray* ghosts = input->GetCellGhostArray();
+  if (!ghosts)
+  {
+    return;
+  }
+  const vtkIdType first = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  const vtkIdType count = input->GetNumberOfPolys() + input->GetNumberOfStrips();
+  if (first + count > ghosts->GetNumberOfValues())
+  {
+    return;
+  }
+  vtkNew<vtkUnsignedCharArray> polygons;
+  polygons->SetName(ghosts->GetName());
+  polygons->SetNumberOfValues(count);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    polygons->SetValue(i, ghosts->GetValue(first + i));
+  }
+  output->GetCellData()->AddArray(polygons);
+}
+}
+
 //------------------------------------------------------------------------------
 int vtkToonTopologySurfaceFilter::RequestData(vtkInformation*,
   vtkInformationVector** inputVector,
@@ -346,6 +378,7 @@ int vtkToonTopologySurfaceFilter::RequestData(vtkInformation*,
     output->SetPoints(input->GetPoints());
     output->SetPolys(input->GetPolys());
     output->GetPointData()->SetNormals(input->GetPointData()->GetNormals());
+    PassPolygonGhosts(input, output);
     output->SetFieldData(input->GetFieldData());
     return 1;
   }
@@ -355,6 +388,7 @@ int vtkToonTopologySurfaceFilter::RequestData(vtkInformation*,
   bare->SetPoints(input->GetPoints());
   bare->SetPolys(input->GetPolys());
   bare->SetStrips(input->GetStrips());
+  PassPolygonGhosts(input, bare);
   if (!this->MergePoints)
   {
     bare->GetPointData()->SetNormals(input->GetPointData()->GetNormals());

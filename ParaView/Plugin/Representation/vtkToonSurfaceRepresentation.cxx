@@ -24,6 +24,8 @@
 #include "vtkToonDistanceReference.h"
 #include "vtkToonOutline.h"
 #include "vtkToonOutlineActor.h"
+#include "vtkToonPolyDataSilhouetteExtractor.h"
+#include "vtkToonSilhouetteActor.h"
 #include "vtkToonSurfaceFilter.h"
 
 #include <algorithm>
@@ -480,6 +482,13 @@ void vtkToonSurfaceRepresentation::UpdateOutline()
     return;
   }
   this->Outline->SetShadedActor(this->Actor);
+  // The silhouette's extractor must follow the ghost-cell rule of vtkToonEdgeExtractor.h (no
+  // line along a piece boundary under MPI); vtkToonCPUSilhouetteExtractor, the library's
+  // default, does not implement it yet, vtkToonPolyDataSilhouetteExtractor does.
+  if (auto* silhouette = vtkToonSilhouetteActor::SafeDownCast(this->Outline))
+  {
+    silhouette->SetEdgeExtractor(vtkSmartPointer<vtkToonPolyDataSilhouetteExtractor>::New());
+  }
   this->Outline->SetTopologyInputConnection(
     this->TopologyFilter->GetOutputPort(vtkToonSurfaceFilter::TopologySurfacePort));
   this->Outline->SetWidthMapping(this->WidthMapping);
