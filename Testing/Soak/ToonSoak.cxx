@@ -151,27 +151,34 @@ int main(int argc, char* argv[])
   double firstFrameMs = 0.0;
   double lastFrameMs = 0.0;
   double windowStart = 0.0;
+  // The camera path and every setting repeat every Cycle frames, so the samples taken once
+  // a cycle (memory) and the first 100 frames of the first and the last cycle (frame time)
+  // compare the same pictures: only history differs.
+  constexpr int Cycle = 1000;
+  const int lastCycleStart = (frames / Cycle - 1) * Cycle;
   for (int frame = 0; frame < frames; ++frame)
   {
-    const double t = frame * 0.01;
-    camera->SetPosition(18.0 * std::sin(t), 3.0 * std::sin(0.3 * t), 18.0 * std::cos(t) +
-        6.0 * std::sin(0.2 * t));
+    const int phase = frame % Cycle;
+    const double t = 2.0 * 3.14159265358979 * phase / Cycle;
+    camera->SetPosition(
+      18.0 * std::sin(t), 3.0 * std::sin(3.0 * t), 18.0 * std::cos(t) + 6.0 * std::sin(2.0 * t));
     camera->SetFocalPoint(0.0, 0.0, -4.0);
     renderer->ResetCameraClippingRange();
-    bands->SetMode(frame % 3);
-    bands->SetK(20.0 + 10.0 * std::sin(0.05 * frame));
-    bands->SetNearDistance(2.0 + std::fmod(frame * 0.1, 3.0));
-    bands->SetFarDistance(30.0 + std::fmod(frame * 0.1, 10.0));
-    bands->SetRange(1 + frame % 3, 4 + frame % 5);
-    painter->SetSmoothTransitions(frame % 2 == 0);
-    painter->SetQuantizeSpecular(frame % 5 != 0);
-    painter->SetSpecularBands(1 + frame % 4);
-    if (frame % 100 == 0)
+    bands->SetMode(phase % 3);
+    bands->SetK(20.0 + 10.0 * std::sin(5.0 * t));
+    bands->SetNearDistance(2.0 + (phase % 30) * 0.1);
+    bands->SetFarDistance(30.0 + (phase % 100) * 0.1);
+    bands->SetRange(1 + phase % 3, 4 + phase % 5);
+    painter->SetSmoothTransitions(phase % 2 == 0);
+    painter->SetQuantizeSpecular(phase % 5 != 0);
+    painter->SetSpecularBands(1 + phase % 4);
+    if (phase % 100 == 0)
     {
-      reference->SetUnit(frame % 200 == 0 ? vtkToonDistanceReference::WorldUnits
-                                          : vtkToonDistanceReference::SceneSizeUnits);
-      reference->SetSceneSize(frame % 300 == 0 ? 0.0 : 10.0);
-      if (frame % 400 == 0)
+      const int step = phase / 100;
+      reference->SetUnit(step % 2 == 0 ? vtkToonDistanceReference::WorldUnits
+                                       : vtkToonDistanceReference::SceneSizeUnits);
+      reference->SetSceneSize(step % 5 == 0 ? 0.0 : 10.0);
+      if (step % 4 == 0)
       {
         reference->SetBounds(-8.0, 8.0, -5.0, 5.0, -10.0, 1.0);
       }
@@ -182,9 +189,9 @@ int main(int argc, char* argv[])
     }
     for (auto& outline : outlines)
     {
-      outline->GetWidthMapping()->SetK(8.0 + 4.0 * std::cos(0.07 * frame));
-      outline->SetMaximumWidth(2.0 + frame % 4);
-      outline->SetOutlineColor(0.1 * (frame % 3), 0.0, 0.0);
+      outline->GetWidthMapping()->SetK(8.0 + 4.0 * std::cos(7.0 * t));
+      outline->SetMaximumWidth(2.0 + phase % 4);
+      outline->SetOutlineColor(0.1 * (phase % 3), 0.0, 0.0);
     }
     if (frame % 100 == 0)
     {
@@ -198,7 +205,10 @@ int main(int argc, char* argv[])
       {
         firstFrameMs = ms;
       }
-      lastFrameMs = ms;
+      if (frame == lastCycleStart + 99)
+      {
+        lastFrameMs = ms;
+      }
     }
     if ((frame + 1) % 1000 == 0)
     {
@@ -213,8 +223,10 @@ int main(int argc, char* argv[])
       std::fflush(stdout);
     }
   }
-  std::printf("  frame time: %.2f ms over frames 1-100, %.2f ms over the last 100 (ratio %.2f)\n",
-    firstFrameMs, lastFrameMs, firstFrameMs > 0.0 ? lastFrameMs / firstFrameMs : 0.0);
+  std::printf("  frame time: %.2f ms over frames 1-100, %.2f ms over frames %d-%d (the same "
+              "camera and settings; ratio %.2f)\n",
+    firstFrameMs, lastFrameMs, lastCycleStart + 1, lastCycleStart + 100,
+    firstFrameMs > 0.0 ? lastFrameMs / firstFrameMs : 0.0);
   const bool framesOk = worst <= limit;
   std::printf("  largest growth after frame 1000: %.1f%% (limit %.1f%%): %s\n", worst, limit,
     framesOk ? "ok" : "FAILED");
