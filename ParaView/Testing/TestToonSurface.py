@@ -53,19 +53,8 @@ def write_data():
 
 
 def make_view():
-    view = CreateRenderView()
-    view.ViewSize = SIZE
-    view.OrientationAxesVisibility = 0
-    view.UseColorPaletteForBackground = 0
-    view.Background = [1, 1, 1]
-    # One light from the upper left, beside the camera, instead of ParaView's light kit: the
-    # sphere then shows its whole light range, so every band is in the picture.
-    view.UseLight = 0
-    light = AddLight(view=view)
-    light.Coords = "Camera"
-    light.Position = [-1.0, 1.0, 0.4]
-    light.FocalPoint = [0.0, 0.0, 0.0]
-    return view
+    # The light from the upper left, beside the camera.
+    return tp.make_view(SIZE, (-1.0, 1.0, 0.4))
 
 
 def info(rep, name):

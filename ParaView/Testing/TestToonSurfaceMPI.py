@@ -70,16 +70,7 @@ def dilate(mask, steps):
 
 
 def make_view():
-    view = CreateRenderView()
-    view.ViewSize = SIZE
-    view.OrientationAxesVisibility = 0
-    view.UseColorPaletteForBackground = 0
-    view.Background = [1, 1, 1]
-    view.UseLight = 0
-    light = AddLight(view=view)
-    light.Coords = "Camera"
-    light.Position = [-1.0, 1.0, 1.5]
-    light.FocalPoint = [0.0, 0.0, 0.0]
+    view = tp.make_view(SIZE, (-1.0, 1.0, 1.5))
     view.CameraPosition = [0.9, 1.1, 1.9]
     view.CameraFocalPoint = [0.0, 0.0, 0.0]
     view.CameraViewUp = [0.0, 1.0, 0.0]

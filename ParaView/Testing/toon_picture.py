@@ -25,6 +25,25 @@ class CheckFailed(Exception):
     pass
 
 
+def make_view(size, light_position):
+    """A render view of `size` on white, without orientation axes, lit by one light fixed to
+    the camera at `light_position` instead of ParaView's light kit: a sphere then shows its
+    whole light range, so every band is in the picture."""
+    from paraview.simple import AddLight, CreateRenderView
+
+    view = CreateRenderView()
+    view.ViewSize = size
+    view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
+    view.Background = [1, 1, 1]
+    view.UseLight = 0
+    light = AddLight(view=view)
+    light.Coords = "Camera"
+    light.Position = list(light_position)
+    light.FocalPoint = [0.0, 0.0, 0.0]
+    return view
+
+
 def check(condition, message):
     print(("ok: " if condition else "FAILED: ") + message, flush=True)
     if not condition:
