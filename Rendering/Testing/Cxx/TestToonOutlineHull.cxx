@@ -29,6 +29,7 @@
 #include "vtkPlaneSource.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataAlgorithm.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
@@ -45,25 +46,6 @@
 namespace
 {
 using toonoutline::MakeShadedActor;
-
-// An L-shaped polygon in the xy plane, clockwise seen from +z.
-vtkSmartPointer<vtkPolyData> MakeLShape()
-{
-  const double corners[6][2] = {
-    { 0.0, 0.0 }, { 1.4, 0.0 }, { 1.4, 0.5 }, { 0.5, 0.5 }, { 0.5, 1.4 }, { 0.0, 1.4 }
-  };
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> polys;
-  polys->InsertNextCell(6);
-  for (int i = 5; i >= 0; --i)
-  {
-    polys->InsertCellPoint(points->InsertNextPoint(corners[i][0] - 0.7, corners[i][1] - 0.7, -0.3));
-  }
-  auto shape = vtkSmartPointer<vtkPolyData>::New();
-  shape->SetPoints(points);
-  shape->SetPolys(polys);
-  return shape;
-}
 }
 
 int TestToonOutlineHull(int argc, char* argv[])
@@ -73,35 +55,12 @@ int TestToonOutlineHull(int argc, char* argv[])
     return toontest::SkipReturnCode;
   }
 
-  auto cubeSource = toonoutline::MakeCubeSource(1.3);
-  vtkNew<vtkSuperquadricSource> torusSource;
-  torusSource->ToroidalOn();
-  torusSource->SetThetaRoundness(1.0);
-  torusSource->SetPhiRoundness(1.0);
-  torusSource->SetSize(1.0);
-  torusSource->SetThickness(0.4);
-  torusSource->SetThetaResolution(48);
-  torusSource->SetPhiResolution(24);
-  // Triangulated first: VTK's mapper draws a concave polygon as a fan, wrongly.
-  vtkNew<vtkTriangleFilter> lTriangles;
-  lTriangles->SetInputData(MakeLShape());
-  vtkNew<vtkLinearExtrusionFilter> lSource;
-  lSource->SetInputConnection(lTriangles->GetOutputPort());
-  lSource->SetExtrusionTypeToNormalExtrusion();
-  lSource->SetVector(0.0, 0.0, 1.0);
-  lSource->SetScaleFactor(0.6);
-  lSource->CappingOn();
-
-  auto cube = MakeShadedActor(cubeSource->GetOutputPort(), 0.9, 0.75, 0.2);
-  cube->SetPosition(-2.4, 0.0, 0.0);
-  cube->RotateX(25.0);
-  cube->RotateY(35.0);
-  auto torus = MakeShadedActor(torusSource->GetOutputPort(), 0.3, 0.8, 0.4);
-  torus->RotateX(25.0);
-  auto lShape = MakeShadedActor(lSource->GetOutputPort(), 0.3, 0.6, 0.9);
-  lShape->SetPosition(2.4, 0.0, 0.0);
-  lShape->RotateX(-30.0);
-  lShape->RotateY(30.0);
+  const toonoutline::Shapes shapes = toonoutline::HullShapes();
+  vtkActor* cube = shapes.Actors[0];
+  vtkActor* torus = shapes.Actors[1];
+  vtkActor* lShape = shapes.Actors[2];
+  vtkAlgorithm* cubeSource = shapes.Sources[0];
+  auto* lSource = vtkPolyDataAlgorithm::SafeDownCast(shapes.Sources[2]);
 
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 1.0, 1.0);

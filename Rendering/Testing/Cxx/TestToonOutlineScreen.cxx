@@ -41,100 +41,11 @@
 
 namespace
 {
+using toonoutline::HullShapes;
 using toonoutline::MakeShadedActor;
+using toonoutline::Shapes;
+using toonoutline::SilhouetteShapes;
 
-// An L-shaped polygon in the xy plane, as in TestToonOutlineHull.
-vtkSmartPointer<vtkPolyData> MakeLShape()
-{
-  const double corners[6][2] = {
-    { 0.0, 0.0 }, { 1.4, 0.0 }, { 1.4, 0.5 }, { 0.5, 0.5 }, { 0.5, 1.4 }, { 0.0, 1.4 }
-  };
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> polys;
-  polys->InsertNextCell(6);
-  for (int i = 5; i >= 0; --i)
-  {
-    polys->InsertCellPoint(points->InsertNextPoint(corners[i][0] - 0.7, corners[i][1] - 0.7, -0.3));
-  }
-  auto shape = vtkSmartPointer<vtkPolyData>::New();
-  shape->SetPoints(points);
-  shape->SetPolys(polys);
-  return shape;
-}
-
-// The three shapes of one test, placed left, middle and right.
-struct Shapes
-{
-  std::vector<vtkSmartPointer<vtkActor>> Actors;
-  std::vector<const char*> Names;
-  std::vector<vtkSmartPointer<vtkObject>> Sources;
-};
-
-Shapes SilhouetteShapes()
-{
-  Shapes shapes;
-  vtkNew<vtkCylinderSource> cylinderSource;
-  cylinderSource->SetRadius(0.8);
-  cylinderSource->SetHeight(1.5);
-  cylinderSource->SetResolution(24);
-  cylinderSource->CappingOn();
-  vtkNew<vtkSphereSource> sphereSource;
-  sphereSource->SetRadius(0.9);
-  sphereSource->SetThetaResolution(32);
-  sphereSource->SetPhiResolution(24);
-  sphereSource->SetStartTheta(40.0);
-  sphereSource->SetEndTheta(320.0);
-  auto cubeSource = toonoutline::MakeCubeSource(1.3);
-  auto cylinder = MakeShadedActor(cylinderSource->GetOutputPort(), 0.3, 0.6, 0.9);
-  cylinder->SetPosition(-2.3, 0.0, 0.0);
-  cylinder->RotateX(25.0);
-  auto sphere = MakeShadedActor(sphereSource->GetOutputPort(), 0.3, 0.8, 0.4);
-  sphere->RotateY(-60.0);
-  auto cube = MakeShadedActor(cubeSource->GetOutputPort(), 0.9, 0.75, 0.2);
-  cube->SetPosition(2.3, 0.0, 0.0);
-  cube->RotateX(25.0);
-  cube->RotateY(35.0);
-  shapes.Actors = { cylinder, sphere, cube };
-  shapes.Names = { "cylinder", "cut sphere", "cube" };
-  shapes.Sources = { cylinderSource.Get(), sphereSource.Get(), cubeSource.Get() };
-  return shapes;
-}
-
-Shapes HullShapes()
-{
-  Shapes shapes;
-  auto cubeSource = toonoutline::MakeCubeSource(1.3);
-  vtkNew<vtkSuperquadricSource> torusSource;
-  torusSource->ToroidalOn();
-  torusSource->SetThetaRoundness(1.0);
-  torusSource->SetPhiRoundness(1.0);
-  torusSource->SetSize(1.0);
-  torusSource->SetThickness(0.4);
-  torusSource->SetThetaResolution(48);
-  torusSource->SetPhiResolution(24);
-  vtkNew<vtkTriangleFilter> lTriangles;
-  lTriangles->SetInputData(MakeLShape());
-  vtkNew<vtkLinearExtrusionFilter> lSource;
-  lSource->SetInputConnection(lTriangles->GetOutputPort());
-  lSource->SetExtrusionTypeToNormalExtrusion();
-  lSource->SetVector(0.0, 0.0, 1.0);
-  lSource->SetScaleFactor(0.6);
-  lSource->CappingOn();
-  auto cube = MakeShadedActor(cubeSource->GetOutputPort(), 0.9, 0.75, 0.2);
-  cube->SetPosition(-2.4, 0.0, 0.0);
-  cube->RotateX(25.0);
-  cube->RotateY(35.0);
-  auto torus = MakeShadedActor(torusSource->GetOutputPort(), 0.3, 0.8, 0.4);
-  torus->RotateX(25.0);
-  auto lShape = MakeShadedActor(lSource->GetOutputPort(), 0.3, 0.6, 0.9);
-  lShape->SetPosition(2.4, 0.0, 0.0);
-  lShape->RotateX(-30.0);
-  lShape->RotateY(30.0);
-  shapes.Actors = { cube, torus, lShape };
-  shapes.Names = { "cube", "torus", "L-shape" };
-  shapes.Sources = { cubeSource.Get(), torusSource.Get(), lSource.Get(), lTriangles.Get() };
-  return shapes;
-}
 
 // The screen outline's look in these tests, as AddOutlines() sets the actors': K = 30, at
 // most 5 pixels, red.

@@ -79,28 +79,11 @@ int TestToonOutlineSilhouette(int argc, char* argv[])
     return toontest::SkipReturnCode;
   }
 
-  vtkNew<vtkCylinderSource> cylinderSource;
-  cylinderSource->SetRadius(0.8);
-  cylinderSource->SetHeight(1.5);
-  cylinderSource->SetResolution(24);
-  cylinderSource->CappingOn();
-  vtkNew<vtkSphereSource> sphereSource;
-  sphereSource->SetRadius(0.9);
-  sphereSource->SetThetaResolution(32);
-  sphereSource->SetPhiResolution(24);
-  sphereSource->SetStartTheta(40.0);
-  sphereSource->SetEndTheta(320.0);
-  auto cubeSource = toonoutline::MakeCubeSource(1.3);
-
-  auto cylinder = MakeShadedActor(cylinderSource->GetOutputPort(), 0.3, 0.6, 0.9);
-  cylinder->SetPosition(-2.3, 0.0, 0.0);
-  cylinder->RotateX(25.0);
-  auto sphere = MakeShadedActor(sphereSource->GetOutputPort(), 0.3, 0.8, 0.4);
-  sphere->RotateY(-60.0);
-  auto cube = MakeShadedActor(cubeSource->GetOutputPort(), 0.9, 0.75, 0.2);
-  cube->SetPosition(2.3, 0.0, 0.0);
-  cube->RotateX(25.0);
-  cube->RotateY(35.0);
+  const toonoutline::Shapes shapes = toonoutline::SilhouetteShapes();
+  vtkActor* cylinder = shapes.Actors[0];
+  vtkActor* sphere = shapes.Actors[1];
+  vtkActor* cube = shapes.Actors[2];
+  vtkAlgorithm* cylinderSource = shapes.Sources[0];
 
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 1.0, 1.0);

@@ -37,11 +37,16 @@
 #define vtkToonOutlineTestUtilities_h
 
 #include "vtkActor.h"
+#include "vtkAlgorithm.h"
 #include "vtkAlgorithmOutput.h"
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCubeSource.h"
+#include "vtkCylinderSource.h"
 #include "vtkDistanceBinnedToonPainter.h"
+#include "vtkLinearExtrusionFilter.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
@@ -49,9 +54,12 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkSphereSource.h"
+#include "vtkSuperquadricSource.h"
 #include "vtkToonEdgeExtractor.h"
 #include "vtkToonOutline.h"
 #include "vtkToonOutlineActor.h"
+#include "vtkTriangleFilter.h"
 #include "vtkUnsignedCharArray.h"
 
 #include "vtkToonTestUtilities.h"
@@ -332,6 +340,103 @@ inline vtkSmartPointer<vtkCubeSource> MakeCubeSource(double edge)
   cube->SetYLength(edge);
   cube->SetZLength(edge);
   return cube;
+}
+
+/// An L-shaped polygon in the xy plane: a concave outline for the hull tests.
+inline vtkSmartPointer<vtkPolyData> MakeLShape()
+{
+  const double corners[6][2] = {
+    { 0.0, 0.0 }, { 1.4, 0.0 }, { 1.4, 0.5 }, { 0.5, 0.5 }, { 0.5, 1.4 }, { 0.0, 1.4 }
+  };
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> polys;
+  polys->InsertNextCell(6);
+  for (int i = 5; i >= 0; --i)
+  {
+    polys->InsertCellPoint(points->InsertNextPoint(corners[i][0] - 0.7, corners[i][1] - 0.7, -0.3));
+  }
+  auto shape = vtkSmartPointer<vtkPolyData>::New();
+  shape->SetPoints(points);
+  shape->SetPolys(polys);
+  return shape;
+}
+
+/// The three shapes of one outline test, placed left, middle and right, with their sources.
+struct Shapes
+{
+  std::vector<vtkSmartPointer<vtkActor>> Actors;
+  std::vector<const char*> Names;
+  std::vector<vtkSmartPointer<vtkAlgorithm>> Sources;
+};
+
+/// The silhouette tests' shapes: a capped cylinder (sharp creases), a cut sphere (open
+/// borders) and a cube.
+inline Shapes SilhouetteShapes()
+{
+  Shapes shapes;
+  vtkNew<vtkCylinderSource> cylinderSource;
+  cylinderSource->SetRadius(0.8);
+  cylinderSource->SetHeight(1.5);
+  cylinderSource->SetResolution(24);
+  cylinderSource->CappingOn();
+  vtkNew<vtkSphereSource> sphereSource;
+  sphereSource->SetRadius(0.9);
+  sphereSource->SetThetaResolution(32);
+  sphereSource->SetPhiResolution(24);
+  sphereSource->SetStartTheta(40.0);
+  sphereSource->SetEndTheta(320.0);
+  auto cubeSource = MakeCubeSource(1.3);
+  auto cylinder = MakeShadedActor(cylinderSource->GetOutputPort(), 0.3, 0.6, 0.9);
+  cylinder->SetPosition(-2.3, 0.0, 0.0);
+  cylinder->RotateX(25.0);
+  auto sphere = MakeShadedActor(sphereSource->GetOutputPort(), 0.3, 0.8, 0.4);
+  sphere->RotateY(-60.0);
+  auto cube = MakeShadedActor(cubeSource->GetOutputPort(), 0.9, 0.75, 0.2);
+  cube->SetPosition(2.3, 0.0, 0.0);
+  cube->RotateX(25.0);
+  cube->RotateY(35.0);
+  shapes.Actors = { cylinder, sphere, cube };
+  shapes.Names = { "cylinder", "cut sphere", "cube" };
+  shapes.Sources = { cylinderSource.Get(), sphereSource.Get(), cubeSource.Get() };
+  return shapes;
+}
+
+/// The hull tests' shapes: a cube, a torus and an extruded L (concave).
+inline Shapes HullShapes()
+{
+  Shapes shapes;
+  auto cubeSource = MakeCubeSource(1.3);
+  vtkNew<vtkSuperquadricSource> torusSource;
+  torusSource->ToroidalOn();
+  torusSource->SetThetaRoundness(1.0);
+  torusSource->SetPhiRoundness(1.0);
+  torusSource->SetSize(1.0);
+  torusSource->SetThickness(0.4);
+  torusSource->SetThetaResolution(48);
+  torusSource->SetPhiResolution(24);
+  vtkNew<vtkTriangleFilter> lTriangles;
+  // Triangulated first: VTK's mapper draws a concave polygon as a fan, wrongly.
+  lTriangles->SetInputData(MakeLShape());
+  vtkNew<vtkLinearExtrusionFilter> lSource;
+  lSource->SetInputConnection(lTriangles->GetOutputPort());
+  lSource->SetExtrusionTypeToNormalExtrusion();
+  lSource->SetVector(0.0, 0.0, 1.0);
+  lSource->SetScaleFactor(0.6);
+  lSource->CappingOn();
+  auto cube = MakeShadedActor(cubeSource->GetOutputPort(), 0.9, 0.75, 0.2);
+  cube->SetPosition(-2.4, 0.0, 0.0);
+  cube->RotateX(25.0);
+  cube->RotateY(35.0);
+  auto torus = MakeShadedActor(torusSource->GetOutputPort(), 0.3, 0.8, 0.4);
+  torus->RotateX(25.0);
+  auto lShape = MakeShadedActor(lSource->GetOutputPort(), 0.3, 0.6, 0.9);
+  lShape->SetPosition(2.4, 0.0, 0.0);
+  lShape->RotateX(-30.0);
+  lShape->RotateY(30.0);
+  shapes.Actors = { cube, torus, lShape };
+  shapes.Names = { "cube", "torus", "L-shape" };
+  shapes.Sources = { cubeSource.Get(), torusSource.Get(), lSource.Get(), lTriangles.Get() };
+  return shapes;
 }
 
 /// toontest::MakeWindow() (offscreen, no multisampling) showing `renderer`.
