@@ -26,6 +26,11 @@ toonvtk_plugin_test(ToonVTK.pvbatch
   "${CMAKE_CURRENT_SOURCE_DIR}/TestToonSurface.py"
   "$<TARGET_FILE:ToonVTK>" "${toonvtk_baselines}" "${toonvtk_test_output}")
 
+toonvtk_plugin_test(ToonVTK.pvbatch.ToonRenderView
+  "${toonvtk_run_x}" "${TOONVTK_PVBATCH}"
+  "${CMAKE_CURRENT_SOURCE_DIR}/TestToonRenderView.py"
+  "$<TARGET_FILE:ToonVTK>" "${toonvtk_baselines}" "${toonvtk_test_output}")
+
 toonvtk_plugin_test(ToonVTK.pvbatch.BadInput
   "${toonvtk_run_x}" "${TOONVTK_PVBATCH}"
   "${CMAKE_CURRENT_SOURCE_DIR}/TestToonSurfaceBadInput.py"
@@ -64,6 +69,22 @@ if (TOONVTK_MPIRUN)
     --reference "${toonvtk_mpi_reference}" --no-global --expect-seams)
   toonvtk_mpi_test(control.NoGhostCells 2 mpi-2-no-ghost-cells
     --reference "${toonvtk_mpi_reference}" --no-ghosts --expect-lines)
+  # The Toon Render View's screen outline (Outline Kind Screen), which ParaView runs on the
+  # composited picture: 2 and 3 ranks against the 1-rank picture, no ink along the cuts;
+  # the control inks each rank's picture before compositing and must find ink there.
+  set(toonvtk_mpi_screen_reference "${toonvtk_mpi_output}/ToonRenderViewMPI.png")
+  toonvtk_mpi_test(screen.1rank 1 ToonRenderViewMPI --screen --baseline "${toonvtk_baselines}")
+  set_tests_properties(ToonVTK.mpi.screen.1rank PROPERTIES
+    FIXTURES_SETUP toonvtk_mpi_screen_reference)
+  toonvtk_mpi_test(screen.2ranks 2 mpi-screen-2 --screen
+    --reference "${toonvtk_mpi_screen_reference}")
+  toonvtk_mpi_test(screen.3ranks 3 mpi-screen-3 --screen
+    --reference "${toonvtk_mpi_screen_reference}")
+  toonvtk_mpi_test(screen.control.PerRankPass 2 mpi-screen-2-per-rank --screen
+    --per-rank-screen --reference "${toonvtk_mpi_screen_reference}" --expect-lines)
+  set_tests_properties(ToonVTK.mpi.screen.2ranks ToonVTK.mpi.screen.3ranks
+    ToonVTK.mpi.screen.control.PerRankPass PROPERTIES
+    FIXTURES_REQUIRED toonvtk_mpi_screen_reference)
   set(toonvtk_mpi_tests ToonVTK.mpi.2ranks ToonVTK.mpi.3ranks
     ToonVTK.mpi.control.PerPieceDistances ToonVTK.mpi.control.NoGhostCells)
   if (TOONVTK_PVSERVER AND TOONVTK_PYTHON3)

@@ -4,8 +4,9 @@
 
 pvbatch TestToonSurfaceBadInput.py PLUGIN OUTPUT_DIR
 
-Unknown property values, a points-only data set and an empty data set each give one clear
-message in ParaView's output (VTK's output window, collected here), nothing crashes, and
+Unknown property values, Outline Kind Screen in an ordinary render view (the screen
+outline is the Toon Render View's), a points-only data set and an empty data set each give
+one clear message in ParaView's output (VTK's output window, collected here), nothing crashes, and
 the view still renders: a sphere shown next to them keeps its bands and outline.
 """
 import os
@@ -13,6 +14,8 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import toon_picture as tp  # noqa: E402
+
+import numpy as np  # noqa: E402
 
 from paraview.simple import *  # noqa: E402,F401,F403
 from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkPoints, vtkStringOutputWindow  # noqa: E402
@@ -103,19 +106,37 @@ def main():
     text = new_messages()
     tp.check("unknown band mapping 7; use 0 (K/d), 1 (linear) or 2 (log)" in text,
              "band mapping 7: the message names the valid values")
-    tp.check("unknown outline kind 9; use 0 (none), 1 (silhouette) or 2 (hull)" in text,
+    tp.check("unknown outline kind 9; use 0 (none), 1 (silhouette), 2 (hull) or 3 (screen)" in text,
              "outline kind 9: the message names the valid values")
     tp.check("Band K must be a positive number, not -1" in text, "Band K -1 is refused by name")
     tp.check("Minimum Bands 100 is outside [1, 64]; using 64" in text,
              "Minimum Bands 100 is clamped, with a message")
-    # Screen (3) is the library's renderer-wide pass, not a representation's outline.
-    rep.GetProperty("OutlineKind").SetData(3)
-    rep.UpdateVTKObjects()
+    # Screen, chosen from the menu in an ordinary render view: the pass is the Toon Render
+    # View's, so no outline is drawn, with one warning naming that view, and nothing else
+    # breaks.
+    rep.OutlineKind = "None"
+    Render(view)
+    path = os.path.join(OUTPUT, "ToonSurfaceNoOutline.png")
+    SaveScreenshot(path, view, ImageResolution=[400, 300])
+    no_outline = tp.read_png(path)
+    new_messages()
+    rep.OutlineKind = "Screen"
+    Render(view)
     Render(view)
     text = new_messages()
-    tp.check("outline kind 3 (screen) is a pass of the whole view" in text and
-             "The outline stays silhouette." in text,
-             "outline kind 3 (the library's screen kind) is refused by the representation")
+    warnings = [line for line in text.splitlines() if "Outline Kind Screen" in line]
+    tp.check(len(warnings) == 1 and "Toon Render View" in warnings[0],
+             "Screen in an ordinary render view: one warning naming the Toon Render View (%d)"
+             % len(warnings))
+    tp.check(info(rep, "ToonOutlineWidth") == 0, "Screen in an ordinary render view: no outline")
+    path = os.path.join(OUTPUT, "ToonSurfaceScreenInRenderView.png")
+    SaveScreenshot(path, view, ImageResolution=[400, 300])
+    pixels = tp.read_png(path)
+    changed = int(np.any(pixels != no_outline, axis=2).sum())
+    tp.check(changed == 0, "Screen in an ordinary render view: the picture is Outline Kind "
+             "None's (%d pixels differ)" % changed)
+    tp.check(info(rep, "ToonBandCount") >= 2, "Screen in an ordinary render view: still banded")
+    rep.OutlineKind = "Silhouette"
     rep.MinimumBands = 2
     rep.BandK = 10.5
     Render(view)

@@ -24,6 +24,13 @@ the object, two pieces meet.
                    of the pixels differ), or
 --expect-lines     must find outline pixels along the piece boundaries (more than 5% of
                    the boundary pixels)
+--screen           Outline Kind Screen in a Toon Render View: the view's screen-space pass,
+                   run by ParaView on the composited picture; with --reference, not one ink
+                   pixel may lie along the piece boundaries where the 1-rank picture has
+                   none (within a pixel)
+--per-rank-screen  with --screen, ToonScreenOutlineAfterCompositing off (each rank inks its
+                   own picture before compositing); a control: with --expect-lines, ink
+                   must be found along the piece boundaries (more than 5% of them)
 """
 import argparse
 import json
@@ -49,6 +56,8 @@ parser.add_argument("--no-global", action="store_true")
 parser.add_argument("--no-ghosts", action="store_true")
 parser.add_argument("--expect-seams", action="store_true")
 parser.add_argument("--expect-lines", action="store_true")
+parser.add_argument("--screen", action="store_true")
+parser.add_argument("--per-rank-screen", action="store_true")
 args = parser.parse_args()
 
 SIZE = [480, 400]
@@ -63,14 +72,12 @@ BOUNDARY_LINE_FRACTION = 0.005
 CONTROL_LINE_FRACTION = 0.05
 
 
-def dilate(mask, steps):
-    for _ in range(steps):
-        mask = mask | tp._touching(mask)
-    return mask
+dilate = tp.dilate
 
 
 def make_view():
-    view = tp.make_view(SIZE, (-1.0, 1.0, 1.5))
+    view = tp.make_view(SIZE, (-1.0, 1.0, 1.5),
+                        "ToonRenderView" if args.screen else "RenderView")
     view.CameraPosition = [0.9, 1.1, 1.9]
     view.CameraFocalPoint = [0.0, 0.0, 0.0]
     view.CameraViewUp = [0.0, 1.0, 0.0]
@@ -138,7 +145,9 @@ def main():
     rep.ColorArrayName = ["POINTS", ""]
     rep.DiffuseColor = ORANGE
     rep.AmbientColor = ORANGE
-    rep.OutlineKind = "Silhouette"
+    rep.OutlineKind = "Screen" if args.screen else "Silhouette"
+    if args.per_rank_screen:
+        view.ToonScreenOutlineAfterCompositing = 0
     rep.ToonGlobalDistances = 0 if args.no_global else 1
     rep.ToonGhostCellOutline = 0 if args.no_ghosts else 1
     path, pixels = screenshot(view, args.name + ".png")
@@ -147,6 +156,10 @@ def main():
     scene = info(rep, "ToonSceneSize")
     print("%s: %d bands, outline %.2f px, scene size %.3f (rank 0)"
           % (args.name, bands, width, scene), flush=True)
+    if args.screen:
+        view.SMProxy.UpdatePropertyInformation()
+        active = view.SMProxy.GetProperty("ToonScreenOutlineActive").GetElement(0)
+        tp.check(active == 1, "%s: the Toon Render View inks the screen outline" % args.name)
 
     # The pieces, one flat colour each.
     Hide(split, view)
@@ -197,6 +210,19 @@ def main():
         print("%s: %.3f%% of the pixels differ from the 1-rank picture; %.2f%% of the %d "
               "piece-boundary pixels are outline that the 1-rank picture lacks"
               % (args.name, 100 * fraction, 100 * on_boundary, boundary.sum()), flush=True)
+        if args.screen:
+            # Ink: black, or black blended by ParaView's FXAA with what is beside it.
+            ink = tp.outline_mask(pixels, (0, 0, 0), WHITE, 0.25) & ~dilate(
+                tp.outline_mask(reference, (0, 0, 0), WHITE, 0.25), 1)
+            seam_ink = int((ink & boundary).sum())
+            if args.expect_lines:
+                tp.check(seam_ink > CONTROL_LINE_FRACTION * boundary.sum(),
+                         "control %s: each rank inking its own picture puts ink along the "
+                         "piece boundaries (%d of %d pixels)"
+                         % (args.name, seam_ink, boundary.sum()))
+                return
+            tp.check(seam_ink == 0, "%s: no ink along the piece boundaries inside the object "
+                     "(%d ink pixels there that the 1-rank picture lacks)" % (args.name, seam_ink))
         if args.expect_seams:
             tp.check(fraction > tp.DIFFERING_FRACTION,
                      "control %s: per-piece distances give a picture that differs (%.3f%% > "

@@ -25,13 +25,14 @@ class CheckFailed(Exception):
     pass
 
 
-def make_view(size, light_position):
+def make_view(size, light_position, view_type="RenderView"):
     """A render view of `size` on white, without orientation axes, lit by one light fixed to
     the camera at `light_position` instead of ParaView's light kit: a sphere then shows its
-    whole light range, so every band is in the picture."""
-    from paraview.simple import AddLight, CreateRenderView
+    whole light range, so every band is in the picture. `view_type` is the view proxy's name
+    (the plugin's "ToonRenderView" is a render view too)."""
+    from paraview.simple import AddLight, CreateView
 
-    view = CreateRenderView()
+    view = CreateView(view_type)
     view.ViewSize = size
     view.OrientationAxesVisibility = 0
     view.UseColorPaletteForBackground = 0
@@ -125,6 +126,28 @@ def shade_levels(pixels, mask, tolerance=6):
             sizes.append(counts[i])
     return [tuple(int(x) for x in c) for c, n in zip(centres, sizes)
             if n >= LEVEL_FRACTION * len(colours)]
+
+
+def ink_mask(pixels, colour):
+    """Pixels of exactly one colour (within 2 in every channel): the screen outline's lines,
+    which are opaque and not antialiased."""
+    return np.all(np.abs(pixels - np.array(colour)) <= 2, axis=2)
+
+
+def dilate(mask, steps):
+    """The mask grown by `steps` pixels (4-neighbours, once per step)."""
+    for _ in range(steps):
+        mask = mask | _touching(mask)
+    return mask
+
+
+def contour_coverage(object_mask, ink, radius=2):
+    """(covered, contour): how many of the object's pixels next to a pixel outside it have an
+    ink pixel at most `radius` pixels away, and how many there are (the C++ outline tests'
+    Coverage() check)."""
+    contour = object_mask & _touching(~object_mask)
+    covered = contour & dilate(ink, radius)
+    return int(covered.sum()), int(contour.sum())
 
 
 def _touching(mask):

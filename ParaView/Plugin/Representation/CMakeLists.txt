@@ -1,7 +1,8 @@
 # SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
 # SPDX-License-Identifier: BSD-3-Clause
 vtk_module_add_module(ToonVTK::ParaViewToon
-  CLASSES vtkToonSurfaceRepresentation)
+  CLASSES vtkToonRenderView vtkToonSurfaceRepresentation
+  PRIVATE_HEADERS vtkToonPropertyChecks.h)
 
 paraview_add_server_manager_xmls(
-  XMLS ToonSurfaceRepresentation.xml)
+  XMLS ToonRenderView.xml ToonSurfaceRepresentation.xml)

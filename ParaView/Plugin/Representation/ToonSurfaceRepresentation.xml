@@ -118,12 +118,16 @@
         <EnumerationDomain name="enum">
           <Entry value="1" text="Silhouette"/>
           <Entry value="2" text="Hull"/>
+          <Entry value="3" text="Screen"/>
           <Entry value="0" text="None"/>
         </EnumerationDomain>
         <Documentation>
           Silhouette: lines where the surface turns away from the camera, and on creases and
           borders. Hull: an inverted hull grown on screen around the surface (closed
-          surfaces). None: no outline.
+          surfaces). Screen: the Toon Render View's screen-space outline, found in the
+          rendered depth picture; being screen-space, it inks everything visible in the
+          view, with the view's Screen Outline settings. In another view Screen draws no
+          outline (with a warning). None: no outline.
         </Documentation>
       </IntVectorProperty>
 

@@ -24,6 +24,8 @@
 #include "vtkToonDistanceReference.h"
 #include "vtkToonOutline.h"
 #include "vtkToonOutlineActor.h"
+#include "vtkToonPropertyChecks.h"
+#include "vtkToonRenderView.h"
 #include "vtkToonPolyDataSilhouetteExtractor.h"
 #include "vtkToonSilhouetteActor.h"
 #include "vtkToonSurfaceFilter.h"
@@ -199,6 +201,8 @@ vtkDistanceBinnedToonPainter* vtkToonSurfaceRepresentation::GetPainter()
 //------------------------------------------------------------------------------
 bool vtkToonSurfaceRepresentation::AddToView(vtkView* view)
 {
+  this->View = view;
+  this->WarnedAboutScreen = false;
   if (auto* rview = vtkPVRenderView::SafeDownCast(view))
   {
     this->Renderer = rview->GetRenderer();
@@ -222,6 +226,10 @@ bool vtkToonSurfaceRepresentation::RemoveFromView(vtkView* view)
     }
     this->Renderer = nullptr;
   }
+  if (view == this->View)
+  {
+    this->View = nullptr;
+  }
   return this->Superclass::RemoveFromView(view);
 }
 
@@ -240,6 +248,7 @@ int vtkToonSurfaceRepresentation::ProcessViewRequest(
     // the same order (the view's own reduction of the bounds follows it), also a rank whose
     // piece is empty: the one place where a collective reduction is safe.
     this->ReduceBounds();
+    this->WarnIfScreenUnavailable();
   }
   else if (request_type == vtkPVView::REQUEST_RENDER())
   {
@@ -519,33 +528,17 @@ void vtkToonSurfaceRepresentation::SetBandMappingMode(int mode)
 
 namespace
 {
-// A positive finite distance setting, or a warning and the old value.
+constexpr const char* Owner = "Toon Surface";
+
 bool CheckPositive(vtkObject* self, const char* name, double value)
 {
-  if (std::isfinite(value) && value > 0.0)
-  {
-    return true;
-  }
-  std::ostringstream message;
-  message << "Toon Surface: " << name << " must be a positive number, not " << value
-          << "; the old value stays.";
-  vtkGenericWarningMacro(<< self->GetClassName() << " (" << self << "): " << message.str());
-  return false;
+  return toonparaview::CheckPositive(self, Owner, name, value);
 }
 
-// value clamped to [low, high], with a warning when it was outside.
 template <typename T>
 T Clamp(vtkObject* self, const char* name, T value, T low, T high)
 {
-  if (value >= low && value <= high)
-  {
-    return value;
-  }
-  const T clamped = std::min(std::max(value, low), high);
-  vtkGenericWarningMacro(<< self->GetClassName() << " (" << self << "): Toon Surface: " << name
-                         << " " << value << " is outside [" << low << ", " << high
-                         << "]; using " << clamped << ".");
-  return clamped;
+  return toonparaview::Clamp(self, Owner, name, value, low, high);
 }
 }
 
@@ -625,29 +618,40 @@ void vtkToonSurfaceRepresentation::SetSmoothTransitions(int smooth)
 //------------------------------------------------------------------------------
 void vtkToonSurfaceRepresentation::SetOutlineKind(int kind)
 {
-  // vtkToonOutline::Screen is a pass of the whole renderer, which the view owns, not an
-  // actor of this representation (see the header).
-  if (kind == vtkToonOutline::Screen)
-  {
-    vtkWarningMacro("Toon Surface: outline kind 3 (screen) is a pass of the whole view, not an "
-                    "outline of one representation; use 0 (none), 1 (silhouette) or 2 (hull). "
-                    "The outline stays "
-      << vtkToonOutline::GetKindAsString(this->OutlineKind) << ".");
-    return;
-  }
   if (!vtkToonOutline::GetKindAsString(kind))
   {
     vtkWarningMacro("Toon Surface: unknown outline kind "
-      << kind << "; use 0 (none), 1 (silhouette) or 2 (hull). The outline stays "
+      << kind << "; use 0 (none), 1 (silhouette), 2 (hull) or 3 (screen). The outline stays "
       << vtkToonOutline::GetKindAsString(this->OutlineKind) << ".");
     return;
   }
   if (kind != this->OutlineKind)
   {
     this->OutlineKind = kind;
+    this->WarnedAboutScreen = false;
     this->UpdateOutline();
     this->Modified();
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSurfaceRepresentation::WarnIfScreenUnavailable()
+{
+  // The screen kind is a pass of the whole view, which only a Toon Render View installs
+  // (vtkToonRenderView reads OutlineKind from its visible representations). Called in
+  // REQUEST_UPDATE, which only a visible representation gets; one warning per kind change
+  // or view change, on the first rank.
+  if (this->OutlineKind != vtkToonOutline::Screen || !this->View ||
+    vtkToonRenderView::SafeDownCast(this->View) || this->WarnedAboutScreen || !IsFirstRank())
+  {
+    return;
+  }
+  this->WarnedAboutScreen = true;
+  vtkWarningMacro("Toon Surface: Outline Kind Screen is drawn by a Toon Render View (a "
+                  "screen-space pass over the whole view); this view is a "
+    << this->View->GetClassName()
+    << ", so no outline is drawn. Show the data in a Toon Render View (proxy ToonRenderView)"
+       " or pick Silhouette or Hull.");
 }
 
 //------------------------------------------------------------------------------

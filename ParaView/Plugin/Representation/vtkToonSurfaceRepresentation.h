@@ -61,6 +61,7 @@ class vtkToonDistanceMapping;
 class vtkToonDistanceReference;
 class vtkToonOutlineActor;
 class vtkToonSurfaceFilter;
+class vtkView;
 
 class TOONVTKPARAVIEWTOON_EXPORT vtkToonSurfaceRepresentation
   : public vtkGeometryRepresentationWithFaces
@@ -120,9 +121,12 @@ public:
 
   ///@{
   /**
-   * The outline: vtkToonOutline::Silhouette (1, the default), Hull (2) or None (0). Other
-   * values are refused with a warning, Screen (3) among them: it is a pass of the whole
-   * renderer, which the view owns, not an outline of one representation.
+   * The outline: vtkToonOutline::Silhouette (1, the default), Hull (2), Screen (3) or None
+   * (0); other values are refused with a warning. Screen draws no actor: it asks the view
+   * for its screen-space outline pass, which a vtkToonRenderView ("Toon Render View")
+   * installs while a visible representation asks for it. That pass inks everything visible
+   * in the view, not only this representation, with the view's outline settings. In any
+   * other view Screen draws no outline and warns once, naming the Toon Render View.
    */
   void SetOutlineKind(int kind);
   int GetOutlineKind() const { return this->OutlineKind; }
@@ -204,6 +208,8 @@ private:
   void ReduceBounds();
   void UpdateDistanceMappings();
   void UpdateOutline();
+  // OutlineKind Screen in a view that is not a Toon Render View: one warning.
+  void WarnIfScreenUnavailable();
 
   vtkNew<vtkDistanceBinnedToonPainter> Painter;
   vtkNew<vtkToonDistanceMapping> WidthMapping;
@@ -211,6 +217,8 @@ private:
   vtkNew<vtkToonSurfaceFilter> TopologyFilter;
   vtkSmartPointer<vtkToonOutlineActor> Outline;
   vtkWeakPointer<vtkRenderer> Renderer;
+  vtkWeakPointer<vtkView> View;
+  bool WarnedAboutScreen = false;
   vtkWeakPointer<vtkDataObject> RenderedData;
   vtkMTimeType RenderedDataTime = 0;
   // This rank's piece with a layer of ghost cells, which the outline is computed on; null on
