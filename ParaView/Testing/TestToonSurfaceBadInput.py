@@ -137,6 +137,25 @@ def main():
              "None's (%d pixels differ)" % changed)
     tp.check(info(rep, "ToonBandCount") >= 2, "Screen in an ordinary render view: still banded")
     rep.OutlineKind = "Silhouette"
+
+    # The Toon Render View's own settings, set out of range from Python.
+    toon_view = CreateView("ToonRenderView")
+    toon_view.ViewSize = [200, 150]
+    toon_view.ScreenOutlineWidthK = -1.0
+    toon_view.ScreenOutlineMaximumWidth = 100.0
+    toon_view.GetProperty("ScreenOutlineWidthMapping").SetData(5)
+    toon_view.UpdateVTKObjects()
+    Show(sphere, toon_view)
+    Render(toon_view)
+    text = new_messages()
+    tp.check("Toon Render View: Screen Outline Width K must be a positive number, not -1" in text,
+             "Toon Render View: Width K -1 is refused by name")
+    tp.check("Toon Render View: Screen Outline Maximum Width 100 is outside [1, 64]; using 64"
+             in text, "Toon Render View: Maximum Width 100 is clamped, with a message")
+    tp.check("unknown screen outline width mapping 5; use 0 (K/d), 1 (linear) or 2 (log)" in text,
+             "Toon Render View: width mapping 5: the message names the valid values")
+    Delete(toon_view)
+    SetActiveView(view)
     rep.MinimumBands = 2
     rep.BandK = 10.5
     Render(view)

@@ -44,8 +44,6 @@ constexpr double HighestWidth = vtkToonOutlineActor::HighestWidth;
 constexpr double DefaultWidthK = 5.0;
 constexpr double DefaultNear = 1.5;
 constexpr double DefaultFar = 4.5;
-constexpr double DefaultMinimumWidth = 1.0;
-constexpr double DefaultMaximumWidth = 4.0;
 }
 
 //------------------------------------------------------------------------------
@@ -56,8 +54,7 @@ vtkToonRenderView::vtkToonRenderView()
   mapping->SetK(DefaultWidthK);
   mapping->SetNearDistance(DefaultNear);
   mapping->SetFarDistance(DefaultFar);
-  mapping->SetRange(DefaultMinimumWidth, DefaultMaximumWidth);
-  this->Pass->SetMaximumWidth(DefaultMaximumWidth);
+  this->UpdateWidths();
   this->Pass->GetDistanceReference()->SetUnitToSceneSize();
 }
 
@@ -220,22 +217,26 @@ void vtkToonRenderView::SetScreenOutlineFar(double d)
 //------------------------------------------------------------------------------
 void vtkToonRenderView::SetScreenOutlineMinimumWidth(double width)
 {
-  vtkToonDistanceMapping* mapping = this->Pass->GetWidthMapping();
-  const double minimum = toonparaview::Clamp(
+  this->MinimumWidth = toonparaview::Clamp(
     this, Owner, "Screen Outline Minimum Width", width, LowestWidth, HighestWidth);
-  mapping->SetRange(minimum, std::max(minimum, this->Pass->GetMaximumWidth()));
+  this->UpdateWidths();
 }
 
 //------------------------------------------------------------------------------
 void vtkToonRenderView::SetScreenOutlineMaximumWidth(double width)
 {
+  this->MaximumWidth = toonparaview::Clamp(
+    this, Owner, "Screen Outline Maximum Width", width, LowestWidth, HighestWidth);
+  this->UpdateWidths();
+}
+
+//------------------------------------------------------------------------------
+void vtkToonRenderView::UpdateWidths()
+{
   // The mapping's maximum and the pass's MaximumWidth (which bounds its cost) are the same
   // setting here; below the minimum it counts as the minimum.
-  vtkToonDistanceMapping* mapping = this->Pass->GetWidthMapping();
-  const double maximum = std::max(mapping->GetMinimum(),
-    toonparaview::Clamp(
-      this, Owner, "Screen Outline Maximum Width", width, LowestWidth, HighestWidth));
-  mapping->SetRange(mapping->GetMinimum(), maximum);
+  const double maximum = std::max(this->MinimumWidth, this->MaximumWidth);
+  this->Pass->GetWidthMapping()->SetRange(this->MinimumWidth, maximum);
   this->Pass->SetMaximumWidth(maximum);
 }
 
@@ -273,6 +274,8 @@ void vtkToonRenderView::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ScreenOutline: " << this->ScreenOutline << "\n";
   os << indent << "ScreenOutlineActive: " << this->ScreenOutlineActive << "\n";
   os << indent << "WorldUnits: " << this->WorldUnits << "\n";
+  os << indent << "MinimumWidth: " << this->MinimumWidth << "\n";
+  os << indent << "MaximumWidth: " << this->MaximumWidth << "\n";
   os << indent << "AfterCompositing: " << this->AfterCompositing << "\n";
   os << indent << "Pass:\n";
   this->Pass->PrintSelf(os, indent.GetNextIndent());

@@ -146,12 +146,16 @@ private:
 
   bool IsScreenOutlineWanted();
   void UpdateScreenOutline();
+  // MinimumWidth and MaximumWidth into the pass's mapping and MaximumWidth.
+  void UpdateWidths();
 
   vtkNew<vtkToonScreenOutlinePass> Pass;
   bool ScreenOutline = false;
   bool AfterCompositing = true;
   bool ScreenOutlineActive = false;
   bool WorldUnits = false;
+  double MinimumWidth = 1.0;
+  double MaximumWidth = 4.0;
 };
 
 #endif
