@@ -32,5 +32,13 @@ def main():
              "GUI: outline %.2f px wide, %d of %d edge pixels are outline"
              % (result["outlineWidth"], ringed, boundary))
 
+    # The Toon Render View made in the GUI, with Outline Kind Screen.
+    screen = tp.read_png(os.path.join(OUTPUT, "ToonRenderViewGui.png"))
+    sphere = ~tp.background_mask(screen, WHITE)
+    covered, contour = tp.contour_coverage(sphere, tp.outline_mask(screen, (0, 0, 0), WHITE, 0.5))
+    tp.check(result["screenOutlineActive"] == 1 and covered >= 0.95 * contour,
+             "GUI Toon Render View: the screen outline inks %d of the sphere's %d contour "
+             "pixels" % (covered, contour))
+
 
 tp.run(main)

@@ -11,7 +11,7 @@ plugin_dir=$2
 here=$3
 out=$4
 mkdir -p "$out"
-rm -f "$out/ToonSurfaceGui.png" "$out/gui.json"
+rm -f "$out/ToonSurfaceGui.png" "$out/ToonRenderViewGui.png" "$out/gui.json"
 status=0
 PV_PLUGIN_PATH="$plugin_dir" TOONVTK_GUI_OUTPUT="$out" \
   timeout 300 "$paraview" --dr --script="$here/ToonSurfaceGuiStartup.py" --exit \
