@@ -12,7 +12,8 @@ against a picture of the same scene without outline:
 - the contours of both objects are inked (at least 95% of each object's contour pixels
   have ink within 2 pixels): being screen-space, the pass inks the box too;
 - no ink inside the smooth sphere (farther from its contour than the widest line);
-- the view's outline colour is used; and the picture matches the committed baseline.
+- the view's outline colour is used; selection works with the pass on; and the picture
+  matches the committed baseline.
 """
 import os
 import sys
@@ -102,6 +103,20 @@ def main():
     tp.check(interior.sum() > 3000 and inside_ink == 0,
              "no ink inside the smooth sphere (%d ink pixels in its %d interior pixels)"
              % (inside_ink, interior.sum()))
+
+    # Selection in the view with the pass on (ParaView takes the image-processing pass out
+    # while it renders the ids, and the view leaves it out until the selection is done).
+    SetActiveView(view)
+    SetActiveSource(sphere)
+    SelectSurfaceCells(Rectangle=[150, 100, 200, 200], View=view)
+    extract = ExtractSelection(Input=sphere)
+    extract.UpdatePipeline()
+    cells = extract.GetDataInformation().GetNumberOfCells()
+    Render(view)
+    tp.check(cells > 0 and active(view) == 1,
+             "surface cell selection in the Toon Render View picks %d cells, and the pass is "
+             "on again after it" % cells)
+    ClearSelection(sphere)
 
     # The view's colour.
     view.ScreenOutlineColor = [1.0, 0.0, 0.0]
