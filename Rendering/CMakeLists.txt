@@ -12,7 +12,8 @@ set(classes
   vtkToonPolyDataSilhouetteExtractor
   vtkToonRenderEnvironment
   vtkToonScreenOutlinePass
-  vtkToonSilhouetteActor)
+  vtkToonSilhouetteActor
+  vtkToonStrokeFilter)
 
 set(private_classes
   vtkToonHullPass

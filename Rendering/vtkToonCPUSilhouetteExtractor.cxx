@@ -5,12 +5,15 @@
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolygon.h"
@@ -47,6 +50,17 @@ namespace
 // A polygon whose area vector is shorter than this fraction of its longest edge squared
 // has no usable normal for the crease test (vtkToonPolyDataSilhouetteExtractor's rule).
 constexpr double DegenerateAreaRatio = 1e-10;
+
+// The smooth silhouette of one view: its points (the zeros of n . v on the edges), their
+// interpolated normals, and its segments, each between two of those points, with the
+// direction that is outside the object on screen.
+struct SmoothLines
+{
+  std::vector<glm::dvec3> Points;
+  std::vector<glm::dvec3> Normals;
+  std::vector<std::array<vtkIdType, 2>> Segments;
+  std::vector<glm::dvec3> Outwards;
+};
 
 struct Candidate
 {
@@ -114,8 +128,31 @@ struct vtkToonCPUSilhouetteExtractor::Internals
   vtkSMPThreadLocal<std::vector<vtkIdType>> Found;
   std::vector<double> Facing; // parallel projection: each polygon's dot with the view
 
+  // Smooth silhouettes, per input surface (made at the first smooth view): the points and
+  // their unit normals, the polygons (offsets and point ids) and, per polygon corner, the
+  // edge from it to the next corner (-1 for a repeated point), and which polygons are ghosts.
+  bool SmoothValid = false;
+  std::vector<glm::dvec3> Points;
+  std::vector<glm::dvec3> PointNormals;
+  std::vector<vtkIdType> PolygonOffsets;
+  std::vector<vtkIdType> PolygonPoints;
+  std::vector<vtkIdType> CornerEdges;
+  std::vector<unsigned char> Ghosts;
+  // Per smooth view: each point's n . v, the polygons that the silhouette crosses, and per
+  // edge the output point of its zero (-1 when none; put back to -1 after each view).
+  std::vector<double> PointFacing;
+  vtkSMPThreadLocal<std::vector<vtkIdType>> FoundPolygons;
+  std::vector<vtkIdType> EdgeZeros;
+  // Per smooth view: each input point's output point (-1; put back after each view).
+  std::vector<vtkIdType> PointMap;
+
   void Build(vtkPolyData* input);
   void BuildStatic(double featureAngle);
+  void BuildSmooth(vtkPolyData* input);
+  void ExtractEdges(const glm::dvec3& origin, const glm::dvec3& vector, bool parallel,
+    std::vector<vtkIdType>& silhouettes);
+  void ExtractSmooth(const glm::dvec3& origin, const glm::dvec3& vector, bool parallel,
+    SmoothLines& lines);
 };
 
 //------------------------------------------------------------------------------
@@ -126,6 +163,7 @@ void vtkToonCPUSilhouetteExtractor::Internals::Build(vtkPolyData* input)
   this->Candidates.clear();
   this->CandidateEdges.clear();
   this->StaticValid = false;
+  this->SmoothValid = false;
   this->Surface = input;
   if (!vtkToonTopologySurfaceFilter::HasEdgeTable(input))
   {
@@ -254,6 +292,275 @@ void vtkToonCPUSilhouetteExtractor::Internals::BuildStatic(double featureAngle)
 }
 
 //------------------------------------------------------------------------------
+void vtkToonCPUSilhouetteExtractor::Internals::BuildSmooth(vtkPolyData* input)
+{
+  this->SmoothValid = true;
+  this->Points.clear();
+  this->PointNormals.clear();
+  this->PolygonOffsets.clear();
+  this->PolygonPoints.clear();
+  this->CornerEdges.clear();
+  this->Ghosts.clear();
+  this->EdgeZeros.clear();
+  vtkPoints* points = input->GetPoints();
+  vtkCellArray* polys = input->GetPolys();
+  if (!points || !polys || this->Normals.empty() || !this->EdgePoints)
+  {
+    return;
+  }
+  const vtkIdType pointCount = points->GetNumberOfPoints();
+  const vtkIdType faces = polys->GetNumberOfCells();
+  const vtkIdType edges = this->EdgePoints->GetNumberOfTuples();
+  const vtkIdType* edgePoints = this->EdgePoints->GetPointer(0);
+
+  this->Points.resize(pointCount);
+  this->PointNormals.assign(pointCount, glm::dvec3(0.0));
+  vtkDataArray* normals = input->GetPointData()->GetNormals();
+  const bool given = normals && normals->GetNumberOfComponents() == 3 &&
+    normals->GetNumberOfTuples() == pointCount;
+  vtkSMPTools::For(0, pointCount,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType p = begin; p < end; ++p)
+      {
+        double x[3];
+        points->GetPoint(p, x);
+        this->Points[p] = glm::dvec3(x[0], x[1], x[2]);
+        if (given)
+        {
+          normals->GetTuple(p, x);
+          this->PointNormals[p] = glm::dvec3(x[0], x[1], x[2]);
+        }
+      }
+    });
+
+  this->PolygonOffsets.resize(faces + 1);
+  this->PolygonOffsets[0] = 0;
+  vtkIdType corners = 0;
+  for (vtkIdType f = 0; f < faces; ++f)
+  {
+    corners += polys->GetCellSize(f);
+    this->PolygonOffsets[f + 1] = corners;
+  }
+  this->PolygonPoints.resize(corners);
+  this->CornerEdges.resize(corners);
+  ForEachPolygon(polys,
+    [&](vtkIdType f, vtkIdType n, const vtkIdType* pts)
+    { std::copy(pts, pts + n, this->PolygonPoints.begin() + this->PolygonOffsets[f]); });
+  if (!given)
+  {
+    // Each point's polygon normals summed (unit normals: every polygon counts once).
+    for (vtkIdType f = 0; f < faces; ++f)
+    {
+      for (vtkIdType c = this->PolygonOffsets[f]; c < this->PolygonOffsets[f + 1]; ++c)
+      {
+        this->PointNormals[this->PolygonPoints[c]] += this->Normals[f];
+      }
+    }
+  }
+  vtkSMPTools::For(0, pointCount,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType p = begin; p < end; ++p)
+      {
+        const double length = glm::length(this->PointNormals[p]);
+        this->PointNormals[p] = length > 0.0 && std::isfinite(length)
+          ? this->PointNormals[p] / length
+          : glm::dvec3(0.0);
+      }
+    });
+
+  // Each corner's edge: the table lists edges by smaller point id, then larger, so the edges
+  // of one smaller id are a sorted run.
+  std::vector<vtkIdType> runs(pointCount + 1, 0);
+  for (vtkIdType e = 0; e < edges; ++e)
+  {
+    ++runs[edgePoints[2 * e] + 1];
+  }
+  for (vtkIdType p = 0; p < pointCount; ++p)
+  {
+    runs[p + 1] += runs[p];
+  }
+  vtkSMPTools::For(0, faces,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType f = begin; f < end; ++f)
+      {
+        const vtkIdType first = this->PolygonOffsets[f];
+        const vtkIdType n = this->PolygonOffsets[f + 1] - first;
+        for (vtkIdType i = 0; i < n; ++i)
+        {
+          const vtkIdType a = this->PolygonPoints[first + i];
+          const vtkIdType b = this->PolygonPoints[first + (i + 1) % n];
+          vtkIdType edge = -1;
+          if (a != b)
+          {
+            const vtkIdType low = std::min(a, b);
+            const vtkIdType high = std::max(a, b);
+            vtkIdType lo = runs[low];
+            vtkIdType hi = runs[low + 1];
+            while (lo < hi)
+            {
+              const vtkIdType mid = (lo + hi) / 2;
+              if (edgePoints[2 * mid + 1] < high)
+              {
+                lo = mid + 1;
+              }
+              else
+              {
+                hi = mid;
+              }
+            }
+            edge = lo < runs[low + 1] && edgePoints[2 * lo + 1] == high ? lo : -1;
+          }
+          this->CornerEdges[first + i] = edge;
+        }
+      }
+    });
+
+  this->Ghosts.assign(faces, 0);
+  if (vtkUnsignedCharArray* ghosts = input->GetCellGhostArray())
+  {
+    // Polygons follow the vertices and lines in cell ids.
+    const vtkIdType offset = input->GetNumberOfVerts() + input->GetNumberOfLines();
+    for (vtkIdType f = 0; f < faces && offset + f < ghosts->GetNumberOfValues(); ++f)
+    {
+      this->Ghosts[f] =
+        (ghosts->GetValue(offset + f) & vtkDataSetAttributes::DUPLICATECELL) ? 1 : 0;
+    }
+  }
+  this->EdgeZeros.assign(edges, -1);
+}
+
+//------------------------------------------------------------------------------
+void vtkToonCPUSilhouetteExtractor::Internals::ExtractSmooth(const glm::dvec3& origin,
+  const glm::dvec3& vector,
+  bool parallel,
+  SmoothLines& lines)
+{
+  const vtkIdType pointCount = static_cast<vtkIdType>(this->Points.size());
+  const vtkIdType faces = static_cast<vtkIdType>(this->Ghosts.size());
+  if (pointCount == 0 || faces == 0)
+  {
+    return;
+  }
+  // n . v at every point, v from the point to the eye (or against the view direction).
+  this->PointFacing.resize(pointCount);
+  vtkSMPTools::For(0, pointCount,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType p = begin; p < end; ++p)
+      {
+        const glm::dvec3 toEye = parallel ? -vector : origin - this->Points[p];
+        this->PointFacing[p] = glm::dot(this->PointNormals[p], toEye);
+      }
+    });
+  // The polygons whose points do not all face the same way.
+  for (auto& found : this->FoundPolygons)
+  {
+    found.clear();
+  }
+  vtkSMPTools::For(0, faces,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      std::vector<vtkIdType>& found = this->FoundPolygons.Local();
+      for (vtkIdType f = begin; f < end; ++f)
+      {
+        if (this->Ghosts[f])
+        {
+          continue;
+        }
+        int front = 0;
+        const vtkIdType first = this->PolygonOffsets[f];
+        const vtkIdType last = this->PolygonOffsets[f + 1];
+        for (vtkIdType c = first; c < last; ++c)
+        {
+          front += this->PointFacing[this->PolygonPoints[c]] > 0.0 ? 1 : 0;
+        }
+        if (front > 0 && front < last - first)
+        {
+          found.push_back(f);
+        }
+      }
+    });
+  std::vector<vtkIdType> crossed;
+  for (auto& found : this->FoundPolygons)
+  {
+    crossed.insert(crossed.end(), found.begin(), found.end());
+  }
+  std::sort(crossed.begin(), crossed.end());
+
+  // One segment per pair of sign changes around each polygon, between the zeros on its
+  // edges; an edge's zero is made once, by the first polygon that reaches it.
+  const vtkIdType* edgePoints = this->EdgePoints->GetPointer(0);
+  std::vector<vtkIdType> touched;
+  auto zeroOf = [&](vtkIdType edge)
+  {
+    vtkIdType& zero = this->EdgeZeros[edge];
+    if (zero < 0)
+    {
+      const vtkIdType a = edgePoints[2 * edge];
+      const vtkIdType b = edgePoints[2 * edge + 1];
+      const double ga = this->PointFacing[a];
+      const double gb = this->PointFacing[b];
+      const double t = ga / (ga - gb);
+      zero = static_cast<vtkIdType>(lines.Points.size());
+      lines.Points.push_back(glm::mix(this->Points[a], this->Points[b], t));
+      lines.Normals.push_back(glm::mix(this->PointNormals[a], this->PointNormals[b], t));
+      touched.push_back(edge);
+    }
+    return zero;
+  };
+  // Which side is out: at a silhouette the surface lies on the side its normal points away
+  // from where it curves away from the normal along the view, that is where its front-facing
+  // part is nearer to the eye than its back-facing part (the curve y = -k x^2 / 2 with normal
+  // (k x, 1): n . v changes sign at x = 0, and the front side is the near one when k > 0). So
+  // the outward vector is the normal, turned round where the back-facing points are the near
+  // ones: right whatever the winding, since turning the normals round swaps front and back.
+  auto depthOf = [&](const glm::dvec3& p)
+  { return parallel ? glm::dot(p, vector) : glm::length(p - origin); };
+  std::vector<vtkIdType> zeros;
+  for (vtkIdType f : crossed)
+  {
+    zeros.clear();
+    const vtkIdType first = this->PolygonOffsets[f];
+    const vtkIdType n = this->PolygonOffsets[f + 1] - first;
+    double depth[2] = { 0.0, 0.0 };
+    int counts[2] = { 0, 0 };
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const vtkIdType p = this->PolygonPoints[first + i];
+      const int side = this->PointFacing[p] > 0.0 ? 1 : 0;
+      depth[side] += depthOf(this->Points[p]);
+      ++counts[side];
+    }
+    const double turn = depth[1] / counts[1] <= depth[0] / counts[0] ? 1.0 : -1.0;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const vtkIdType a = this->PolygonPoints[first + i];
+      const vtkIdType b = this->PolygonPoints[first + (i + 1) % n];
+      const vtkIdType edge = this->CornerEdges[first + i];
+      if (edge >= 0 && (this->PointFacing[a] > 0.0) != (this->PointFacing[b] > 0.0))
+      {
+        zeros.push_back(zeroOf(edge));
+      }
+    }
+    for (size_t z = 0; z + 1 < zeros.size(); z += 2)
+    {
+      if (zeros[z] != zeros[z + 1])
+      {
+        lines.Segments.push_back({ zeros[z], zeros[z + 1] });
+        lines.Outwards.push_back(turn * (lines.Normals[zeros[z]] + lines.Normals[zeros[z + 1]]));
+      }
+    }
+  }
+  for (vtkIdType edge : touched)
+  {
+    this->EdgeZeros[edge] = -1;
+  }
+}
+
+//------------------------------------------------------------------------------
 vtkToonCPUSilhouetteExtractor::vtkToonCPUSilhouetteExtractor()
   : Internal(new Internals)
 {
@@ -300,10 +607,14 @@ int vtkToonCPUSilhouetteExtractor::RequestData(vtkInformation*,
     internal.BuildStatic(this->FeatureAngle);
   }
 
-  // Silhouette edges for this view, as vtkPolyDataSilhouette finds them.
+  // Silhouette edges for this view, as vtkPolyDataSilhouette finds them, or the smooth
+  // silhouette's segments.
   std::vector<vtkIdType> silhouettes;
+  SmoothLines smooth;
+  const bool smoothMode = this->SmoothSilhouettes;
   vtkCamera* camera = this->Camera;
-  if (this->Silhouettes && camera && !internal.Candidates.empty())
+  if (this->Silhouettes && camera &&
+    (smoothMode ? !internal.Normals.empty() : !internal.Candidates.empty()))
   {
     double position[3], focal[3];
     camera->GetPosition(position);
@@ -311,6 +622,7 @@ int vtkToonCPUSilhouetteExtractor::RequestData(vtkInformation*,
     if (vtkProp3D* prop = this->Prop3D)
     {
       // vtkPolyDataSilhouette's computation: the camera taken into the input's coordinates.
+      // (n . v is the same in both for any affine matrix: normals go by its inverse transpose.)
       vtkNew<vtkTransform> transform;
       transform->SetMatrix(prop->GetMatrix());
       transform->Inverse();
@@ -321,65 +633,18 @@ int vtkToonCPUSilhouetteExtractor::RequestData(vtkInformation*,
     const glm::dvec3 vector(
       focal[0] - position[0], focal[1] - position[1], focal[2] - position[2]);
     const bool parallel = camera->GetParallelProjection() != 0;
-    const glm::dvec3* normals = internal.Normals.data();
-    const Candidate* candidates = internal.Candidates.data();
-    const vtkIdType* candidateEdges = internal.CandidateEdges.data();
-    auto dot = [](const glm::dvec3& a, const glm::dvec3& b)
-    { return a.x * b.x + a.y * b.y + a.z * b.z; };
-    if (parallel)
+    if (smoothMode)
     {
-      internal.Facing.resize(internal.Normals.size());
-      double* facing = internal.Facing.data();
-      vtkSMPTools::For(0, static_cast<vtkIdType>(internal.Normals.size()),
-        [&](vtkIdType begin, vtkIdType end)
-        {
-          for (vtkIdType f = begin; f < end; ++f)
-          {
-            facing[f] = dot(vector, normals[f]);
-          }
-        });
-    }
-    const double* facing = internal.Facing.data();
-    for (auto& found : internal.Found)
-    {
-      found.clear();
-    }
-    vtkSMPTools::For(0, static_cast<vtkIdType>(internal.Candidates.size()),
-      [&](vtkIdType begin, vtkIdType end)
+      if (!internal.SmoothValid)
       {
-        std::vector<vtkIdType>& found = internal.Found.Local();
-        for (vtkIdType c = begin; c < end; ++c)
-        {
-          const Candidate& candidate = candidates[c];
-          double d1, d2;
-          if (parallel)
-          {
-            d1 = facing[candidate.Left];
-            d2 = facing[candidate.Right];
-          }
-          else
-          {
-            const glm::dvec3 toOrigin = origin - candidate.Middle;
-            d1 = dot(toOrigin, normals[candidate.Left]);
-            d2 = dot(toOrigin, normals[candidate.Right]);
-          }
-          if (d1 * d2 < 0)
-          {
-            found.push_back(candidateEdges[c]);
-          }
-        }
-      });
-    size_t total = 0;
-    for (auto& found : internal.Found)
-    {
-      total += found.size();
+        internal.BuildSmooth(input);
+      }
+      internal.ExtractSmooth(origin, vector, parallel, smooth);
     }
-    silhouettes.reserve(total);
-    for (auto& found : internal.Found)
+    else
     {
-      silhouettes.insert(silhouettes.end(), found.begin(), found.end());
+      internal.ExtractEdges(origin, vector, parallel, silhouettes);
     }
-    std::sort(silhouettes.begin(), silhouettes.end());
   }
 
   // The lines: silhouettes, then the kept edges that are not silhouettes.
@@ -396,7 +661,8 @@ int vtkToonCPUSilhouetteExtractor::RequestData(vtkInformation*,
       lineKinds.push_back(kind);
     }
   }
-  const vtkIdType count = static_cast<vtkIdType>(lineEdges.size());
+  const vtkIdType smoothCount = static_cast<vtkIdType>(smooth.Segments.size());
+  const vtkIdType count = smoothCount + static_cast<vtkIdType>(lineEdges.size());
   vtkNew<vtkIdTypeArray> offsets;
   offsets->SetNumberOfValues(count + 1);
   vtkNew<vtkIdTypeArray> connectivity;
@@ -407,20 +673,82 @@ int vtkToonCPUSilhouetteExtractor::RequestData(vtkInformation*,
   vtkNew<vtkIdTypeArray> edgeIds;
   edgeIds->SetName(GetEdgeIdArrayName());
   edgeIds->SetNumberOfValues(count);
-  const vtkIdType* pointIds = internal.EdgePoints ? internal.EdgePoints->GetPointer(0) : nullptr;
-  for (vtkIdType i = 0; i < count; ++i)
+  for (vtkIdType i = 0; i <= count; ++i)
   {
-    const vtkIdType e = lineEdges[i];
     offsets->SetValue(i, 2 * i);
-    connectivity->SetValue(2 * i, pointIds[2 * e]);
-    connectivity->SetValue(2 * i + 1, pointIds[2 * e + 1]);
-    kinds->SetValue(i, lineKinds[i]);
-    edgeIds->SetValue(i, e);
   }
-  offsets->SetValue(count, 2 * count);
+  const vtkIdType* pointIds = internal.EdgePoints ? internal.EdgePoints->GetPointer(0) : nullptr;
+  if (!smoothMode)
+  {
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      const vtkIdType e = lineEdges[i];
+      connectivity->SetValue(2 * i, pointIds[2 * e]);
+      connectivity->SetValue(2 * i + 1, pointIds[2 * e + 1]);
+      kinds->SetValue(i, lineKinds[i]);
+      edgeIds->SetValue(i, e);
+    }
+    output->SetPoints(points);
+  }
+  else
+  {
+    // Points of the output's own: the zeros, then the mesh edges' points, each once.
+    vtkNew<vtkPoints> own;
+    own->SetDataType(points->GetDataType());
+    own->Allocate(static_cast<vtkIdType>(smooth.Points.size() + 2 * lineEdges.size()));
+    for (const glm::dvec3& p : smooth.Points)
+    {
+      own->InsertNextPoint(p.x, p.y, p.z);
+    }
+    vtkNew<vtkFloatArray> outward;
+    outward->SetName(GetOutwardArrayName());
+    outward->SetNumberOfComponents(3);
+    outward->SetNumberOfTuples(count);
+    outward->FillValue(0.0f);
+    for (vtkIdType i = 0; i < smoothCount; ++i)
+    {
+      const auto& segment = smooth.Segments[i];
+      connectivity->SetValue(2 * i, segment[0]);
+      connectivity->SetValue(2 * i + 1, segment[1]);
+      kinds->SetValue(i, SilhouetteEdge);
+      edgeIds->SetValue(i, -1);
+      for (int c = 0; c < 3; ++c)
+      {
+        outward->SetTypedComponent(i, c, static_cast<float>(smooth.Outwards[i][c]));
+      }
+    }
+    internal.PointMap.resize(points->GetNumberOfPoints(), -1);
+    std::vector<vtkIdType> mapped;
+    auto mapPoint = [&](vtkIdType id)
+    {
+      vtkIdType& to = internal.PointMap[id];
+      if (to < 0)
+      {
+        double x[3];
+        points->GetPoint(id, x);
+        to = own->InsertNextPoint(x);
+        mapped.push_back(id);
+      }
+      return to;
+    };
+    for (size_t l = 0; l < lineEdges.size(); ++l)
+    {
+      const vtkIdType i = smoothCount + static_cast<vtkIdType>(l);
+      const vtkIdType e = lineEdges[l];
+      connectivity->SetValue(2 * i, mapPoint(pointIds[2 * e]));
+      connectivity->SetValue(2 * i + 1, mapPoint(pointIds[2 * e + 1]));
+      kinds->SetValue(i, lineKinds[l]);
+      edgeIds->SetValue(i, e);
+    }
+    for (vtkIdType id : mapped)
+    {
+      internal.PointMap[id] = -1;
+    }
+    output->SetPoints(own);
+    output->GetCellData()->AddArray(outward);
+  }
   vtkNew<vtkCellArray> lines;
   lines->SetData(offsets, connectivity);
-  output->SetPoints(points);
   output->SetLines(lines);
   output->GetCellData()->AddArray(kinds);
   output->GetCellData()->AddArray(edgeIds);
@@ -428,8 +756,76 @@ int vtkToonCPUSilhouetteExtractor::RequestData(vtkInformation*,
 }
 
 //------------------------------------------------------------------------------
+void vtkToonCPUSilhouetteExtractor::Internals::ExtractEdges(const glm::dvec3& origin,
+  const glm::dvec3& vector,
+  bool parallel,
+  std::vector<vtkIdType>& silhouettes)
+{
+  const glm::dvec3* normals = this->Normals.data();
+  const Candidate* candidates = this->Candidates.data();
+  const vtkIdType* candidateEdges = this->CandidateEdges.data();
+  auto dot = [](const glm::dvec3& a, const glm::dvec3& b)
+  { return a.x * b.x + a.y * b.y + a.z * b.z; };
+  if (parallel)
+  {
+    this->Facing.resize(this->Normals.size());
+    double* facing = this->Facing.data();
+    vtkSMPTools::For(0, static_cast<vtkIdType>(this->Normals.size()),
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType f = begin; f < end; ++f)
+        {
+          facing[f] = dot(vector, normals[f]);
+        }
+      });
+  }
+  const double* facing = this->Facing.data();
+  for (auto& found : this->Found)
+  {
+    found.clear();
+  }
+  vtkSMPTools::For(0, static_cast<vtkIdType>(this->Candidates.size()),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      std::vector<vtkIdType>& found = this->Found.Local();
+      for (vtkIdType c = begin; c < end; ++c)
+      {
+        const Candidate& candidate = candidates[c];
+        double d1, d2;
+        if (parallel)
+        {
+          d1 = facing[candidate.Left];
+          d2 = facing[candidate.Right];
+        }
+        else
+        {
+          const glm::dvec3 toOrigin = origin - candidate.Middle;
+          d1 = dot(toOrigin, normals[candidate.Left]);
+          d2 = dot(toOrigin, normals[candidate.Right]);
+        }
+        if (d1 * d2 < 0)
+        {
+          found.push_back(candidateEdges[c]);
+        }
+      }
+    });
+  size_t total = 0;
+  for (auto& found : this->Found)
+  {
+    total += found.size();
+  }
+  silhouettes.reserve(total);
+  for (auto& found : this->Found)
+  {
+    silhouettes.insert(silhouettes.end(), found.begin(), found.end());
+  }
+  std::sort(silhouettes.begin(), silhouettes.end());
+}
+
+//------------------------------------------------------------------------------
 void vtkToonCPUSilhouetteExtractor::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "EdgeTableBuildCount: " << this->EdgeTableBuildCount << "\n";
+  os << indent << "SmoothSilhouettes: " << this->SmoothSilhouettes << "\n";
 }

@@ -31,6 +31,26 @@
  * Besides the kind array the output carries the cell array GetEdgeIdArrayName()
  * (vtkIdTypeArray): each line's edge in the input's edge table, which
  * vtkToonSilhouetteActor's line split reads instead of building an adjacency of its own.
+ *
+ * Smooth silhouettes (SmoothSilhouettesOn(), off by default): the silhouette is drawn where
+ * the interpolated vertex normal turns from the viewer, not along mesh edges (Hertzmann and
+ * Zorin, "Illustrating smooth surfaces", SIGGRAPH 2000). Per view, every point gets
+ * g = n . (eye - p) (perspective) or g = -n . d (parallel projection, d its direction), and
+ * every polygon whose points' signs of g differ gives one segment per pair of sign changes
+ * around it (one for a triangle), from the zero of g on one of its edges to the zero on the
+ * other, each found by linear interpolation along the edge. Both polygons on an edge use the
+ * same point for its zero, so on a closed surface the segments join into closed curves
+ * (every point used by exactly two segments), and the curve on a finely tessellated sphere is
+ * a circle. The normals n are the input's point normals (the topology surface's averaged
+ * normals, which vtkToonSurfaceFilter puts there), or, without them, the sum of each point's
+ * polygon normals, computed once per input surface. Ghost polygons give no segment.
+ * In this mode the output has points of its own: the zeros, then the points of the crease,
+ * border and non-manifold lines (which stay mesh edges, as without the option). Smooth
+ * silhouette lines have edge id -1 and carry, in the cell array
+ * vtkToonEdgeExtractor::GetOutwardArrayName(), the direction away from the object on screen:
+ * the interpolated normal at their middle, turned round where the polygon's back-facing
+ * points are nearer to the eye than its front-facing ones (there the surface curves towards
+ * the normal), so the side is right whatever the surface's winding.
  */
 #ifndef vtkToonCPUSilhouetteExtractor_h
 #define vtkToonCPUSilhouetteExtractor_h
@@ -56,6 +76,17 @@ public:
    */
   vtkGetMacro(EdgeTableBuildCount, int);
 
+  ///@{
+  /**
+   * Whether silhouettes are the zero crossings of the interpolated n . v inside the polygons
+   * (see the class description) instead of mesh edges between a front and a back polygon.
+   * Default off. Creases, borders and non-manifold edges are the same either way.
+   */
+  vtkSetMacro(SmoothSilhouettes, bool);
+  vtkGetMacro(SmoothSilhouettes, bool);
+  vtkBooleanMacro(SmoothSilhouettes, bool);
+  ///@}
+
 protected:
   vtkToonCPUSilhouetteExtractor();
   ~vtkToonCPUSilhouetteExtractor() override;
@@ -69,6 +100,7 @@ private:
   void operator=(const vtkToonCPUSilhouetteExtractor&) = delete;
 
   int EdgeTableBuildCount = 0;
+  bool SmoothSilhouettes = false;
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -23,6 +23,12 @@ const char* vtkToonEdgeExtractor::GetEdgeKindArrayName()
 }
 
 //------------------------------------------------------------------------------
+const char* vtkToonEdgeExtractor::GetOutwardArrayName()
+{
+  return "ToonOutward";
+}
+
+//------------------------------------------------------------------------------
 const char* vtkToonEdgeExtractor::GetEdgeKindAsString(int kind)
 {
   return kind >= SilhouetteEdge && kind <= NonManifoldEdge ? EdgeKindNames[kind] : nullptr;

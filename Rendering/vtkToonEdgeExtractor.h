@@ -51,6 +51,13 @@
  * edge between a real and a ghost polygon is classified as above, as an edge of two polygons,
  * so a piece boundary gets a line only where the whole data has one there.
  *
+ * A SilhouetteEdge line need not be a mesh edge: an extractor may draw the silhouette of the
+ * smooth surface the mesh stands for, inside its polygons, on points of the output's own
+ * (vtkToonCPUSilhouetteExtractor::SmoothSilhouettesOn()). Such an output then carries the cell
+ * array GetOutwardArrayName() (3 components, float or double): for each silhouette line, a
+ * vector in the input's coordinates whose direction on screen points away from the object. A
+ * silhouette line without it is given the outward side of the polygons on its mesh edge.
+ *
  * vtkToonSilhouetteActor reads the kind array: it draws SilhouetteEdge lines moved off the
  * object, by half their width, and the others where they are. An extractor whose output
  * lacks the array gets all its lines drawn where they are.
@@ -85,6 +92,9 @@ public:
 
   /// "ToonEdgeKind": the output's cell array of EdgeKinds values.
   static const char* GetEdgeKindArrayName();
+
+  /// "ToonOutward": the output's optional cell array of outward vectors (see above).
+  static const char* GetOutwardArrayName();
 
   /// "Silhouette", "Crease", "Border", "NonManifold"; nullptr for any other value.
   static const char* GetEdgeKindAsString(int kind);

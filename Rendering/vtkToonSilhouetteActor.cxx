@@ -18,6 +18,7 @@
 #include "vtkToonCPUSilhouetteExtractor.h"
 #include "vtkToonSilhouetteLineSplitter.h"
 #include "vtkToonSilhouettePass.h"
+#include "vtkToonStrokeFilter.h"
 #include "vtkTrivialProducer.h"
 #include "vtkWeakPointer.h"
 
@@ -84,6 +85,8 @@ struct vtkToonSilhouetteActor::Internals
     vtkMTimeType CameraTime = 0;
     vtkActor* Shaded = nullptr; // compared only
     vtkNew<vtkMatrix4x4> Matrix;
+    double MinimumStrokeLength = 0.0;
+    int Size[2] = { 0, 0 };
   };
 
   vtkSmartPointer<vtkToonEdgeExtractor> Extractor;
@@ -91,6 +94,8 @@ struct vtkToonSilhouetteActor::Internals
   vtkNew<vtkPolyDataMapper> SilhouetteMapper;
   vtkNew<vtkPolyDataMapper> EdgeMapper;
   vtkNew<vtkToonSilhouettePass> Pass;
+  // Drops the short strokes of the extractor's lines (MinimumStrokeLength above 0).
+  vtkNew<vtkToonStrokeFilter> Strokes;
   std::vector<std::unique_ptr<View>> Views;
   // The view of the last draw, for GetLines() and Render().
   View* Current = nullptr;
@@ -202,6 +207,18 @@ void vtkToonSilhouetteActor::SetEdgeExtractor(vtkToonEdgeExtractor* extractor)
 }
 
 //------------------------------------------------------------------------------
+void vtkToonSilhouetteActor::SetMinimumStrokeLength(double pixels)
+{
+  pixels = std::min(std::max(pixels, vtkToonStrokeFilter::MinimumStrokeLength),
+    vtkToonStrokeFilter::MaximumStrokeLength);
+  if (this->MinimumStrokeLength != pixels)
+  {
+    this->MinimumStrokeLength = pixels;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 vtkPolyData* vtkToonSilhouetteActor::GetLines()
 {
   Internals& internal = *this->Internal;
@@ -282,10 +299,16 @@ bool vtkToonSilhouetteActor::PrepareDraw(vtkRenderer* renderer, vtkCamera* camer
   // Extract again for this renderer only when something its lines depend on changed since
   // its last extraction; other renderers' draws in between do not count.
   Internals::View& view = internal.ViewFor(renderer);
+  const bool strokes = this->MinimumStrokeLength > 0.0;
   bool stale = !view.Extracted || view.Extractor != extractor ||
     view.SettingsTime != extractor->GetSettingsMTime() || view.Surface != surface ||
-    view.SurfaceTime != surface->GetMTime();
-  if (extractor->GetSilhouettes())
+    view.SurfaceTime != surface->GetMTime() ||
+    view.MinimumStrokeLength != this->MinimumStrokeLength;
+  if (strokes)
+  {
+    stale = stale || view.Size[0] != size[0] || view.Size[1] != size[1];
+  }
+  if (extractor->GetSilhouettes() || strokes)
   {
     stale = stale || view.Camera != camera || view.CameraTime != camera->GetMTime() ||
       view.Shaded != shaded || !SameMatrix(shaded->GetMatrix(), view.Matrix);
@@ -295,7 +318,20 @@ bool vtkToonSilhouetteActor::PrepareDraw(vtkRenderer* renderer, vtkCamera* camer
     extractor->SetCamera(camera);
     extractor->SetProp3D(shaded);
     extractor->Update();
-    view.Lines->ShallowCopy(extractor->GetOutput());
+    vtkPolyData* lines = extractor->GetOutput();
+    if (strokes)
+    {
+      vtkToonStrokeFilter* filter = internal.Strokes;
+      filter->SetInputData(lines);
+      filter->SetCamera(camera);
+      filter->SetProp3D(shaded);
+      filter->SetViewportSize(size);
+      filter->SetMinimumLength(this->MinimumStrokeLength);
+      filter->Modified();
+      filter->Update();
+      lines = filter->GetOutput();
+    }
+    view.Lines->ShallowCopy(lines);
     view.Lines->Modified();
     view.Extracted = true;
     view.Extractor = extractor;
@@ -306,6 +342,9 @@ bool vtkToonSilhouetteActor::PrepareDraw(vtkRenderer* renderer, vtkCamera* camer
     view.CameraTime = camera->GetMTime();
     view.Shaded = shaded;
     view.Matrix->DeepCopy(shaded->GetMatrix());
+    view.MinimumStrokeLength = this->MinimumStrokeLength;
+    view.Size[0] = size[0];
+    view.Size[1] = size[1];
   }
   view.Splitter->SetInputConnection(vtkToonSilhouetteLineSplitter::SurfacePort, topology);
   internal.Current = &view;
@@ -351,5 +390,6 @@ void vtkToonSilhouetteActor::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "EdgeExtractor: " << this->Internal->Extractor->GetClassName() << "\n";
   os << indent << "CoincidentLineOffset: " << this->CoincidentLineOffset << "\n";
+  os << indent << "MinimumStrokeLength: " << this->MinimumStrokeLength << "\n";
   os << indent << "ShaderBuildCount: " << this->GetShaderBuildCount() << "\n";
 }

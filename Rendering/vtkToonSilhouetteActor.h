@@ -101,10 +101,23 @@ public:
   vtkGetMacro(CoincidentLineOffset, double);
   ///@}
 
+  ///@{
   /**
-   * The lines of the last draw (in the renderer drawn last), as the extractor made them
-   * (see vtkToonEdgeExtractor for the cell array that tells each line's kind). Empty before
-   * the first draw.
+   * Strokes (connected groups of lines, of any kind) shorter than this on screen, in pixels,
+   * are not drawn; see vtkToonStrokeFilter, which measures them with the renderer's camera and
+   * viewport. Default 0: every line is drawn. With a length above 0 the lines of a renderer
+   * are extracted again when its camera, the shaded actor's matrix or the viewport's size
+   * changed, also with silhouettes off. Clamped to [vtkToonStrokeFilter::MinimumStrokeLength,
+   * vtkToonStrokeFilter::MaximumStrokeLength].
+   */
+  void SetMinimumStrokeLength(double pixels);
+  vtkGetMacro(MinimumStrokeLength, double);
+  ///@}
+
+  /**
+   * The lines of the last draw (in the renderer drawn last), as the extractor made them, less
+   * the strokes shorter than MinimumStrokeLength (see vtkToonEdgeExtractor for the cell array
+   * that tells each line's kind). Empty before the first draw.
    */
   vtkPolyData* GetLines();
 
@@ -140,6 +153,7 @@ protected:
   vtkProperty* MakeProperty() override;
 
   double CoincidentLineOffset = 20.0;
+  double MinimumStrokeLength = 0.0;
 
 private:
   vtkToonSilhouetteActor(const vtkToonSilhouetteActor&) = delete;

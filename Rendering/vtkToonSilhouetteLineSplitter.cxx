@@ -194,7 +194,17 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
   const bool useTable = lineEdgeIds && tableFaces && tablePoints &&
     lines->GetPoints() == surface->GetPoints() &&
     lineEdgeIds->GetNumberOfTuples() == lines->GetNumberOfLines();
-  if (!useTable &&
+  // Lines that say their outward side themselves (smooth silhouettes inside the polygons)
+  // need neither.
+  vtkDataArray* givenOutward =
+    lines->GetCellData()->GetArray(vtkToonEdgeExtractor::GetOutwardArrayName());
+  if (givenOutward &&
+    (givenOutward->GetNumberOfComponents() != 3 ||
+      givenOutward->GetNumberOfTuples() != lines->GetNumberOfCells()))
+  {
+    givenOutward = nullptr;
+  }
+  if (!useTable && !givenOutward &&
     (surface != internal.TableInput || surface->GetMTime() > internal.TableTime.GetMTime()))
   {
     this->BuildTables(surface);
@@ -215,6 +225,7 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
   vtkNew<vtkCellArray> otherCells;
   std::vector<std::pair<vtkIdType, vtkIdType>> segments;
   std::vector<vtkIdType> segmentEdges; // the table edge of each segment (useTable)
+  std::vector<vtkIdType> segmentCells; // the line of each segment
   std::unordered_map<vtkIdType, Joint> joints;
   auto iterator = vtk::TakeSmartPointer(cells->NewIterator());
   vtkIdType cell = 0;
@@ -237,6 +248,7 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
       {
         segments.emplace_back(pts[i - 1], pts[i]);
         segmentEdges.push_back(useTable && npts == 2 ? lineEdgeIds->GetValue(cell) : -1);
+        segmentCells.push_back(cell);
         joints[pts[i - 1]].Add(pts[i]);
         joints[pts[i]].Add(pts[i - 1]);
       }
@@ -256,7 +268,7 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
   vtkPoints* surfacePoints = surface->GetPoints();
   const vtkIdType surfaceSize = surfacePoints ? surfacePoints->GetNumberOfPoints() : 0;
   const bool shared = points == surfacePoints;
-  if (!shared && surfaceSize > 0 && !internal.Locator)
+  if (!shared && !givenOutward && surfaceSize > 0 && !internal.Locator)
   {
     internal.Locator = vtkSmartPointer<vtkStaticPointLocator>::New();
     internal.Locator->SetDataSet(surface);
@@ -372,7 +384,15 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
   for (size_t s = 0; s < segments.size(); ++s)
   {
     const auto& segment = segments[s];
-    const Vector outward = outwardOf(segment.first, segment.second, segmentEdges[s]);
+    Vector outward;
+    if (givenOutward)
+    {
+      givenOutward->GetTuple(segmentCells[s], outward.data());
+    }
+    else
+    {
+      outward = outwardOf(segment.first, segment.second, segmentEdges[s]);
+    }
     const vtkIdType ends[2] = { segment.first, segment.second };
     const vtkIdType ids[2] = { next, next + 1 };
     for (int e = 0; e < 2; ++e)

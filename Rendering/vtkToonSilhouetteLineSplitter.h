@@ -21,6 +21,8 @@
  *   towards the edge, summed. At a silhouette both polygons on the edge lie on the object's
  *   side of it on screen, so this vector points away from the object on screen whatever
  *   the winding of the surface.
+ *   Lines that carry the cell array vtkToonEdgeExtractor::GetOutwardArrayName() (smooth
+ *   silhouettes, inside the polygons) give their own outward vector instead.
  * The vertex shader moves each segment square to itself on screen, to the outside, and
  * lengthens it where the silhouette turns so that neighbouring segments stay joined.
  *

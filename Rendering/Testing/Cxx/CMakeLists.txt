@@ -26,12 +26,14 @@ vtk_add_test_cxx(ToonVTKRenderingCxxTests tests
   TestToonOutlineBadInput.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineTwoRenderers.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineTeapot.cxx,NO_DATA
+  TestToonOutlineSmooth.cxx,NO_DATA
   TestToonOutlineScreen.cxx,NO_DATA
   TestToonOutlineScreenLines.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineScreenWidth.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonMixedDimensionGrids.cxx,NO_DATA
   TestToonCoarseShellShading.cxx,NO_DATA
   TestToonCPUSilhouetteExtractor.cxx,NO_VALID,NO_DATA,NO_OUTPUT
+  TestToonSmoothSilhouettes.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   )
 vtk_test_cxx_executable(ToonVTKRenderingCxxTests tests RENDERING_FACTORY)
 target_include_directories(ToonVTKRenderingCxxTests
