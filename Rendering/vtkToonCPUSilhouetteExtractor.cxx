@@ -152,7 +152,7 @@ struct vtkToonCPUSilhouetteExtractor::Internals
   void ExtractEdges(const glm::dvec3& origin, const glm::dvec3& vector, bool parallel,
     std::vector<vtkIdType>& silhouettes);
   void ExtractSmooth(const glm::dvec3& origin, const glm::dvec3& vector, bool parallel,
-    SmoothLines& lines);
+    double liftEdges, SmoothLines& lines);
 };
 
 //------------------------------------------------------------------------------
@@ -436,6 +436,7 @@ void vtkToonCPUSilhouetteExtractor::Internals::BuildSmooth(vtkPolyData* input)
 void vtkToonCPUSilhouetteExtractor::Internals::ExtractSmooth(const glm::dvec3& origin,
   const glm::dvec3& vector,
   bool parallel,
+  double liftEdges,
   SmoothLines& lines)
 {
   const vtkIdType pointCount = static_cast<vtkIdType>(this->Points.size());
@@ -505,7 +506,13 @@ void vtkToonCPUSilhouetteExtractor::Internals::ExtractSmooth(const glm::dvec3& o
       const double gb = this->PointFacing[b];
       const double t = ga / (ga - gb);
       zero = static_cast<vtkIdType>(lines.Points.size());
-      lines.Points.push_back(glm::mix(this->Points[a], this->Points[b], t));
+      // Lifted towards the eye along its view ray, which leaves it where it is on screen.
+      const glm::dvec3 point = glm::mix(this->Points[a], this->Points[b], t);
+      const glm::dvec3 toEye = parallel ? -vector : origin - point;
+      const double toEyeLength = glm::length(toEye);
+      const double height = liftEdges * glm::distance(this->Points[a], this->Points[b]);
+      lines.Points.push_back(
+        toEyeLength > 0.0 ? point + (height / toEyeLength) * toEye : point);
       lines.Normals.push_back(glm::mix(this->PointNormals[a], this->PointNormals[b], t));
       touched.push_back(edge);
     }
@@ -559,6 +566,17 @@ void vtkToonCPUSilhouetteExtractor::Internals::ExtractSmooth(const glm::dvec3& o
     this->EdgeZeros[edge] = -1;
   }
 }
+
+// Why smooth silhouette points are lifted (SmoothSilhouetteLift): the curve lies inside the
+// triangles, and where the mesh's own silhouette reaches past it on screen (on a noisy
+// surface, by up to a triangle), the triangles there are in front of the curve at depths that
+// differ from it by up to about a triangle's size, far more than the lines' coincident
+// offset, so they hid the inner part of the shifted line. Measured on TestToonOutlineSmooth's
+// noisy sphere (3.6 pixel lines, llvmpipe), the ink's thickness across the contour in 120
+// directions: on the surface, at least 1.5 pixels and under 3 in 19 directions; lifted by one
+// edge length, at least 2.5 and under 3 in 11 (OpenGL's wide lines are thinner on diagonals).
+// The lift is along the view ray, so the line keeps its place on screen, and a surface further
+// in front (another part of the object) still hides it.
 
 //------------------------------------------------------------------------------
 vtkToonCPUSilhouetteExtractor::vtkToonCPUSilhouetteExtractor()
@@ -639,7 +657,7 @@ int vtkToonCPUSilhouetteExtractor::RequestData(vtkInformation*,
       {
         internal.BuildSmooth(input);
       }
-      internal.ExtractSmooth(origin, vector, parallel, smooth);
+      internal.ExtractSmooth(origin, vector, parallel, this->SmoothSilhouetteLift, smooth);
     }
     else
     {
@@ -828,4 +846,5 @@ void vtkToonCPUSilhouetteExtractor::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "EdgeTableBuildCount: " << this->EdgeTableBuildCount << "\n";
   os << indent << "SmoothSilhouettes: " << this->SmoothSilhouettes << "\n";
+  os << indent << "SmoothSilhouetteLift: " << this->SmoothSilhouetteLift << "\n";
 }

@@ -43,7 +43,9 @@
  * (every point used by exactly two segments), and the curve on a finely tessellated sphere is
  * a circle. The normals n are the input's point normals (the topology surface's averaged
  * normals, which vtkToonSurfaceFilter puts there), or, without them, the sum of each point's
- * polygon normals, computed once per input surface. Ghost polygons give no segment.
+ * polygon normals, computed once per input surface. Ghost polygons give no segment. Each
+ * point is then lifted towards the eye along its view ray (SmoothSilhouetteLift), which keeps
+ * its place on screen and keeps the triangles beside the curve from hiding the line.
  * In this mode the output has points of its own: the zeros, then the points of the crease,
  * border and non-manifold lines (which stay mesh edges, as without the option). Smooth
  * silhouette lines have edge id -1 and carry, in the cell array
@@ -87,6 +89,22 @@ public:
   vtkBooleanMacro(SmoothSilhouettes, bool);
   ///@}
 
+  /// The range of SmoothSilhouetteLift, in edge lengths.
+  static constexpr double MinimumLift = 0.0;
+  static constexpr double MaximumLift = 10.0;
+
+  ///@{
+  /**
+   * How far each smooth silhouette point is moved towards the eye along its view ray, in
+   * lengths of the edge it lies on. Default 1. The move leaves the point where it is on
+   * screen; it keeps the triangles beside the curve, which can stand in front of it by up to
+   * about their size where the mesh's own silhouette reaches past the curve, from hiding part
+   * of the line. 0 gives the points on the surface. Clamped to [MinimumLift, MaximumLift].
+   */
+  vtkSetClampMacro(SmoothSilhouetteLift, double, MinimumLift, MaximumLift);
+  vtkGetMacro(SmoothSilhouetteLift, double);
+  ///@}
+
 protected:
   vtkToonCPUSilhouetteExtractor();
   ~vtkToonCPUSilhouetteExtractor() override;
@@ -101,6 +119,7 @@ private:
 
   int EdgeTableBuildCount = 0;
   bool SmoothSilhouettes = false;
+  double SmoothSilhouetteLift = 1.0;
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -51,7 +51,7 @@ public:
 
   /// The range of MinimumLength, in pixels.
   static constexpr double MinimumStrokeLength = 0.0;
-  static constexpr double MaximumStrokeLength = 1.0e6;
+  static constexpr double MaximumStrokeLength = 1.0e5;
 
   /**
    * A minimum length that leaves few, clean strokes on scanned and noisy meshes at common

@@ -309,6 +309,20 @@ void Declare(CLI::App& app, Options& o)
     ->group(group);
   value("--outline-color", o.OutlineColor, "COLOR", "the colour of the outline", Color())
     ->group(group);
+  app.add_flag("--smooth-silhouettes", o.SmoothSilhouettes,
+       "silhouettes of the smooth surface the mesh stands for, where its interpolated normal "
+       "turns from the viewer, inside the triangles: smooth curves, not zig-zags along mesh "
+       "edges (--outline silhouette)")
+    ->group(group);
+  const std::string strokeLimits = Show(vtkToonStrokeFilter::MinimumStrokeLength) + " to " +
+    Show(vtkToonStrokeFilter::MaximumStrokeLength);
+  value("--min-stroke", o.MinStroke, "PX",
+    "silhouette, crease and border strokes (connected lines) shorter than this on the picture, "
+    "in pixels, are not drawn: the dashes of small bumps on scanned meshes; 0 draws every line, " +
+      strokeLimits,
+    Number(vtkToonStrokeFilter::MinimumStrokeLength, vtkToonStrokeFilter::MaximumStrokeLength,
+      strokeLimits))
+    ->group(group);
 }
 
 /// One line naming the option for a CLI11 parse error.
@@ -355,6 +369,12 @@ void CheckTogether(const Options& o)
   if (o.MinWidth > o.MaxWidth)
   {
     throw Error("--min-width " + Show(o.MinWidth) + " is more than --max-width " + Show(o.MaxWidth),
+      Error::Usage);
+  }
+  if (o.SmoothSilhouettes && o.Outline != "silhouette")
+  {
+    throw Error("--smooth-silhouettes draws silhouette lines: it needs --outline silhouette, not " +
+        o.Outline,
       Error::Usage);
   }
   if (o.BandMapping != "kd" && o.Far <= o.Near)

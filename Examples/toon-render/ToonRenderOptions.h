@@ -9,6 +9,8 @@
 #ifndef ToonRenderOptions_h
 #define ToonRenderOptions_h
 
+#include "vtkToonStrokeFilter.h" // For vtkToonStrokeFilter::CleanStrokeLength
+
 #include <array>
 #include <string>
 #include <vector>
@@ -98,6 +100,8 @@ struct Options
   double MinWidth = 1.0;
   double MaxWidth = 4.0;
   std::string OutlineColor = "black";
+  bool SmoothSilhouettes = false; // silhouettes of the smooth surface, not along mesh edges
+  double MinStroke = vtkToonStrokeFilter::CleanStrokeLength; // pixels; shorter strokes dropped
 };
 
 /**

@@ -22,8 +22,10 @@
 #include "vtkToonDistanceMapping.h"
 #include "vtkToonDistanceReference.h"
 #include "vtkToonOutline.h"
+#include "vtkToonCPUSilhouetteExtractor.h"
 #include "vtkToonOutlineActor.h"
 #include "vtkToonScreenOutlinePass.h"
+#include "vtkToonSilhouetteActor.h"
 #include "vtkToonSurfaceFilter.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -325,6 +327,14 @@ void Scene::SetUpOutlines()
       item->Outline->SetWidthMapping(this->WidthMapping);
       item->Outline->SetDistanceReference(this->Painter->GetDistanceReference());
       item->Outline->SetOutlineColor(color.data());
+    }
+    if (auto* silhouette = vtkToonSilhouetteActor::SafeDownCast(item->Outline))
+    {
+      silhouette->SetMinimumStrokeLength(this->Opts.MinStroke);
+      if (auto* cpu = vtkToonCPUSilhouetteExtractor::SafeDownCast(silhouette->GetEdgeExtractor()))
+      {
+        cpu->SetSmoothSilhouettes(this->Opts.SmoothSilhouettes);
+      }
     }
   }
 }

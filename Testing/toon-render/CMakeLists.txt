@@ -17,6 +17,7 @@ target_link_libraries(ToonRenderMakeTestData
     VTK::CommonDataModel
     VTK::FiltersCore
     VTK::FiltersGeneral
+    VTK::FiltersModeling
     VTK::FiltersSources
     VTK::IOGeometry
     VTK::IOLegacy

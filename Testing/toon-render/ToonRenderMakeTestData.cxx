@@ -14,6 +14,8 @@
 //   ball.vtk       vtkDataSetWriter (binary), the ball of tetrahedra
 //   teapot.stl     vtkSTLWriter (binary), the Utah teapot (vtkTeapotSource)
 //   cylinder.ply   vtkPLYWriter (binary), a cylinder with per-vertex colours
+//   scan.ply       vtkPLYWriter (binary), a stand-in for a scanned statue: a lumpy sphere of
+//                  81,920 near-equal triangles with per-point noise (vtkToonBumpySpheres.h)
 //   sphere.obj     vtkOBJWriter, a sphere with normals
 //   icosahedron.off  by hand, the 12 vertices and 20 faces of vtkPlatonicSolidSource
 //   fem.vtk        vtkUnstructuredGridWriter (ASCII), a finite-element export: tetrahedra of
@@ -27,6 +29,7 @@
 // garbage.vtu (bytes that are not XML), wrongtype.vtp (image data in a .vtp), empty.vtp and
 // empty.vtk (no points), points.vtp (points and vertex cells only), lines.vtp (lines only),
 // model.xyz (an unknown extension) and nothing.stl (0 bytes).
+#include "vtkToonBumpySpheres.h"
 #include "vtkToonFiniteElementGrids.h"
 
 #include "vtkCell.h"
@@ -317,6 +320,11 @@ void WriteGoodFiles()
   ply->SetArrayName("Colors");
   ply->SetFileTypeToBinary();
   Write(ply.Get(), "cylinder.ply");
+
+  vtkNew<vtkPLYWriter> scan;
+  scan->SetInputData(toontest::MakeBumpySphere(6, 0.12, 0.003));
+  scan->SetFileTypeToBinary();
+  Write(scan.Get(), "scan.ply");
 
   vtkNew<vtkSphereSource> objSphere;
   objSphere->SetThetaResolution(32);

@@ -327,6 +327,12 @@ toon_render_test(unknown-colormap ERROR "--colormap 'jet': must be one of viridi
   ARGS -o @OUT@ --colormap jet)
 toon_render_test(bad-color ERROR "--background 'purplish': not a colour" EXIT 2
   ARGS -o @OUT@ --background purplish)
+toon_render_test(min-stroke-negative ERROR "--min-stroke '-1': must be 0 to 100000" EXIT 2
+  ARGS -o @OUT@ --min-stroke -1)
+toon_render_test(min-stroke-not-number ERROR "--min-stroke 'long': not a number" EXIT 2
+  ARGS -o @OUT@ --min-stroke long)
+toon_render_test(smooth-silhouettes-hull ERROR "--smooth-silhouettes draws silhouette lines: it needs --outline silhouette, not hull" EXIT 2
+  ARGS -o @OUT@ --outline hull --smooth-silhouettes)
 toon_render_test(min-above-max ERROR "--min-bands 6 is more than --max-bands 3" EXIT 2
   ARGS -o @OUT@ --min-bands 6 --max-bands 3)
 toon_render_test(position-alone ERROR "--position and --focal-point go together" EXIT 2
@@ -434,3 +440,23 @@ toon_render_test(frames-folder-missing ERROR "no folder" EXIT 1 FRAMES 3
   ARGS -o ${toon_render_out}/no-such-folder/frame-%04d.png --frames 3 --orbit 30)
 toon_render_test(movie-folder-missing ERROR "no folder" EXIT 1
   ARGS -o ${toon_render_out}/no-such-folder/movie.ogv --frames 3 --orbit 30)
+
+#------------------------------------------------------------------------------
+# Smooth silhouettes and short strokes on a stand-in for a scanned mesh (scan.ply: a lumpy
+# sphere of 81,920 triangles with per-point noise). Every line along mesh edges
+# (--min-stroke 0), the default (strokes under 8 pixels dropped), and smooth silhouettes with
+# the default: each step has fewer outline pixels, the dashes of the bumps, while the contour
+# stays inked (the smooth test's coverage).
+toon_render_test(scan-every-stroke RENDER BASELINE
+  ARGS @DATA@/scan.ply -o @OUT@ ${small} --azimuth 30 --min-stroke 0
+  CHECKS
+    "actors.0.outlinePixels > 4300" "every dash of the bumps is drawn: more than 4,300 outline pixels")
+toon_render_test(scan-default-strokes RENDER BASELINE
+  ARGS @DATA@/scan.ply -o @OUT@ ${small} --azimuth 30
+  CHECKS
+    "actors.0.outlinePixels < 3800" "strokes under 8 pixels dropped: fewer than 3,800 outline pixels")
+toon_render_test(scan-smooth-silhouettes RENDER BASELINE
+  ARGS @DATA@/scan.ply -o @OUT@ ${small} --azimuth 30 --smooth-silhouettes
+  CHECKS
+    "actors.0.outlinePixels < 3000" "smooth silhouettes, short strokes dropped: fewer than 3,000 outline pixels"
+    "actors.0.outlinePixels > 2000" "the contour is still inked: more than 2,000 outline pixels")

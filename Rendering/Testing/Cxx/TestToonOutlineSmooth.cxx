@@ -14,13 +14,8 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
-#include "vtkCellData.h"
 #include "vtkDistanceBinnedToonPainter.h"
-#include "vtkLinearSubdivisionFilter.h"
-#include "vtkMath.h"
 #include "vtkNew.h"
-#include "vtkPlatonicSolidSource.h"
-#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkRenderWindow.h"
@@ -31,54 +26,14 @@
 #include "vtkToonStrokeFilter.h"
 #include "vtkTrivialProducer.h"
 
+#include "vtkToonBumpySpheres.h"
 #include "vtkToonOutlineTestUtilities.h"
 
-#include <cmath>
-#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace
 {
-// A value in [-1, 1] that depends only on a point's coordinates, so that points the sphere
-// source repeats (its seam) move together.
-double Noise(const double p[3])
-{
-  std::uint64_t h = 1469598103934665603ull;
-  for (int c = 0; c < 3; ++c)
-  {
-    h ^= static_cast<std::uint64_t>(std::llround(p[c] * 1.0e6));
-    h *= 1099511628211ull;
-    h ^= h >> 29;
-  }
-  return static_cast<double>(h % 2000001ull) / 1.0e6 - 1.0;
-}
-
-// An icosahedron subdivided into 20,480 near-equal triangles (as a scanner's mesh has),
-// its points put on the unit sphere and moved along the radius by `amplitude` times Noise().
-vtkSmartPointer<vtkPolyData> NoisySphere(double amplitude)
-{
-  vtkNew<vtkPlatonicSolidSource> icosahedron;
-  icosahedron->SetSolidTypeToIcosahedron();
-  vtkNew<vtkLinearSubdivisionFilter> subdivide;
-  subdivide->SetInputConnection(icosahedron->GetOutputPort());
-  subdivide->SetNumberOfSubdivisions(5);
-  subdivide->Update();
-  auto sphere = vtkSmartPointer<vtkPolyData>::New();
-  sphere->DeepCopy(subdivide->GetOutput());
-  sphere->GetPointData()->Initialize();
-  sphere->GetCellData()->Initialize();
-  vtkPoints* points = sphere->GetPoints();
-  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    points->GetPoint(i, p);
-    const double scale = (1.0 + amplitude * Noise(p)) / vtkMath::Norm(p);
-    points->SetPoint(i, p[0] * scale, p[1] * scale, p[2] * scale);
-  }
-  return sphere;
-}
-
 // The 8-connected groups of outline pixels inside a region.
 int CountStrokes(const toonoutline::Mask& ink, const toontest::Region& region)
 {
@@ -128,7 +83,7 @@ int TestToonOutlineSmooth(int argc, char* argv[])
   {
     return toontest::SkipReturnCode;
   }
-  vtkSmartPointer<vtkPolyData> noisy = NoisySphere(0.005);
+  vtkSmartPointer<vtkPolyData> noisy = toontest::MakeBumpySphere(5, 0.0, 0.005);
   vtkNew<vtkTrivialProducer> producer;
   producer->SetOutput(noisy);
   auto edgesSphere = toonoutline::MakeShadedActor(producer->GetOutputPort(), 0.3, 0.8, 0.4);

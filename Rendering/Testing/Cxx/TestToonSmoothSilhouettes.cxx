@@ -12,6 +12,7 @@
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -140,6 +141,8 @@ int TestToonSmoothSilhouettes(int, char*[])
   vtkNew<vtkToonCPUSilhouetteExtractor> extractor;
   extractor->SetInputConnection(surface->GetOutputPort(vtkToonSurfaceFilter::TopologySurfacePort));
   extractor->SmoothSilhouettesOn();
+  // The points on the surface, to compare with the true rim; the lift is checked below.
+  extractor->SetSmoothSilhouetteLift(0.0);
   vtkNew<vtkCamera> camera;
   camera->SetPosition(0.0, 0.0, distance);
   camera->SetFocalPoint(0.0, 0.0, 0.0);
@@ -168,6 +171,29 @@ int TestToonSmoothSilhouettes(int, char*[])
     strokes->SetInputData(lines);
     strokes->Update();
     ok &= Check(strokes->GetNumberOfStrokes() == 1, "the rim is one stroke");
+
+    // Lifted (the default, one edge length): each point on the same view ray, nearer the eye.
+    extractor->SetSmoothSilhouetteLift(1.0);
+    extractor->Update();
+    vtkPolyData* lifted = extractor->GetOutput();
+    const Silhouette l = SilhouetteOf(lifted);
+    const double cone = std::asin(radius / distance);
+    const double rimDistance = std::sqrt(distance * distance - radius * radius);
+    double worstAngle = 0.0;
+    bool nearer = true;
+    for (const auto& use : l.Uses)
+    {
+      double p[3];
+      lifted->GetPoint(use.first, p);
+      const double toPoint[3] = { p[0], p[1], p[2] - distance };
+      const double length = vtkMath::Norm(toPoint);
+      worstAngle = std::max(worstAngle, std::abs(std::acos(-toPoint[2] / length) - cone));
+      nearer = nearer && length < rimDistance;
+    }
+    std::cout << "  lifted: at most " << worstAngle << " rad off the rim's view cone\n";
+    ok &= Check(worstAngle < tolerance / distance && nearer && ClosedChain(l),
+      "lifted, the points stay on the rim's view rays (the same place on screen), nearer the eye");
+    extractor->SetSmoothSilhouetteLift(0.0);
 
     // The mesh-edge kind on the same sphere, for comparison: a chain of mesh edges.
     extractor->SmoothSilhouettesOff();
