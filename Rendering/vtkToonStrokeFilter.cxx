@@ -126,26 +126,9 @@ int vtkToonStrokeFilter::RequestData(vtkInformation*,
   const vtkIdType firstCell = input->GetNumberOfVerts();
   const vtkIdType lineCount = lines->GetNumberOfCells();
 
-  // The points the lines use, compacted, and the groups they join into.
+  // The lines' point ids in order, each line's first, and the groups they join into (over
+  // the used points, compacted).
   std::vector<vtkIdType> used(lines->GetNumberOfConnectivityIds());
-  {
-    auto iterator = vtk::TakeSmartPointer(lines->NewIterator());
-    size_t next = 0;
-    for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal(); iterator->GoToNextCell())
-    {
-      vtkIdType npts;
-      const vtkIdType* pts;
-      iterator->GetCurrentCell(npts, pts);
-      std::copy(pts, pts + npts, used.begin() + next);
-      next += npts;
-    }
-  }
-  std::vector<vtkIdType> ids = used;
-  std::sort(ids.begin(), ids.end());
-  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-  auto compact = [&ids](vtkIdType id)
-  { return static_cast<vtkIdType>(std::lower_bound(ids.begin(), ids.end(), id) - ids.begin()); };
-  Groups groups(ids.size());
   std::vector<vtkIdType> cellStarts(lineCount + 1, 0);
   {
     auto iterator = vtk::TakeSmartPointer(lines->NewIterator());
@@ -156,11 +139,21 @@ int vtkToonStrokeFilter::RequestData(vtkInformation*,
       vtkIdType npts;
       const vtkIdType* pts;
       iterator->GetCurrentCell(npts, pts);
+      std::copy(pts, pts + npts, used.begin() + cellStarts[cell]);
       cellStarts[cell + 1] = cellStarts[cell] + npts;
-      for (vtkIdType i = 1; i < npts; ++i)
-      {
-        groups.Join(compact(pts[0]), compact(pts[i]));
-      }
+    }
+  }
+  std::vector<vtkIdType> ids = used;
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  auto compact = [&ids](vtkIdType id)
+  { return static_cast<vtkIdType>(std::lower_bound(ids.begin(), ids.end(), id) - ids.begin()); };
+  Groups groups(ids.size());
+  for (vtkIdType cell = 0; cell < lineCount; ++cell)
+  {
+    for (vtkIdType i = cellStarts[cell] + 1; i < cellStarts[cell + 1]; ++i)
+    {
+      groups.Join(compact(used[cellStarts[cell]]), compact(used[i]));
     }
   }
 

@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Silhouette costs measured side by side in one run, printed as ratios:
 // - the edge extraction alone: vtkPolyDataSilhouette against vtkToonCPUSilhouetteExtractor,
-//   first update (per-surface work included) and per camera change (2 degrees);
+//   first update (per-surface work included) and per camera change (2 degrees), and the
+//   extractor's smooth silhouettes against its mesh-edge ones;
 // - frames: the painter on vtkToonSurfaceFilter's surface, without and with a
 //   vtkToonSilhouetteActor, first frame (pipeline and upload included) and per camera change;
 // - many small actors (2k triangles each), without and with silhouettes.
@@ -80,7 +81,7 @@ void Extraction(int resolution, int views)
   camera->SetPosition(0.3, 0.2, 3.0);
   camera->SetFocalPoint(0.0, 0.0, 0.0);
 
-  std::vector<double> vtkFirst, oursFirst, vtkView, oursView;
+  std::vector<double> vtkFirst, oursFirst, vtkView, oursView, smoothFirst, smoothView;
   for (int run = 0; run < 3; ++run)
   {
     vtkNew<vtkPolyData> input;
@@ -100,11 +101,20 @@ void Extraction(int resolution, int views)
     ours->SetCamera(camera);
     oursFirst.push_back(Milliseconds([&] { ours->Update(); }));
 
+    vtkNew<vtkPolyData> bareSmooth;
+    bareSmooth->ShallowCopy(sphere);
+    vtkNew<vtkToonCPUSilhouetteExtractor> smooth;
+    smooth->SetInputData(bareSmooth);
+    smooth->SmoothSilhouettesOn();
+    smooth->SetCamera(camera);
+    smoothFirst.push_back(Milliseconds([&] { smooth->Update(); }));
+
     for (int view = 0; view < views; ++view)
     {
       camera->Azimuth(2.0);
       vtkView.push_back(Milliseconds([&] { vtk->Update(); }));
       oursView.push_back(Milliseconds([&] { ours->Update(); }));
+      smoothView.push_back(Milliseconds([&] { smooth->Update(); }));
     }
     vtk->SetCamera(nullptr);
   }
@@ -112,6 +122,11 @@ void Extraction(int resolution, int views)
     "CPU extractor");
   Row("extraction, per camera change", Median(vtkView), Median(oursView),
     "vtkPolyDataSilhouette", "CPU extractor");
+  // The smooth kind beside the mesh-edge kind of the same extractor.
+  Row("smooth extraction, first update", Median(oursFirst), Median(smoothFirst),
+    "CPU extractor", "CPU smooth");
+  Row("smooth extraction, per camera change", Median(oursView), Median(smoothView),
+    "CPU extractor", "CPU smooth");
 }
 
 struct Scene

@@ -35,10 +35,12 @@
 #include "vtkRenderer.h"
 #include "vtkSMPTools.h"
 #include "vtkSphereSource.h"
+#include "vtkToonCPUSilhouetteExtractor.h"
 #include "vtkToonOutline.h"
 #include "vtkToonScreenOutlinePass.h"
 #include "vtkToonOutlineActor.h"
 #include "vtkToonRenderEnvironment.h"
+#include "vtkToonSilhouetteActor.h"
 #include "vtkToonSurfaceFilter.h"
 #include "vtkVersion.h"
 #include "vtkXMLPolyDataWriter.h"
@@ -258,13 +260,20 @@ struct Scene
     }
   }
 
-  void AddOutlines(const SceneSpec& spec, int kind)
+  /// Outlines of `kind`; `smooth`: silhouettes of the smooth surface (CPU extractor).
+  void AddOutlines(const SceneSpec& spec, int kind, bool smooth = false)
   {
     for (auto& actor : this->Actors)
     {
       vtkToonOutlineActor* outline = vtkToonOutline::AddOutline(this->Renderer, actor, kind);
       outline->SetTopologyInputData(spec.Topology);
       outline->SetDistanceReference(this->Painter->GetDistanceReference());
+      auto* silhouette = vtkToonSilhouetteActor::SafeDownCast(outline);
+      if (smooth && silhouette)
+      {
+        vtkToonCPUSilhouetteExtractor::SafeDownCast(silhouette->GetEdgeExtractor())
+          ->SmoothSilhouettesOn();
+      }
     }
   }
 
@@ -299,6 +308,12 @@ std::vector<RenderKind> RenderKinds()
       {
         s.AttachPainter();
         s.AddOutlines(spec, vtkToonOutline::Silhouette);
+      } },
+    { "painter+smooth",
+      [](Scene& s, const SceneSpec& spec)
+      {
+        s.AttachPainter();
+        s.AddOutlines(spec, vtkToonOutline::Silhouette, true);
       } },
     { "painter+screen",
       [](Scene& s, const SceneSpec&)
@@ -483,6 +498,7 @@ std::vector<std::pair<std::string, std::vector<std::string>>> ToolKinds()
     { "--outline hull", { "--outline", "hull" } },
     { "--outline silhouette", { "--outline", "silhouette" } },
     { "--outline screen", { "--outline", "screen" } },
+    { "--smooth-silhouettes", { "--smooth-silhouettes" } },
   };
 }
 

@@ -30,7 +30,8 @@ public = [
     "vtkDistanceBinnedToonPainter", "vtkToonDistanceMapping", "vtkToonDistanceReference",
     "vtkToonEdgeExtractor", "vtkToonHullActor", "vtkToonOutline", "vtkToonOutlineActor",
     "vtkToonPolyDataSilhouetteExtractor", "vtkToonRenderEnvironment", "vtkToonScreenOutlinePass",
-    "vtkToonSilhouetteActor", "vtkOFFReader", "vtkTeapotSource", "vtkToonSurfaceFilter",
+    "vtkToonSilhouetteActor", "vtkToonStrokeFilter", "vtkOFFReader", "vtkTeapotSource",
+    "vtkToonSurfaceFilter",
 ]
 missing = [name for name in public if not hasattr(toonvtk, name)]
 check(not missing, "every public class is at the package's top level (missing: %s)" % missing)
