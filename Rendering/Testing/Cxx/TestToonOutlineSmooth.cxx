@@ -118,17 +118,22 @@ int TestToonOutlineSmooth(int argc, char* argv[])
   toonoutline::AimAtOrigin(renderer, 0.0, 1.5, 8.0);
 
   const toonoutline::RGB red = { 255, 0, 0 };
-  auto measure = [&](const char* when)
+  // The strokes in the picture of each sphere: groups of outline pixels near it.
+  auto countBoth = [&](int strokes[2])
   {
     const toontest::Image image = toontest::Capture(window);
     const toonoutline::Mask ink = toonoutline::MaskOf(image, toonoutline::IsColour(red));
-    int strokes[2];
     for (int i = 0; i < 2; ++i)
     {
       double bounds[6];
       shaded[i]->GetBounds(bounds);
       strokes[i] = CountStrokes(ink, toontest::ScreenRegion(renderer, bounds, 8));
     }
+  };
+  auto measure = [&](const char* when)
+  {
+    int strokes[2];
+    countBoth(strokes);
     std::cout << "  " << when << ": mesh-edge kind " << strokes[0] << " strokes ("
               << outlines[0]->GetLines()->GetNumberOfLines() << " lines), smooth kind with "
               << vtkToonStrokeFilter::CleanStrokeLength << " px minimum " << strokes[1]
@@ -143,6 +148,18 @@ int TestToonOutlineSmooth(int argc, char* argv[])
     return all;
   };
   ok &= measure("(front view)");
+  {
+    // For the record, not checked: what each half of the change does alone (the mesh-edge
+    // kind with the minimum, the smooth kind without it).
+    outlines[0]->SetMinimumStrokeLength(vtkToonStrokeFilter::CleanStrokeLength);
+    outlines[1]->SetMinimumStrokeLength(0.0);
+    int strokes[2];
+    countBoth(strokes);
+    std::cout << "  (front view, for comparison): mesh-edge kind with the minimum " << strokes[0]
+              << " strokes, smooth kind without it " << strokes[1] << " strokes\n";
+    outlines[0]->SetMinimumStrokeLength(0.0);
+    outlines[1]->SetMinimumStrokeLength(vtkToonStrokeFilter::CleanStrokeLength);
+  }
 
   toonoutline::TurnOver(renderer);
   ok &= measure("(after a 90 degree turn)");
