@@ -293,6 +293,45 @@ int TestToonSmoothSilhouettes(int, char*[])
     ok &= Check(ends > 0 && ends % 2 == 0, "the cut sphere's smooth rim ends on the cut, in pairs");
   }
 
+  // Empty, line-only and degenerate input: no silhouette, no error, no crash.
+  {
+    vtkNew<vtkPolyData> empty;
+    vtkNew<vtkPolyData> degenerate;
+    vtkNew<vtkPoints> points;
+    points->InsertNextPoint(0.0, 0.0, 0.0);
+    points->InsertNextPoint(0.0, 0.0, 0.0);
+    points->InsertNextPoint(1.0, 0.0, 0.0);
+    vtkNew<vtkCellArray> polys;
+    const vtkIdType same[3] = { 0, 0, 0 };
+    const vtkIdType flat[3] = { 0, 1, 2 };
+    polys->InsertNextCell(3, same);
+    polys->InsertNextCell(3, flat);
+    degenerate->SetPoints(points);
+    degenerate->SetPolys(polys);
+    vtkNew<vtkPolyData> lineOnly;
+    lineOnly->SetPoints(points);
+    vtkNew<vtkCellArray> lines;
+    lines->InsertNextCell(3, flat);
+    lineOnly->SetLines(lines);
+    bool none = true;
+    for (vtkPolyData* input : { empty.Get(), degenerate.Get(), lineOnly.Get() })
+    {
+      vtkNew<vtkToonCPUSilhouetteExtractor> e;
+      e->SmoothSilhouettesOn();
+      e->SetCamera(camera);
+      e->SetInputData(input);
+      e->Update();
+      none = none && SilhouetteOf(e->GetOutput()).Segments == 0;
+      vtkNew<vtkToonStrokeFilter> strokes;
+      strokes->SetInputData(input);
+      strokes->SetCamera(camera);
+      strokes->SetViewportSize(100, 100);
+      strokes->SetMinimumLength(5.0);
+      strokes->Update();
+    }
+    ok &= Check(none, "empty, line-only and degenerate input give no smooth silhouette");
+  }
+
   // Strokes: two separate segments, 5 and 50 pixels long on screen.
   {
     // A parallel camera of scale 1 over a 200 x 200 viewport: 100 pixels per unit.
