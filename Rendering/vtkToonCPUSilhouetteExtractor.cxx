@@ -334,19 +334,28 @@ void vtkToonCPUSilhouetteExtractor::Internals::BuildSmooth(vtkPolyData* input)
       }
     });
 
+  // The polygons' offsets and point ids, copied from the cell array's own arrays.
+  const vtkIdType corners = polys->GetNumberOfConnectivityIds();
   this->PolygonOffsets.resize(faces + 1);
-  this->PolygonOffsets[0] = 0;
-  vtkIdType corners = 0;
-  for (vtkIdType f = 0; f < faces; ++f)
-  {
-    corners += polys->GetCellSize(f);
-    this->PolygonOffsets[f + 1] = corners;
-  }
   this->PolygonPoints.resize(corners);
   this->CornerEdges.resize(corners);
-  ForEachPolygon(polys,
-    [&](vtkIdType f, vtkIdType n, const vtkIdType* pts)
-    { std::copy(pts, pts + n, this->PolygonPoints.begin() + this->PolygonOffsets[f]); });
+  auto copy = [this, faces, corners](auto* offsets, auto* connectivity)
+  {
+    vtkSMPTools::For(0, corners,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        std::copy(connectivity + begin, connectivity + end, this->PolygonPoints.begin() + begin);
+      });
+    std::copy(offsets, offsets + faces + 1, this->PolygonOffsets.begin());
+  };
+  if (polys->IsStorage64Bit())
+  {
+    copy(polys->GetOffsetsArray64()->GetPointer(0), polys->GetConnectivityArray64()->GetPointer(0));
+  }
+  else
+  {
+    copy(polys->GetOffsetsArray32()->GetPointer(0), polys->GetConnectivityArray32()->GetPointer(0));
+  }
   if (!given)
   {
     // Each point's polygon normals summed (unit normals: every polygon counts once).
