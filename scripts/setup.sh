@@ -18,6 +18,7 @@ packages="
   xvfb
   xauth
   libgl1-mesa-dri
+  libosmesa6-dev
   python3-vtk9
   paraview
   paraview-dev
