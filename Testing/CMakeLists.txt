@@ -3,6 +3,10 @@
 # Project-wide tests: the Python package, the installed package, the command-line tool.
 if (TOONVTK_WRAP_PYTHON)
   add_subdirectory(Python)
+elseif (NOT toonvtk_can_wrap_python)
+  message(STATUS "ToonVTK: the Python tests are left out: this VTK has no Python wrapping")
+else ()
+  message(STATUS "ToonVTK: the Python tests are left out: TOONVTK_WRAP_PYTHON is OFF")
 endif ()
 add_subdirectory(Install)
 add_subdirectory(Benchmarks)

@@ -314,6 +314,14 @@ if (TOONVTK_NEEDS_X_DISPLAY)
   toon_render_test(render-no-display ERROR "cannot render: no X display"
     ARGS -o @OUT@
     ENVIRONMENT DISPLAY=)
+else ()
+  message(STATUS "ToonVTK: toon-render-render-no-display left out: this VTK renders through "
+    "${TOONVTK_OPENGL_BACKEND}, which needs no X display; toon-render-render-without-display "
+    "checks that it renders without one instead")
+  toon_render_test(render-without-display RENDER
+    ARGS @DATA@/sphere.vtp -o @OUT@ ${small}
+    ENVIRONMENT DISPLAY=
+    CHECKS ${one_actor})
 endif ()
 toon_render_test(unknown-option ERROR "unknown option '--frobnicate'" EXIT 2
   ARGS -o @OUT@ --frobnicate)
