@@ -5,10 +5,11 @@
 # (VTK_OPENGL_HAS_OSMESA=ON, VTK_USE_X=OFF, VTK_DEFAULT_RENDER_WINDOW_OFFSCREEN=ON),
 # with only the modules ToonVTK uses, for scripts/test-osmesa.sh:
 #
-#   scripts/osmesa-vtk.sh DIR [--python]
+#   scripts/osmesa-vtk.sh DIR
 #
 # Sources are Debian's own: `apt-get source vtk9 glew` (a deb-src entry for the
-# mirror the existing sources use is added to /etc/apt/sources.list.d when there is none),
+# mirrors and suites of the existing deb entries is added to /etc/apt/sources.list.d when
+# there is none),
 # OSMesa is Debian's libosmesa6-dev. Debian's VTK source has its bundled GLEW
 # removed and Debian's libGLEW is built for GLX only, while VTK 9.1 calls
 # glewInit() on every context; so GLEW is built from its Debian source with
@@ -17,23 +18,15 @@
 #
 # DIR afterwards: src/ (the sources), build/ (VTK's build tree, build.log),
 # lib/cmake/vtk-9.1 (VTK_DIR), lib/libGLEW.so, include/GL. Steps already done
-# are skipped, so a second run resumes. --python also builds VTK's Python
-# wrapping (longer; the project's Python tests need it). Takes about an hour
-# on two cores without it; set TOONVTK_JOBS (default 2) and TOONVTK_NICE
-# (default 19) to change how hard it uses the machine. Needs root for apt.
+# are skipped, so a second run resumes. No Python wrapping: it would add a
+# wrapper per class to an hour's build, so the project's Python tests are left
+# out on this VTK (CMake says so). Takes about an hour on two idle cores; set
+# TOONVTK_JOBS (default 2) and TOONVTK_NICE (default 19) to change how hard it
+# uses the machine. Needs root (or sudo) for apt.
 set -eu
 
-usage="usage: osmesa-vtk.sh DIR [--python]"
-[ $# -ge 1 ] || { echo "$usage" >&2; exit 2; }
+[ $# -eq 1 ] || { echo "usage: osmesa-vtk.sh DIR" >&2; exit 2; }
 dir=$1
-shift
-python=OFF
-for a in "$@"; do
-  case $a in
-    --python) python=ON ;;
-    *) echo "$usage" >&2; exit 2 ;;
-  esac
-done
 jobs=${TOONVTK_JOBS:-2}
 nice_n=${TOONVTK_NICE:-19}
 mkdir -p "$dir"
@@ -45,11 +38,15 @@ export DEBIAN_FRONTEND=noninteractive
 
 # 1. A deb-src entry, and the packages to build with.
 if ! grep -rqsE '^(deb-src|Types:.*deb-src)' /etc/apt/sources.list /etc/apt/sources.list.d/; then
-  mirror=$(grep -rhsE '^URIs:' /etc/apt/sources.list.d/debian.sources 2>/dev/null | head -n 1 | awk '{print $2}')
-  [ -n "$mirror" ] || mirror=http://deb.debian.org/debian
-  say "adding a deb-src entry for $mirror bookworm"
-  printf 'Types: deb-src\nURIs: %s\nSuites: bookworm bookworm-updates\nComponents: main\nSigned-By: /usr/share/keyrings/debian-archive-keyring.gpg\n' \
-    "$mirror" | $as_root tee /etc/apt/sources.list.d/toonvtk-deb-src.sources >/dev/null
+  say "adding deb-src entries for the mirrors and suites of the deb entries"
+  if [ -f /etc/apt/sources.list.d/debian.sources ]; then
+    sed 's/^Types: deb$/Types: deb-src/' /etc/apt/sources.list.d/debian.sources |
+      $as_root tee /etc/apt/sources.list.d/toonvtk-deb-src.sources >/dev/null
+  fi
+  if grep -qs '^deb ' /etc/apt/sources.list; then
+    sed -n 's/^deb /deb-src /p' /etc/apt/sources.list |
+      $as_root tee /etc/apt/sources.list.d/toonvtk-deb-src.list >/dev/null
+  fi
   $as_root apt-get update -qq
 fi
 # The libraries VTK's enabled modules use from the system, as Debian's own build does
@@ -58,7 +55,6 @@ packages="dpkg-dev build-essential cmake ninja-build libosmesa6-dev
   libdouble-conversion-dev libeigen3-dev libexpat1-dev libfreetype-dev libjpeg-dev
   libjsoncpp-dev liblz4-dev liblzma-dev libogg-dev libpng-dev libtheora-dev libtiff-dev
   libutfcpp-dev zlib1g-dev libtbb-dev"
-[ "$python" = OFF ] || packages="$packages python3-dev"
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
@@ -150,7 +146,6 @@ modules="CommonColor CommonCore CommonDataModel CommonExecutionModel CommonMath 
   InteractionStyle
   RenderingCore RenderingOpenGL2 RenderingUI
   TestingCore TestingRendering"
-[ "$python" = OFF ] || modules="$modules Python WrappingPythonCore"
 enable=""
 for m in $modules; do enable="$enable -DVTK_MODULE_ENABLE_VTK_$m=YES"; done
 # Debian's own choice of system libraries (debian/rules), for the modules enabled here.
@@ -178,8 +173,7 @@ if [ ! -f "$dir/build/build.ninja" ]; then
     -DVTK_USE_MPI=OFF \
     -DVTK_SMP_IMPLEMENTATION_TYPE=TBB \
     -DVTK_WRAP_JAVA=OFF \
-    -DVTK_WRAP_PYTHON="$python" \
-    -DVTK_PYTHON_VERSION=3 \
+    -DVTK_WRAP_PYTHON=OFF \
     -DVTK_USE_X=OFF \
     -DVTK_OPENGL_HAS_OSMESA=ON \
     -DVTK_OPENGL_HAS_EGL=OFF \
