@@ -16,7 +16,6 @@ set(classes
 
 set(private_classes
   vtkToonHullPass
-  vtkToonLineWidthProperty
   vtkToonPainterPass
   vtkToonPropShaderPass
   vtkToonSilhouetteLineSplitter
@@ -28,6 +27,9 @@ set(shader_files
   glsl/vtkToonBandsImpl.glsl
   glsl/vtkToonHullDec.glsl
   glsl/vtkToonHullImpl.glsl
+  glsl/vtkToonLineCoverageDec.glsl
+  glsl/vtkToonLineCoverageImpl.glsl
+  glsl/vtkToonLineGS.glsl
   glsl/vtkToonMappingDec.glsl
   glsl/vtkToonScreenCommon.glsl
   glsl/vtkToonScreenEdgesFS.glsl

@@ -8,13 +8,12 @@
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkOpenGLRenderWindow.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
-#include "vtkToonLineWidthProperty.h"
 #include "vtkToonCPUSilhouetteExtractor.h"
 #include "vtkToonSilhouetteLineSplitter.h"
 #include "vtkToonSilhouettePass.h"
@@ -175,12 +174,6 @@ vtkToonSilhouetteActor::~vtkToonSilhouetteActor()
 }
 
 //------------------------------------------------------------------------------
-vtkProperty* vtkToonSilhouetteActor::MakeProperty()
-{
-  return vtkToonLineWidthProperty::New();
-}
-
-//------------------------------------------------------------------------------
 vtkToonEdgeExtractor* vtkToonSilhouetteActor::GetEdgeExtractor()
 {
   return this->Internal->Extractor;
@@ -330,17 +323,13 @@ bool vtkToonSilhouetteActor::PrepareDraw(vtkRenderer* renderer, vtkCamera* camer
     }
   }
 
+  // The width reaches the lines' geometry shader as a uniform (the pass). The property's
+  // own width stays 1, so that the mapper adds no wide-line code of its own; a width set
+  // there is put back once, at the cost of one rebuild.
   vtkProperty* property = this->GetProperty();
-  if (auto* lineProperty = vtkToonLineWidthProperty::SafeDownCast(property))
+  if (property->GetLineWidth() != 1.0f)
   {
-    auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
-    const float hardware = window ? window->GetMaximumHardwareLineWidth() : 1.0f;
-    lineProperty->SetDrawLineWidth(static_cast<float>(width), hardware);
-  }
-  else if (property->GetLineWidth() != static_cast<float>(width))
-  {
-    // A property set by the user: the width still follows, at the cost of a rebuild.
-    property->SetLineWidth(static_cast<float>(width));
+    property->SetLineWidth(1.0f);
   }
   return true;
 }

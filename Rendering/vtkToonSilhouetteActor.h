@@ -44,17 +44,21 @@
  * (a silhouette behind another object too, moved or not), while an edge on it shows whole,
  * without stippling.
  *
- * Line width: set on the property before each draw. Widths above one pixel are drawn by
- * OpenGL where the context allows (Mesa's llvmpipe, whose core profile accepts widths up to
- * 255) and by VTK's wide-line geometry shader otherwise, and always for RenderLinesAsTubes.
- * The two widen a line differently (OpenGL by the width rounded to whole pixels, along the
- * screen axis closer to square to the line; VTK by the width along the line's normal), and
- * the silhouette shift follows whichever draws it. A new width does not rebuild a shader
- * unless it crosses one of those limits (one pixel, the hardware's widest line).
+ * Line width: every line, silhouette, crease, border and non-manifold alike, is drawn as a
+ * screen-space quad exactly as wide as the mapped width, whatever its direction on screen (a
+ * geometry shader of the actor's own replaces OpenGL's wide lines, which are up to 1.4 times
+ * thinner at 45 degrees, and VTK's). The quad's two long edges cover partial pixels (the
+ * fragment's alpha is the share of the pixel the line covers across), so a width of 2.4
+ * pixels shows as 2.4 and the width changes smoothly with distance rather than in whole
+ * pixels. Lines other than silhouettes get square caps of half the width at their ends, so
+ * that borders and creases meet at corners without a notch. The width reaches the shaders
+ * as a uniform: a new width never rebuilds a shader. The property's own line width is kept
+ * at 1 (the actor sets it back), and RenderLinesAsTubes has no effect on these unlit lines.
  *
- * Caveats: OpenGL's own wide lines are thinner across where they run diagonally (by up to
- * a factor of 1.4 at 45 degrees), silhouettes and borders alike; VTK's geometry shader
- * keeps the width in every direction. At a cusp, where the silhouette turns by more than a
+ * Caveats: a line pixel that is only partly covered is blended with what was drawn before
+ * it and writes depth, so an object drawn later behind a line's soft edge does not show
+ * through that edge (the line stays, its edge is a little lighter there). At a cusp, where
+ * the silhouette turns by more than a
  * right angle, segments are not lengthened (a mitre there would be a spike), so a small
  * notch can show on the outer edge. Silhouette segments are drawn on points of their own,
  * so with an outline opacity below 1 the overlaps at joints are a little darker.
@@ -117,9 +121,9 @@ public:
 
   /**
    * How many times the silhouette lines' mappers (one per renderer) built shader source with
-   * the shift: at the first draw with silhouettes in each renderer and when the property changes
-   * (the colour, lines as tubes, a width across one of the limits above), never for a camera move
-   * or a new width.
+   * the shift, and the other lines' mappers with the quads: at the first draw of each in each
+   * renderer and when the property changes (the colour), never for a camera move or a new
+   * width.
    */
   int GetShaderBuildCount() const;
 
@@ -137,7 +141,6 @@ protected:
   ~vtkToonSilhouetteActor() override;
 
   bool PrepareDraw(vtkRenderer* renderer, vtkCamera* camera, double width) override;
-  vtkProperty* MakeProperty() override;
 
   double CoincidentLineOffset = 20.0;
 

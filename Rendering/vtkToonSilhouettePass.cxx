@@ -5,6 +5,9 @@
 #include "vtkObjectFactory.h"
 #include "vtkShaderProgram.h"
 
+#include "vtkToonLineCoverageDec.h"
+#include "vtkToonLineCoverageImpl.h"
+#include "vtkToonLineGS.h"
 #include "vtkToonSilhouetteDec.h"
 #include "vtkToonSilhouetteImpl.h"
 
@@ -12,16 +15,23 @@ vtkStandardNewMacro(vtkToonSilhouettePass);
 
 namespace
 {
-// Names shared with glsl/vtkToonSilhouetteDec.glsl.
-constexpr const char* WidthUniform = "toonSilhouetteWidth";
-constexpr const char* ViewportUniform = "toonSilhouetteViewport";
-constexpr const char* WidenerTag = "//TOON::SilhouetteWidener::Dec";
-// VTK's tags in vtkPolyDataVS.glsl.
+// Names shared with glsl/vtkToonLineGS.glsl, vtkToonLineCoverage*.glsl and
+// vtkToonSilhouette*.glsl.
+constexpr const char* WidthUniform = "toonLineWidth";
+constexpr const char* ViewportUniform = "toonLineViewport";
+constexpr const char* AcrossVarying = "toonLineAcross";
+constexpr const char* CapsTag = "//TOON::LineCaps::Dec";
+// VTK's tags in vtkPolyDataVS.glsl and vtkPolyDataFS.glsl.
 constexpr const char* DeclarationTag = "//VTK::CustomUniforms::Dec";
 constexpr const char* PositionTag = "//VTK::PositionVC::Impl";
-// A uniform of VTK's wide-line geometry shader (vtkPolyDataWideLineGS.glsl): present when
-// VTK, not OpenGL, widens the lines.
-constexpr const char* WideLineUniform = "lineWidthNVC";
+// The last colour code before VTK discards fragments of alpha 0.
+constexpr const char* ColourTag = "//VTK::TCoord::Impl";
+
+// Puts `code` after `tag`, keeping the tag for later replacements.
+void InsertAfter(std::string& source, const char* tag, const std::string& code)
+{
+  vtkShaderProgram::Substitute(source, tag, std::string(tag) + "\n" + code + "\n", false);
+}
 }
 
 //------------------------------------------------------------------------------
@@ -45,31 +55,36 @@ const char* vtkToonSilhouettePass::GetOutwardAttributeName()
 //------------------------------------------------------------------------------
 bool vtkToonSilhouettePass::PreReplaceShaderValues(std::string& vertexShader,
   std::string& geometryShader,
-  std::string&,
+  std::string& fragmentShader,
   vtkAbstractMapper* mapper,
   vtkProp*)
 {
-  if (!mapper || mapper != this->Mapper || vertexShader.find(WidthUniform) != std::string::npos ||
+  if (!mapper || geometryShader.find(AcrossVarying) != std::string::npos ||
     vertexShader.find(DeclarationTag) == std::string::npos ||
-    vertexShader.find(PositionTag) == std::string::npos)
+    vertexShader.find(PositionTag) == std::string::npos ||
+    fragmentShader.find(DeclarationTag) == std::string::npos ||
+    fragmentShader.find(ColourTag) == std::string::npos)
   {
     return true;
   }
   this->CountShaderBuild();
-  std::string declarations = vtkToonSilhouetteDec;
-  const bool geometry = geometryShader.find(WideLineUniform) != std::string::npos;
-  vtkShaderProgram::Substitute(declarations,
-    WidenerTag,
-    std::string("const bool toonSilhouetteGeometryShader = ") + (geometry ? "true" : "false") + ";",
+  const bool silhouette = mapper == this->Mapper;
+  // The lines' own geometry shader, whatever VTK chose (none, or its wide lines when the
+  // property's width is above 1): VTK fills its tags next, as for its own.
+  geometryShader = vtkToonLineGS;
+  vtkShaderProgram::Substitute(geometryShader,
+    CapsTag,
+    std::string("const bool toonLineCaps = ") + (silhouette ? "false" : "true") + ";",
     false);
-  // Both of VTK's tags stay, after our code for the declarations and before it for the
-  // position, so that VTK's own replacements still find them.
-  vtkShaderProgram::Substitute(
-    vertexShader, DeclarationTag, std::string(DeclarationTag) + "\n" + declarations + "\n", false);
-  vtkShaderProgram::Substitute(vertexShader,
-    PositionTag,
-    std::string(PositionTag) + "\n" + vtkToonSilhouetteImpl + "\n",
-    false);
+  InsertAfter(fragmentShader, DeclarationTag, vtkToonLineCoverageDec);
+  InsertAfter(fragmentShader, ColourTag, vtkToonLineCoverageImpl);
+  if (silhouette)
+  {
+    // Both of VTK's tags stay, after our code for the declarations and before it for the
+    // position, so that VTK's own replacements still find them.
+    InsertAfter(vertexShader, DeclarationTag, vtkToonSilhouetteDec);
+    InsertAfter(vertexShader, PositionTag, vtkToonSilhouetteImpl);
+  }
   return true;
 }
 

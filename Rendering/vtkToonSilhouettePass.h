@@ -2,22 +2,25 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkToonSilhouettePass
- * @brief   The per-actor shader hook of vtkToonSilhouetteActor (private): moves its silhouette
- *          lines off the object, on screen, by half their width.
+ * @brief   The per-actor shader hook of vtkToonSilhouetteActor (private): draws its lines as
+ *          screen-space quads of exactly their width, and moves its silhouette lines off the
+ *          object by half that width.
  *
  * Like vtkToonHullPass, a vtkToonPropShaderPass that sits on its actor's
- * vtkOpenGLRenderPass::RenderPasses() key. The actor draws two mappers; only the one named
- * by Mapper (its silhouette lines) gets the code. When that mapper builds shader source, the
- * pass inserts the shift after VTK's position code (keeping VTK's tags for later
- * replacements) and counts the build (GetShaderBuildCount()); before every draw it sets the
- * width and viewport uniforms from its public members.
- *
- * How far a line moves depends on who widens it, which the mapper decides when it builds
- * its shaders (vtkOpenGLPolyDataMapper::HaveWideLines()): OpenGL widens a line by the width
- * rounded to whole pixels, along the screen axis closer to square to the line, and VTK's
- * wide-line geometry shader by the width along the line's normal in normalized device
- * coordinates. The pass reads which from the geometry shader it is given and moves the
- * line so that its inner edge lies on the silhouette either way.
+ * vtkOpenGLRenderPass::RenderPasses() key. The actor draws two mappers, and both get:
+ * - a geometry shader of ToonVTK's own (glsl/vtkToonLineGS.glsl, in place of any VTK would
+ *   use) that makes each segment a quad of exactly the width on screen, whatever its
+ *   direction, with square caps of half the width at both ends for lines that are not
+ *   silhouettes (their joins at corners stay closed);
+ * - fragment code that scales the alpha by how much of each pixel the quad covers across
+ *   the line (glsl/vtkToonLineCoverageImpl.glsl), so the long edges are smooth and a width
+ *   of 2.4 pixels shows as 2.4.
+ * The one named by Mapper (its silhouette lines) also gets the shift, after VTK's position
+ * code in the vertex shader. VTK's tags are kept for later replacements. Each build of
+ * either mapper's shader source is counted (GetShaderBuildCount()); before every draw the
+ * pass sets the width and viewport uniforms from its public members, so a new width or a
+ * camera move never rebuilds a shader. The property's own line width must stay 1, so that
+ * the mapper adds no wide-line code of its own (the actor sees to it).
  */
 #ifndef vtkToonSilhouettePass_h
 #define vtkToonSilhouettePass_h

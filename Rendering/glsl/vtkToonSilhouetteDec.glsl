@@ -11,36 +11,22 @@ in vec3 toonSilhouetteOtherEndMC;
 in vec3 toonSilhouetteBeyondMC;
 // Points away from the object on screen, in model coordinates: which side is outside.
 in vec3 toonSilhouetteOutwardMC;
-// The line width in pixels for this draw.
-uniform float toonSilhouetteWidth;
+// The line width in pixels for this draw: the geometry shader (vtkToonLineGS.glsl) makes
+// each segment a quad exactly this wide across, in every direction.
+uniform float toonLineWidth;
 // The size of the viewport in pixels.
-uniform vec2 toonSilhouetteViewport;
-// Whether VTK's wide-line geometry shader widens the lines (true) or OpenGL does (false);
-// the pass puts the value in when it builds the shader.
-//TOON::SilhouetteWidener::Dec
+uniform vec2 toonLineViewport;
 
 // How far, in pixels, the lines reach into the object: a line's inner edge and the object's
 // own edge are computed apart, and a pixel centre on both could otherwise fall between.
 const float toonSilhouetteOverlap = 0.25;
 // How far, in pixels, a segment is lengthened where the silhouette goes on, beyond what
-// the turn needs: rasterizers end a wide line's columns at slightly different places.
+// the turn needs, so that neighbouring quads overlap rather than leave a crack.
 const float toonSilhouetteJoinOverlap = 1.0;
 
 // A point in model coordinates on screen, in pixels from the viewport's centre.
 vec2 toonSilhouetteScreen(mat4 mcdc, vec3 pointMC)
 {
   vec4 clip = mcdc * vec4(pointMC, 1.0);
-  return clip.xy / clip.w * 0.5 * toonSilhouetteViewport;
-}
-
-// The thickness of a line with this unit normal on screen, square to the line, in pixels.
-// VTK's geometry shader widens a line by the width along the line's normal in normalized
-// device coordinates, which is the screen normal scaled by the viewport. OpenGL widens it by
-// the width rounded to a whole number of pixels, along the screen axis closer to square to
-// the line.
-float toonSilhouetteThickness(vec2 normal)
-{
-  return toonSilhouetteGeometryShader
-    ? toonSilhouetteWidth * dot(normalize(normal * toonSilhouetteViewport), normal)
-    : max(1.0, floor(toonSilhouetteWidth + 0.5)) * max(abs(normal.x), abs(normal.y));
+  return clip.xy / clip.w * 0.5 * toonLineViewport;
 }

@@ -4,15 +4,16 @@
   // vertex in clip coordinates. Move the segment on screen, square to itself and away from
   // the object, by half its thickness, so that the inner edge of the wide line lies on the
   // silhouette: the whole width shows outside the object, where the surface beside the
-  // silhouette, which turns towards the viewer, cannot hide half of it.
+  // silhouette, which turns towards the viewer, cannot hide half of it. The geometry shader
+  // (vtkToonLineGS.glsl) then widens the moved segment by exactly the width on screen.
   {
-    vec2 toonHere = gl_Position.xy / gl_Position.w * 0.5 * toonSilhouetteViewport;
+    vec2 toonHere = gl_Position.xy / gl_Position.w * 0.5 * toonLineViewport;
     vec2 toonAlong = toonHere - toonSilhouetteScreen(MCDCMatrix, toonSilhouetteOtherEndMC);
     // The outward vector's screen direction: the derivative of gl_Position.xy /
     // gl_Position.w along it, times w * w, in pixels.
     vec4 toonOutwardDC = MCDCMatrix * vec4(toonSilhouetteOutwardMC, 0.0);
     vec2 toonOutward = (toonOutwardDC.xy * gl_Position.w - gl_Position.xy * toonOutwardDC.w) *
-      toonSilhouetteViewport;
+      toonLineViewport;
     float toonLength = length(toonAlong);
     if (toonLength > 1.0e-3)
     {
@@ -22,7 +23,7 @@
       {
         toonNormal = -toonNormal;
       }
-      float toonThickness = toonSilhouetteThickness(toonNormal);
+      float toonThickness = toonLineWidth;
       vec2 toonShift = max(0.0, 0.5 * toonThickness - toonSilhouetteOverlap) * toonNormal;
 
       // Where the silhouette goes on, lengthen the segment past this end so that it meets
@@ -44,6 +45,6 @@
         }
         toonShift += toonExtend * toonAlong;
       }
-      gl_Position.xy += toonShift * (2.0 / toonSilhouetteViewport) * gl_Position.w;
+      gl_Position.xy += toonShift * (2.0 / toonLineViewport) * gl_Position.w;
     }
   }

@@ -180,6 +180,38 @@ inline std::map<RGB, int> Levels(const Image& image,
   return clusters;
 }
 
+/**
+ * A copy of `image` in which every pixel within `reach` pixels (in x and y) of one that
+ * `near` accepts is `fill`. The outline's lines cover partial pixels at their edges, blending
+ * the ink with what lies under it; leaving out the pixels next to ink and background keeps
+ * those blends out of a count of band levels.
+ */
+inline Image WithoutPixelsNear(const Image& image,
+  const std::function<bool(const RGB&)>& near,
+  const RGB& fill,
+  int reach = 2)
+{
+  Image result = image;
+  for (int y = 0; y < image.Height; ++y)
+  {
+    for (int x = 0; x < image.Width; ++x)
+    {
+      if (!near(image.At(x, y)))
+      {
+        continue;
+      }
+      for (int ny = std::max(0, y - reach); ny <= std::min(image.Height - 1, y + reach); ++ny)
+      {
+        for (int nx = std::max(0, x - reach); nx <= std::min(image.Width - 1, x + reach); ++nx)
+        {
+          result.Pixels[ny * image.Width + nx] = fill;
+        }
+      }
+    }
+  }
+  return result;
+}
+
 /// Accepts every pixel that is not the background colour.
 inline std::function<bool(const RGB&)> NotBackground(const RGB& background)
 {

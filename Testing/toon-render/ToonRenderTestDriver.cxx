@@ -41,7 +41,8 @@
 // share of pixels that are not the background), image.width and image.height, image.corner
 // (the bottom-left pixel, which the framing leaves to the background), and for each actor, inside
 // its screenBox, actors.N.levels (distinct colours covering at least 12 pixels: its bands, its
-// specular spot, any colour-map shades; outline and background pixels left out) and
+// specular spot, any colour-map shades; outline and background pixels, and those within 2 pixels
+// of them, where the lines blend into what lies under them, left out) and
 // actors.N.outlinePixels (near-black pixels: the outline) and actors.N.outlineWidth (their
 // lines' width in pixels, see MeasureLineWidth()). With --frames and numbered PNGs,
 // these are measured on frame 0, and sequence.changes holds, for each frame after the first,
@@ -366,6 +367,10 @@ void Measure(const toontest::Image& image, Json::Value& report)
   {
     report["image"]["corner"][c] = background[c];
   }
+  // The levels are counted away from the outline and the background: the lines' soft edges
+  // blend the ink with what lies under it.
+  const toontest::Image bands = toontest::WithoutPixelsNear(image,
+    [&](const toontest::RGB& p) { return p == background || isOutline(p); }, background);
   for (auto& actor : report["actors"])
   {
     const Json::Value& box = actor["screenBox"];
@@ -374,7 +379,7 @@ void Measure(const toontest::Image& image, Json::Value& report)
       static_cast<int>(std::ceil(box[2].asDouble())) + 1,
       static_cast<int>(std::ceil(box[3].asDouble())) + 1 };
     const auto levels = toontest::Levels(
-      image, region, [&](const toontest::RGB& p) { return p != background && !isOutline(p); });
+      bands, region, [&](const toontest::RGB& p) { return p != background && !isOutline(p); });
     actor["levels"] = static_cast<int>(levels.size());
     actor["outlinePixels"] = toontest::CountPixels(image, region, isOutline);
     actor["outlineWidth"] = MeasureLineWidth(image, region, isOutline);

@@ -72,13 +72,13 @@ toon_render_test(vtk-fem RENDER BASELINE
   CHECKS ${one_actor}
     "actors.0.dataType == 'vtkUnstructuredGrid'" "the legacy ASCII file holds an unstructured grid"
     "actors.0.triangles == 132" "each of the 66 boundary squares is drawn once, as 2 triangles: no copy, no interface"
-    "actors.0.outlinePixels == 3440" "as many outline pixels as the tetrahedra alone: no line along a boundary triangle's edge"
+    "actors.0.outlinePixels == 2842" "as many outline pixels as the tetrahedra alone: no line along a boundary triangle's edge"
     "actors.0.levels >= 3" "three faces in three shades")
 toon_render_test(vtk-fem-volume RENDER
   ARGS @DATA@/fem-volume.vtk -o @OUT@ ${small} ${fem_view}
   CHECKS ${one_actor}
     "actors.0.triangles == 132" "the tetrahedra's outer surface: 66 squares"
-    "actors.0.outlinePixels == 3440" "the outline pixel count vtk-fem must match")
+    "actors.0.outlinePixels == 2842" "the outline pixel count vtk-fem must match")
 toon_render_test(stl RENDER BASELINE
   ARGS @DATA@/teapot.stl -o @OUT@ ${small}
   CHECKS ${one_actor}

@@ -21,6 +21,7 @@ vtk_add_test_cxx(ToonVTKRenderingCxxTests tests
   TestToonOutlineHull.cxx,NO_DATA
   TestToonOutlineWidth.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineSilhouetteWidth.cxx,NO_VALID,NO_DATA,NO_OUTPUT
+  TestToonOutlineLineAngles.cxx,NO_DATA
   TestToonOutlineHiddenEdges.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineNoRebuild.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineBadInput.cxx,NO_VALID,NO_DATA,NO_OUTPUT

@@ -50,9 +50,12 @@ vtkSmartPointer<vtkRenderer> MakeRenderer(vtkActor* actor, double eyeDistance)
 /// Shading levels of the sphere in the window, outline pixels (near black) left out.
 int CountLevels(vtkRenderWindow* window)
 {
-  const toontest::Image image = toontest::Capture(window);
   auto shaded = [](const toontest::RGB& p)
   { return p != White && !(p[0] < 40 && p[1] < 40 && p[2] < 40); };
+  // The outline's soft edges blend it with what lies under it: pixels near one that is not
+  // shaded (background or outline) are left out, so that only the bands count.
+  const toontest::Image image = toontest::WithoutPixelsNear(
+    toontest::Capture(window), [&](const toontest::RGB& p) { return !shaded(p); }, White);
   return static_cast<int>(
     toontest::Levels(image, toontest::Region{ 0, 0, image.Width, image.Height }, shaded).size());
 }

@@ -4,19 +4,17 @@
 // one near and one far, get silhouette-actor outlines (their borders); two spheres, near
 // and far, get hull outlines. The mapping is K / d with K = 24. The checks, in words:
 // - each outline's width is the mapping's value for its distance (GetLastWidth());
-// - the width measured on screen, as the run of outline pixels across a straight border of
+// - the width measured on screen, as the run of outline pixels (at least half covered by
+//   the line: its long edges cover partial pixels) across a straight border of
 //   each plane (top and left), is that width to within 1 pixel, near and far, so the near to
 //   far ratio of the measured widths is the mapping's ratio to within a pixel;
 // - along each border every column (row) has that run: no stippling, no gap where the line
 //   lies on the plane;
 // - the hull's thickness measured beyond each sphere's contour, left and right, is the
 //   mapping's width to within 1 pixel.
-// It also prints whether OpenGL draws the wide lines itself or VTK's geometry shader does
-// (llvmpipe draws them itself), and measures the lines again through that geometry shader.
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkNew.h"
-#include "vtkOpenGLRenderWindow.h"
 #include "vtkPlaneSource.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
@@ -100,7 +98,8 @@ int TestToonOutlineWidth(int, char*[])
   }
   constexpr double K = 24.0;
   const toontest::RGB red = { 255, 0, 0 };
-  const auto isOutline = toonoutline::IsColour(red);
+  // At least half the line's colour: a line pixel that is at least half covered.
+  const auto isOutline = toonoutline::IsColour(red, 127);
 
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 1.0, 1.0);
@@ -145,14 +144,10 @@ int TestToonOutlineWidth(int, char*[])
     renderer->ResetCameraClippingRange();
 
     const toontest::Image image = toontest::Capture(window);
-    auto* glWindow = vtkOpenGLRenderWindow::SafeDownCast(window);
-    const double hardware = glWindow ? glWindow->GetMaximumHardwareLineWidth() : 1.0;
     const double nearWidth = nearOutline->GetLastWidth(renderer);
     const double farWidth = farOutline->GetLastWidth(renderer);
     const double nearDistance = nearOutline->GetLastDistance(renderer);
     const double farDistance = farOutline->GetLastDistance(renderer);
-    std::cout << "  widest hardware line: " << hardware << " px, so lines up to that width are "
-              << "drawn by OpenGL and wider ones by VTK's wide-line geometry shader\n";
 
     const auto nearRuns =
       MeasureBorders(image, toontest::ScreenRegion(renderer, nearActor->GetBounds(), 0), isOutline);
@@ -189,20 +184,6 @@ int TestToonOutlineWidth(int, char*[])
     ok &= toontest::Check(AllWithin(farRuns.Top, farTop, 1) && AllWithin(farRuns.Left, farLeft, 1),
       "every column and row across the far borders has the line, the same width: no stippling");
 
-    // VTK's own wide lines: lines drawn as tubes always take its geometry shader.
-    nearOutline->GetProperty()->RenderLinesAsTubesOn();
-    farOutline->GetProperty()->RenderLinesAsTubesOn();
-    const toontest::Image tubes = toontest::Capture(window);
-    const auto nearTubes =
-      MeasureBorders(tubes, toontest::ScreenRegion(renderer, nearActor->GetBounds(), 0), isOutline);
-    const auto farTubes =
-      MeasureBorders(tubes, toontest::ScreenRegion(renderer, farActor->GetBounds(), 0), isOutline);
-    std::cout << "  through VTK's geometry shader (lines as tubes): near measured "
-              << Median(nearTubes.Top) << " (top) and " << Median(nearTubes.Left) << " (left), far "
-              << Median(farTubes.Top) << " and " << Median(farTubes.Left) << "\n";
-    ok &= toontest::Check(std::abs(Median(nearTubes.Top) - nearWidth) <= 1.0 &&
-        std::abs(Median(farTubes.Top) - farWidth) <= 1.0,
-      "drawn by VTK's wide-line geometry shader, the widths are the mapping's to within 1 px");
     renderer->RemoveAllViewProps();
   }
 

@@ -12,6 +12,8 @@
  *   outside (the "no gap between hull and object" check).
  * - RunLength(): consecutive accepted pixels from a start pixel in one direction (the
  *   line-width measurement).
+ * - InkAcross(): the width of a red line on white measured as the ink it lays down, partial
+ *   pixels included (the sub-pixel line-width measurement).
  * - ObjectMask(): renders the shaded actors flat white on black with the outlines hidden
  *   (outline actors, and a screen outline pass: the renderer's pass is set aside) and
  *   returns their mask, restoring everything afterwards.
@@ -66,6 +68,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <iostream>
@@ -216,6 +219,46 @@ inline int RunLength(const Image& image,
     y += dy;
   }
   return n;
+}
+
+/**
+ * The width in pixels of a red line on a white picture, across the line, measured as the ink
+ * it lays down: over the strip of pixels whose centres lie within `halfLength` of the display
+ * point (x, y) along the direction `degrees` (from the screen's x axis, counter-clockwise) and
+ * within `halfAcross` across it, the ink of each pixel (1 - green / 255, the line's alpha over
+ * white) summed, divided by the strip's length. A partly covered pixel counts by its share.
+ */
+inline double InkAcross(const Image& image,
+  double x,
+  double y,
+  double degrees,
+  double halfLength,
+  double halfAcross)
+{
+  const double a = degrees * 3.14159265358979323846 / 180.0;
+  const double along[2] = { std::cos(a), std::sin(a) };
+  const double normal[2] = { -along[1], along[0] };
+  const int reach = static_cast<int>(std::ceil(halfLength + halfAcross)) + 1;
+  double ink = 0.0;
+  for (int py = static_cast<int>(y) - reach; py <= static_cast<int>(y) + reach; ++py)
+  {
+    for (int px = static_cast<int>(x) - reach; px <= static_cast<int>(x) + reach; ++px)
+    {
+      if (px < 0 || py < 0 || px >= image.Width || py >= image.Height)
+      {
+        continue;
+      }
+      // The pixel's centre, relative to (x, y).
+      const double cx = px + 0.5 - x;
+      const double cy = py + 0.5 - y;
+      if (std::abs(cx * along[0] + cy * along[1]) <= halfLength &&
+        std::abs(cx * normal[0] + cy * normal[1]) <= halfAcross)
+      {
+        ink += 1.0 - image.At(px, py)[1] / 255.0;
+      }
+    }
+  }
+  return ink / (2.0 * halfLength);
 }
 
 /// First pixel from (x, y) in steps of (dx, dy) that `keep` accepts; false if none.
