@@ -16,8 +16,11 @@
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkToonEdgeExtractor.h"
 #include "vtkToonHullPass.h"
+#include "vtkToonSilhouetteActor.h"
 
+#include <algorithm>
 #include <string>
 
 vtkStandardNewMacro(vtkToonHullActor);
@@ -35,6 +38,9 @@ struct vtkToonHullActor::Internals
   vtkNew<vtkRemoveGhosts> RemoveGhosts;
   vtkNew<vtkPolyDataMapper> HullMapper;
   vtkNew<vtkToonHullPass> Pass;
+  // The border lines of an open surface: a silhouette actor of the same shaded actor,
+  // topology, mapping, reference and colour whose extractor keeps border edges only.
+  vtkNew<vtkToonSilhouetteActor> Borders;
 
   // The hull's input: the topology surface itself where it carries averaged normals already
   // (vtkToonSurfaceFilter's port 1 does) and they need no orienting, else its own normals.
@@ -94,6 +100,11 @@ vtkToonHullActor::vtkToonHullActor()
   this->GetProperty()->FrontfaceCullingOn();
 
   internal.Pass->InstallOn(this);
+
+  vtkToonEdgeExtractor* borders = internal.Borders->GetEdgeExtractor();
+  borders->SilhouettesOff();
+  borders->CreasesOff();
+  borders->BordersOn();
 }
 
 //------------------------------------------------------------------------------
@@ -133,7 +144,69 @@ vtkPolyData* vtkToonHullActor::GetHullSurface()
 //------------------------------------------------------------------------------
 int vtkToonHullActor::GetShaderBuildCount() const
 {
-  return this->Internal->Pass->GetShaderBuildCount();
+  return this->Internal->Pass->GetShaderBuildCount() +
+    this->Internal->Borders->GetShaderBuildCount();
+}
+
+//------------------------------------------------------------------------------
+vtkToonSilhouetteActor* vtkToonHullActor::GetBorderActor()
+{
+  return this->Internal->Borders;
+}
+
+//------------------------------------------------------------------------------
+bool vtkToonHullActor::SynchronizeBorders()
+{
+  vtkToonSilhouetteActor* borders = this->Internal->Borders;
+  if (!this->Synchronize())
+  {
+    return false;
+  }
+  // Every setter below compares first, so an unchanged hull changes nothing.
+  borders->SetShadedActor(this->GetShadedActor());
+  borders->SetWidthMapping(this->GetWidthMapping());
+  borders->SetDistanceReference(this->GetDistanceReference());
+  // The hull's own topology surface, with its edge table: used as it is.
+  borders->SetTopologyInputConnection(this->GetTopologyPort());
+  vtkProperty* own = this->GetProperty();
+  vtkProperty* lines = borders->GetProperty();
+  double colour[3], lineColour[3];
+  own->GetAmbientColor(colour);
+  lines->GetAmbientColor(lineColour);
+  if (!std::equal(colour, colour + 3, lineColour))
+  {
+    borders->SetOutlineColor(colour);
+  }
+  if (lines->GetOpacity() != own->GetOpacity())
+  {
+    lines->SetOpacity(own->GetOpacity());
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkToonHullActor::RenderOpaqueGeometry(vtkViewport* viewport)
+{
+  const int drawn = this->Superclass::RenderOpaqueGeometry(viewport);
+  return this->BorderLines && this->SynchronizeBorders()
+    ? drawn + this->Internal->Borders->RenderOpaqueGeometry(viewport)
+    : drawn;
+}
+
+//------------------------------------------------------------------------------
+int vtkToonHullActor::RenderTranslucentPolygonalGeometry(vtkViewport* viewport)
+{
+  const int drawn = this->Superclass::RenderTranslucentPolygonalGeometry(viewport);
+  return this->BorderLines && this->SynchronizeBorders()
+    ? drawn + this->Internal->Borders->RenderTranslucentPolygonalGeometry(viewport)
+    : drawn;
+}
+
+//------------------------------------------------------------------------------
+void vtkToonHullActor::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Superclass::ReleaseGraphicsResources(window);
+  this->Internal->Borders->ReleaseGraphicsResources(window);
 }
 
 //------------------------------------------------------------------------------
@@ -176,5 +249,6 @@ void vtkToonHullActor::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "AutoOrientNormals: " << this->Internal->Normals->GetAutoOrientNormals() << "\n";
   os << indent << "DepthOffset: " << this->DepthOffset << "\n";
+  os << indent << "BorderLines: " << this->BorderLines << "\n";
   os << indent << "ShaderBuildCount: " << this->GetShaderBuildCount() << "\n";
 }

@@ -35,10 +35,19 @@
  * data) take part in the averaged normals, so that neighbouring pieces extrude their shared
  * points alike and the hull has no seam at a piece boundary; they are not drawn.
  *
+ * Open surfaces (a cut-away, a terrain patch, a clipped isosurface) have no back faces
+ * beyond their borders, where the hull alone would leave them unlined. Their border edges
+ * (edges of one polygon in the topology surface's edge table) get a line of the same width
+ * instead, so a hull-outlined open surface is outlined all round: GetBorderActor(), a
+ * vtkToonSilhouetteActor drawn with the hull that follows the hull's shaded actor, topology
+ * surface, width mapping, distance reference, colour and opacity, and whose extractor keeps
+ * border edges only (BorderLinesOff() leaves them out). Its lines are centred on the borders, so the ink reaches the hull's
+ * width across them, half over the surface and half beside it; they are found once per
+ * surface, never per view, and a closed surface has none.
+ *
  * Caveats: the winding of the surface decides what is culled, so the surface must be
  * consistently oriented with its normals pointing out (AutoOrientNormals can orient a
- * closed surface). An open surface has no back faces beyond its border, so borders get no
- * outline; use vtkToonSilhouetteActor for open surfaces. At the ends of a straight hard edge
+ * closed surface). At the ends of a straight hard edge
  * the averaged normal points diagonally, so the outline beside such an edge can be narrower
  * than the width (the extrusion is not square to the edge), while it is the full width at
  * the corner.
@@ -52,6 +61,7 @@
 #include <memory> // For std::unique_ptr
 
 class vtkPolyData;
+class vtkToonSilhouetteActor;
 
 class TOONVTKRENDERINGTOON_EXPORT vtkToonHullActor : public vtkToonOutlineActor
 {
@@ -105,11 +115,36 @@ public:
   vtkPolyData* GetHullSurface();
 
   /**
-   * How many times the mapper built shader source with the hull code: at the first draw
-   * and when the property or the data layout changes, never for a camera move or a new
-   * width.
+   * How many times the mapper built shader source with the hull code, and the border lines'
+   * mappers theirs: at the first draw and when the property or the data layout changes,
+   * never for a camera move or a new width.
    */
   int GetShaderBuildCount() const;
+
+  ///@{
+  /**
+   * Draw the border lines of an open surface with the hull (see the class notes). Default
+   * on.
+   */
+  vtkSetMacro(BorderLines, bool);
+  vtkGetMacro(BorderLines, bool);
+  vtkBooleanMacro(BorderLines, bool);
+  ///@}
+
+  /**
+   * The border lines drawn with the hull (see the class notes). It takes its settings from
+   * the hull before each draw; read it (GetLines(), GetLastWidth()), do not configure it.
+   */
+  vtkToonSilhouetteActor* GetBorderActor();
+
+  ///@{
+  /**
+   * Draw the hull, then its border lines, and release both.
+   */
+  int RenderOpaqueGeometry(vtkViewport* viewport) override;
+  int RenderTranslucentPolygonalGeometry(vtkViewport* viewport) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+  ///@}
 
 protected:
   vtkToonHullActor();
@@ -117,7 +152,11 @@ protected:
 
   bool PrepareDraw(vtkRenderer* renderer, vtkCamera* camera, double width) override;
 
+  /// Gives the border lines the hull's settings; false when there is nothing to outline.
+  bool SynchronizeBorders();
+
   double DepthOffset = 0.001;
+  bool BorderLines = true;
 
 private:
   vtkToonHullActor(const vtkToonHullActor&) = delete;

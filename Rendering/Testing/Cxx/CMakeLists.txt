@@ -19,6 +19,7 @@ vtk_add_test_cxx(ToonVTKRenderingCxxTests tests
   TestToonPositionalLight.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineSilhouette.cxx,NO_DATA
   TestToonOutlineHull.cxx,NO_DATA
+  TestToonOutlineHullBorders.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineWidth.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineSilhouetteWidth.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineLineAngles.cxx,NO_DATA

@@ -99,9 +99,11 @@ int TestToonOutlineHull(int argc, char* argv[])
   const toontest::Image before = toontest::Capture(window);
 
   // The control: the cube's hull from the cube source's own surface, whose 24 points carry
-  // split normals, cracks open at the corners.
+  // split normals, cracks open at the corners. (Unmerged, each face is a surface of its own
+  // whose edges are all borders: border lines would close the cracks, so they are off.)
   {
     vtkNew<vtkToonHullActor> split;
+    split->BorderLinesOff();
     split->SetShadedActor(cube);
     split->SetTopologyInputConnection(cubeSource->GetOutputPort());
     split->SetWidthMapping(outlines[0]->GetWidthMapping());
