@@ -32,7 +32,10 @@
 //                        (frame-%04d.png, checked for frames 0 to N - 1) or an .ogv movie
 //   --ffprobe EXE        probe the movie with ffprobe: movie.codec, movie.width, movie.height,
 //                        movie.duration (seconds) and movie.frames (the frames it decodes)
-//                        join the report
+//                        join the report, and from the file's own Ogg pages movie.packets
+//                        (the Theora frames stored, see CountTheoraFrames()), movie.repeats
+//                        (those stored as a repeat of the frame before) and movie.pictures
+//                        (the others: what ffprobe can decode)
 //   --save-report FILE   write the report, with the measurements, to FILE
 //   --load-report NAME FILE  put the report another test saved under NAME, for checks that
 //                        compare two runs (NAME.sequence.maxChange)
@@ -70,6 +73,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -262,6 +266,67 @@ Json::Value ProbeMovie(const std::string& ffprobe, const std::string& movie)
   movieInfo["frames"] = std::stoi(stream.get("nb_read_frames", "0").asString());
   movieInfo["duration"] = std::stod(probe["format"].get("duration", "0").asString());
   return movieInfo;
+}
+
+/**
+ * The Theora frames stored in an Ogg file, read from its pages: every packet of the first
+ * logical stream after the three header packets is one frame. A frame whose picture is the
+ * same as the one before is stored as a packet of length 0, which the decoder shows again
+ * as the last picture: ffmpeg skips such packets, so ffprobe -count_frames does not count
+ * them. `repeats` gets their number. -1 when the file is not an Ogg stream.
+ */
+int CountTheoraFrames(const std::string& path, int& repeats)
+{
+  repeats = 0;
+  std::ifstream file(path, std::ios::binary);
+  const std::string data((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  constexpr std::size_t HeaderSize = 27; // "OggS" to the segment count
+  constexpr int TheoraHeaders = 3;
+  int packets = 0;
+  std::size_t packetLength = 0;
+  std::size_t at = 0;
+  bool first = true;
+  std::string serial;
+  while (at + HeaderSize <= data.size())
+  {
+    if (data.compare(at, 4, "OggS") != 0)
+    {
+      return -1;
+    }
+    const std::string pageSerial = data.substr(at + 14, 4);
+    const std::size_t segments = static_cast<unsigned char>(data[at + 26]);
+    if (at + HeaderSize + segments > data.size())
+    {
+      return -1;
+    }
+    if (first)
+    {
+      serial = pageSerial;
+      first = false;
+    }
+    std::size_t body = 0;
+    for (std::size_t i = 0; i < segments; ++i)
+    {
+      const std::size_t lacing = static_cast<unsigned char>(data[at + HeaderSize + i]);
+      body += lacing;
+      if (pageSerial != serial)
+      {
+        continue;
+      }
+      packetLength += lacing;
+      if (lacing < 255)
+      {
+        // A packet ends here.
+        if (++packets > TheoraHeaders && packetLength == 0)
+        {
+          ++repeats;
+        }
+        packetLength = 0;
+      }
+    }
+    at += HeaderSize + segments + body;
+  }
+  return std::max(0, packets - TheoraHeaders);
 }
 
 toontest::Image ReadPicture(const std::string& path)
@@ -752,6 +817,13 @@ int main(int argc, char* argv[])
     if (parsed && written && IsMovie(s.Output) && !s.FFprobe.empty())
     {
       report["movie"] = ProbeMovie(s.FFprobe, s.Output);
+      int repeats = 0;
+      const int packets = CountTheoraFrames(s.Output, repeats);
+      std::cout << s.Output << ": " << packets << " Theora frames stored, " << repeats
+                << " of them repeats of the frame before\n";
+      report["movie"]["packets"] = packets;
+      report["movie"]["repeats"] = repeats;
+      report["movie"]["pictures"] = packets - repeats;
     }
     for (const auto& load : s.LoadReports)
     {

@@ -404,10 +404,18 @@ if (TOONVTK_FFPROBE)
       "movie.width == 160" "160 pixels wide"
       "movie.height == 100" "100 high"
       "movie.duration == 0.48" "12 frames at 25 a second"
-      "movie.frames >= 8" "ffprobe decodes at least 8 of them (it decodes 8 of vtkOggTheoraWriter's 12)"
+      "movie.packets == 12" "the movie holds all 12 frames"
+      "movie.frames == movie.pictures" "ffprobe decodes every frame that is not a repeat of the one before (the built-in scene turns out of view: its last frames are blank, and Theora stores a frame like the one before as an empty packet, which ffmpeg shows again but neither decodes nor counts)"
       "frames.# == 12" "the report has the 12 frames"
       "frames.0.file == null" "a movie frame is no file of its own"
       "frames.11.camera.position.0 > frames.0.camera.position.0" "the camera turns")
+  # A teapot that turns in view: every frame differs, so ffprobe decodes all of them.
+  toon_render_test(movie-every-frame RENDER MOVIE
+    ARGS @DATA@/teapot.stl -o @OUT@ --size 160x100 --report json --frames 12 --orbit 60
+    CHECKS
+      "movie.packets == 12" "the movie holds all 12 frames"
+      "movie.repeats == 0" "no frame repeats the one before"
+      "movie.frames == 12" "ffprobe decodes all 12")
 endif ()
 
 # Bad camera paths and frame counts: exit code 2, one line, no frame left behind.
