@@ -50,7 +50,9 @@
 // lines' width in pixels, see MeasureLineWidth()). With --frames and numbered PNGs,
 // these are measured on frame 0, and sequence.changes holds, for each frame after the first,
 // the mean change from the frame before (over every pixel and channel, 0 to 255), and
-// sequence.maxChange the largest of them: a band count that changes at once shows as a peak.
+// sequence.maxChange the largest of them: a band count that changes at once shows as a peak;
+// sequence.maxJump is the most any change rises above the mean of its neighbours, the peak
+// without the steady change that motion and a thinning line bring.
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
@@ -482,8 +484,26 @@ void MeasureSequence(const std::vector<std::string>& files, Json::Value& report)
     before = after;
   }
   report["sequence"]["maxChange"] = largest;
+  // A jump: how far a change rises above the mean of the changes on either side of it. A
+  // band count that changes at once is a peak among its neighbours; a picture that moves
+  // or thins steadily changes as much from frame to frame but makes no peak.
+  const Json::Value& changes = report["sequence"]["changes"];
+  double jump = 0.0;
+  for (Json::ArrayIndex i = 0; i < changes.size(); ++i)
+  {
+    const bool before = i > 0;
+    const bool after = i + 1 < changes.size();
+    if (before || after)
+    {
+      const double around = ((before ? changes[i - 1].asDouble() : 0.0) +
+                              (after ? changes[i + 1].asDouble() : 0.0)) /
+        ((before ? 1 : 0) + (after ? 1 : 0));
+      jump = std::max(jump, changes[i].asDouble() - around);
+    }
+  }
+  report["sequence"]["maxJump"] = jump;
   std::cout << "measured the frames: the largest mean change from one frame to the next is "
-            << largest << std::endl;
+            << largest << ", the largest jump above its neighbours " << jump << std::endl;
 }
 
 /**

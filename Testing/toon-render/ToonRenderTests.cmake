@@ -392,6 +392,21 @@ toon_render_test(dolly-smooth RENDER FRAMES 30 LOAD dolly-steps
   CHECKS
     "frames.12.actors.0.bands != 5" "the band count is blended (frame 12: between 5 and 6)"
     "sequence.maxChange*3 <= dolly-steps.sequence.maxChange" "no frame jumps: the largest change from one frame to the next is at most a third of that without --smooth-transitions")
+# The same two runs with the default outline, whose lines are as wide as the mapping says,
+# fractions included, so their width no longer steps. The line still changes the picture
+# from frame to frame, smooth transitions or not (it moves with the view and thins by 0.2 px
+# a frame), so the largest change falls by less than a third; its jumps above the changes
+# around them do.
+set(dolly_outline --size 160x100 --report json --frames 30 --dolly 1,5 --dolly-zoom)
+toon_render_test(dolly-steps-outline RENDER FRAMES 30 SAVE
+  ARGS @DATA@/teapot.stl -o @OUT@ ${dolly_outline}
+  CHECKS "frames.12.actors.0.bands == 5" "the band count is a whole number (frame 12: 5)")
+toon_render_test(dolly-smooth-outline RENDER FRAMES 30 LOAD dolly-steps-outline
+  ARGS @DATA@/teapot.stl -o @OUT@ ${dolly_outline} --smooth-transitions
+  CHECKS
+    "frames.12.actors.0.bands != 5" "the band count is blended (frame 12: between 5 and 6)"
+    "sequence.maxChange < dolly-steps-outline.sequence.maxChange" "the largest change from one frame to the next is smaller than without --smooth-transitions"
+    "sequence.maxJump*3 <= dolly-steps-outline.sequence.maxJump" "no frame jumps: the largest rise of a change above the changes around it is at most a third of that without --smooth-transitions")
 toon_render_test(frames-progress RENDER FRAMES 4
   ARGS @DATA@/sphere.vtp -o @OUT@ --size 160x100 --frames 4 --orbit 90
   ENVIRONMENT TOON_RENDER_PROGRESS_DELAY=0
