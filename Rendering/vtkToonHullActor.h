@@ -41,9 +41,9 @@
  * instead, so a hull-outlined open surface is outlined all round: GetBorderActor(), a
  * vtkToonSilhouetteActor drawn with the hull that follows the hull's shaded actor, topology
  * surface, width mapping, distance reference, colour and opacity, and whose extractor keeps
- * border edges only (BorderLinesOff() leaves them out). Its lines are centred on the borders, so the ink reaches the hull's
- * width across them, half over the surface and half beside it; they are found once per
- * surface, never per view, and a closed surface has none.
+ * border edges only (BorderLinesOff() leaves them out). Its lines are centred on the borders, so
+ * the ink reaches the hull's width across them, half over the surface and half beside it; they are
+ * found once per surface, never per view, and a closed surface has none.
  *
  * Caveats: the winding of the surface decides what is culled, so the surface must be
  * consistently oriented with its normals pointing out (AutoOrientNormals can orient a

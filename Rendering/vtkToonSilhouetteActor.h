@@ -57,10 +57,9 @@
  *
  * Caveats: a line pixel that is only partly covered is blended with what was drawn before
  * it and writes depth, so an object drawn later behind a line's soft edge does not show
- * through that edge (the line stays, its edge is a little lighter there). At a cusp, where
- * the silhouette turns by more than a
- * right angle, segments are not lengthened (a mitre there would be a spike), so a small
- * notch can show on the outer edge. Silhouette segments are drawn on points of their own,
+ * through that edge (the edge keeps the blend with what was there before). At a cusp, where
+ * the silhouette turns by more than a right angle, segments are not lengthened (a mitre
+ * there would be a spike), so a small notch can show on the outer edge. Silhouette segments are drawn on points of their own,
  * so with an outline opacity below 1 the overlaps at joints are a little darker.
  * vtkToonHullActor draws a band in one piece instead.
  */

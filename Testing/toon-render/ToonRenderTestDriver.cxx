@@ -436,8 +436,8 @@ void Measure(const toontest::Image& image, Json::Value& report)
   }
   // The levels are counted away from the outline and the background: the lines' soft edges
   // blend the ink with what lies under it.
-  const toontest::Image bands = toontest::WithoutPixelsNear(image,
-    [&](const toontest::RGB& p) { return p == background || isOutline(p); }, background);
+  const toontest::Image bands = toontest::WithoutPixelsNear(
+    image, [&](const toontest::RGB& p) { return p == background || isOutline(p); }, background);
   for (auto& actor : report["actors"])
   {
     const Json::Value& box = actor["screenBox"];
@@ -495,8 +495,8 @@ void MeasureSequence(const std::vector<std::string>& files, Json::Value& report)
     const bool after = i + 1 < changes.size();
     if (before || after)
     {
-      const double around = ((before ? changes[i - 1].asDouble() : 0.0) +
-                              (after ? changes[i + 1].asDouble() : 0.0)) /
+      const double around =
+        ((before ? changes[i - 1].asDouble() : 0.0) + (after ? changes[i + 1].asDouble() : 0.0)) /
         ((before ? 1 : 0) + (after ? 1 : 0));
       jump = std::max(jump, changes[i].asDouble() - around);
     }

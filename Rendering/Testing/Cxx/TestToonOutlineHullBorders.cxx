@@ -89,8 +89,8 @@ int TestToonOutlineHullBorders(int, char*[])
   vtkNew<vtkDistanceBinnedToonPainter> painter;
   std::vector<vtkSmartPointer<vtkToonHullActor>> hulls;
   bool ok = true;
-  if (!toonoutline::AddOutlines<vtkToonHullActor>(renderer, painter, shaded,
-        vtkToonOutline::Hull, "each outline is a hull actor", hulls, ok))
+  if (!toonoutline::AddOutlines<vtkToonHullActor>(
+        renderer, painter, shaded, vtkToonOutline::Hull, "each outline is a hull actor", hulls, ok))
   {
     return EXIT_FAILURE;
   }

@@ -53,8 +53,8 @@ double MeasureWidth(vtkRenderer* renderer,
 {
   const double a = vtkMath::RadiansFromDegrees(degrees);
   // The edge's middle on screen, in display coordinates.
-  renderer->SetWorldPoint(centre[0] - 0.5 * Side * std::sin(a),
-    centre[1] + 0.5 * Side * std::cos(a), 0.0, 1.0);
+  renderer->SetWorldPoint(
+    centre[0] - 0.5 * Side * std::sin(a), centre[1] + 0.5 * Side * std::cos(a), 0.0, 1.0);
   renderer->WorldToDisplay();
   const double* middle = renderer->GetDisplayPoint();
   return toonoutline::InkAcross(
