@@ -103,7 +103,7 @@ def region(actor, margin=3):
 
 
 ink = numpy.all(pixels < 40, axis=2)  # the outline is black; the darkest band is not
-shaded = toontest.not_background(pixels) & ~ink
+shaded = ~toontest.near(~toontest.not_background(pixels) | ink)
 for name, actor in (("near", near), ("far", far)):
     bands = painter.GetBandCount(actor, renderer)
     found = toontest.levels(pixels, region(actor) & shaded)
@@ -141,7 +141,7 @@ mapper.InterpolateScalarsBeforeMappingOn()
 mapper.ScalarVisibilityOn()
 pixels = toontest.capture(window)
 ink = numpy.all(pixels < 40, axis=2)
-found = toontest.levels(pixels, region(near) & toontest.not_background(pixels) & ~ink)
+found = toontest.levels(pixels, region(near) & ~toontest.near(~toontest.not_background(pixels) | ink))
 reds = [c for c in found if c[0] > 2 * c[1] and c[0] > 2 * c[2]]
 blues = [c for c in found if c[2] > 2 * c[0] and c[2] > 2 * c[1]]
 print(f"coloured by elevation: {len(reds)} red levels, {len(blues)} blue levels, "

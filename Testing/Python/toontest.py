@@ -65,6 +65,22 @@ def levels(pixels, keep, min_pixels=12, tolerance=2):
     return {tuple(c): n for c, n in clusters if n >= min_pixels}
 
 
+def near(mask, reach=2):
+    """The pixels within `reach` pixels (in x and y) of one that `mask` selects. The outline's
+    lines cover partial pixels at their edges, blending the ink with what lies under it; a
+    count of band levels leaves out the pixels near ink and background (as
+    toontest::WithoutPixelsNear does in C++)."""
+    grown = mask.copy()
+    height, width = mask.shape
+    for dy in range(-reach, reach + 1):
+        for dx in range(-reach, reach + 1):
+            shifted = numpy.zeros_like(mask)
+            shifted[max(0, dy):height + min(0, dy), max(0, dx):width + min(0, dx)] = \
+                mask[max(0, -dy):height + min(0, -dy), max(0, -dx):width + min(0, -dx)]
+            grown |= shifted
+    return grown
+
+
 def not_background(pixels, background=(255, 255, 255)):
     return numpy.any(pixels != numpy.array(background, dtype=pixels.dtype), axis=2)
 
