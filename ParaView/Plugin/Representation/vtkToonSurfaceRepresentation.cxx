@@ -199,6 +199,9 @@ vtkDistanceBinnedToonPainter* vtkToonSurfaceRepresentation::GetPainter()
 //------------------------------------------------------------------------------
 bool vtkToonSurfaceRepresentation::AddToView(vtkView* view)
 {
+  // The surface first, then its outline: the outline's lines blend their soft edges with what
+  // was drawn before them, so they are drawn after the surface they lie on.
+  const bool added = this->Superclass::AddToView(view);
   if (auto* rview = vtkPVRenderView::SafeDownCast(view))
   {
     this->Renderer = rview->GetRenderer();
@@ -207,7 +210,7 @@ bool vtkToonSurfaceRepresentation::AddToView(vtkView* view)
       this->Renderer->AddActor(this->Outline);
     }
   }
-  return this->Superclass::AddToView(view);
+  return added;
 }
 
 //------------------------------------------------------------------------------
