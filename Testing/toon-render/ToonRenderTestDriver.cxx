@@ -32,7 +32,10 @@
 //                        (frame-%04d.png, checked for frames 0 to N - 1) or an .ogv movie
 //   --ffprobe EXE        probe the movie with ffprobe: movie.codec, movie.width, movie.height,
 //                        movie.duration (seconds) and movie.frames (the frames it decodes)
-//                        join the report
+//                        join the report, and from the file's own Ogg pages movie.packets
+//                        (the Theora frames stored, see CountTheoraFrames()), movie.repeats
+//                        (those stored as a repeat of the frame before) and movie.pictures
+//                        (the others: what ffprobe can decode)
 //   --save-report FILE   write the report, with the measurements, to FILE
 //   --load-report NAME FILE  put the report another test saved under NAME, for checks that
 //                        compare two runs (NAME.sequence.maxChange)
@@ -41,12 +44,15 @@
 // share of pixels that are not the background), image.width and image.height, image.corner
 // (the bottom-left pixel, which the framing leaves to the background), and for each actor, inside
 // its screenBox, actors.N.levels (distinct colours covering at least 12 pixels: its bands, its
-// specular spot, any colour-map shades; outline and background pixels left out) and
+// specular spot, any colour-map shades; outline and background pixels, and those within 2 pixels
+// of them, where the lines blend into what lies under them, left out) and
 // actors.N.outlinePixels (near-black pixels: the outline) and actors.N.outlineWidth (their
 // lines' width in pixels, see MeasureLineWidth()). With --frames and numbered PNGs,
 // these are measured on frame 0, and sequence.changes holds, for each frame after the first,
 // the mean change from the frame before (over every pixel and channel, 0 to 255), and
-// sequence.maxChange the largest of them: a band count that changes at once shows as a peak.
+// sequence.maxChange the largest of them: a band count that changes at once shows as a peak;
+// sequence.maxJump is the most any change rises above the mean of its neighbours, the peak
+// without the steady change that motion and a thinning line bring.
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
@@ -69,6 +75,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -263,6 +270,67 @@ Json::Value ProbeMovie(const std::string& ffprobe, const std::string& movie)
   return movieInfo;
 }
 
+/**
+ * The Theora frames stored in an Ogg file, read from its pages: every packet of the first
+ * logical stream after the three header packets is one frame. A frame whose picture is the
+ * same as the one before is stored as a packet of length 0, which the decoder shows again
+ * as the last picture: ffmpeg skips such packets, so ffprobe -count_frames does not count
+ * them. `repeats` gets their number. -1 when the file is not an Ogg stream.
+ */
+int CountTheoraFrames(const std::string& path, int& repeats)
+{
+  repeats = 0;
+  std::ifstream file(path, std::ios::binary);
+  const std::string data((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  constexpr std::size_t HeaderSize = 27; // "OggS" to the segment count
+  constexpr int TheoraHeaders = 3;
+  int packets = 0;
+  std::size_t packetLength = 0;
+  std::size_t at = 0;
+  bool first = true;
+  std::string serial;
+  while (at + HeaderSize <= data.size())
+  {
+    if (data.compare(at, 4, "OggS") != 0)
+    {
+      return -1;
+    }
+    const std::string pageSerial = data.substr(at + 14, 4);
+    const std::size_t segments = static_cast<unsigned char>(data[at + 26]);
+    if (at + HeaderSize + segments > data.size())
+    {
+      return -1;
+    }
+    if (first)
+    {
+      serial = pageSerial;
+      first = false;
+    }
+    std::size_t body = 0;
+    for (std::size_t i = 0; i < segments; ++i)
+    {
+      const std::size_t lacing = static_cast<unsigned char>(data[at + HeaderSize + i]);
+      body += lacing;
+      if (pageSerial != serial)
+      {
+        continue;
+      }
+      packetLength += lacing;
+      if (lacing < 255)
+      {
+        // A packet ends here.
+        if (++packets > TheoraHeaders && packetLength == 0)
+        {
+          ++repeats;
+        }
+        packetLength = 0;
+      }
+    }
+    at += HeaderSize + segments + body;
+  }
+  return std::max(0, packets - TheoraHeaders);
+}
+
 toontest::Image ReadPicture(const std::string& path)
 {
   vtkNew<vtkPNGReader> reader;
@@ -366,6 +434,10 @@ void Measure(const toontest::Image& image, Json::Value& report)
   {
     report["image"]["corner"][c] = background[c];
   }
+  // The levels are counted away from the outline and the background: the lines' soft edges
+  // blend the ink with what lies under it.
+  const toontest::Image bands = toontest::WithoutPixelsNear(
+    image, [&](const toontest::RGB& p) { return p == background || isOutline(p); }, background);
   for (auto& actor : report["actors"])
   {
     const Json::Value& box = actor["screenBox"];
@@ -374,7 +446,7 @@ void Measure(const toontest::Image& image, Json::Value& report)
       static_cast<int>(std::ceil(box[2].asDouble())) + 1,
       static_cast<int>(std::ceil(box[3].asDouble())) + 1 };
     const auto levels = toontest::Levels(
-      image, region, [&](const toontest::RGB& p) { return p != background && !isOutline(p); });
+      bands, region, [&](const toontest::RGB& p) { return p != background && !isOutline(p); });
     actor["levels"] = static_cast<int>(levels.size());
     actor["outlinePixels"] = toontest::CountPixels(image, region, isOutline);
     actor["outlineWidth"] = MeasureLineWidth(image, region, isOutline);
@@ -412,8 +484,26 @@ void MeasureSequence(const std::vector<std::string>& files, Json::Value& report)
     before = after;
   }
   report["sequence"]["maxChange"] = largest;
+  // A jump: how far a change rises above the mean of the changes on either side of it. A
+  // band count that changes at once is a peak among its neighbours; a picture that moves
+  // or thins steadily changes as much from frame to frame but makes no peak.
+  const Json::Value& changes = report["sequence"]["changes"];
+  double jump = 0.0;
+  for (Json::ArrayIndex i = 0; i < changes.size(); ++i)
+  {
+    const bool before = i > 0;
+    const bool after = i + 1 < changes.size();
+    if (before || after)
+    {
+      const double around =
+        ((before ? changes[i - 1].asDouble() : 0.0) + (after ? changes[i + 1].asDouble() : 0.0)) /
+        ((before ? 1 : 0) + (after ? 1 : 0));
+      jump = std::max(jump, changes[i].asDouble() - around);
+    }
+  }
+  report["sequence"]["maxJump"] = jump;
   std::cout << "measured the frames: the largest mean change from one frame to the next is "
-            << largest << std::endl;
+            << largest << ", the largest jump above its neighbours " << jump << std::endl;
 }
 
 /**
@@ -747,6 +837,13 @@ int main(int argc, char* argv[])
     if (parsed && written && IsMovie(s.Output) && !s.FFprobe.empty())
     {
       report["movie"] = ProbeMovie(s.FFprobe, s.Output);
+      int repeats = 0;
+      const int packets = CountTheoraFrames(s.Output, repeats);
+      std::cout << s.Output << ": " << packets << " Theora frames stored, " << repeats
+                << " of them repeats of the frame before\n";
+      report["movie"]["packets"] = packets;
+      report["movie"]["repeats"] = repeats;
+      report["movie"]["pictures"] = packets - repeats;
     }
     for (const auto& load : s.LoadReports)
     {

@@ -72,13 +72,13 @@ toon_render_test(vtk-fem RENDER BASELINE
   CHECKS ${one_actor}
     "actors.0.dataType == 'vtkUnstructuredGrid'" "the legacy ASCII file holds an unstructured grid"
     "actors.0.triangles == 132" "each of the 66 boundary squares is drawn once, as 2 triangles: no copy, no interface"
-    "actors.0.outlinePixels == 3440" "as many outline pixels as the tetrahedra alone: no line along a boundary triangle's edge"
+    "actors.0.outlinePixels == 2842" "as many outline pixels as the tetrahedra alone: no line along a boundary triangle's edge"
     "actors.0.levels >= 3" "three faces in three shades")
 toon_render_test(vtk-fem-volume RENDER
   ARGS @DATA@/fem-volume.vtk -o @OUT@ ${small} ${fem_view}
   CHECKS ${one_actor}
     "actors.0.triangles == 132" "the tetrahedra's outer surface: 66 squares"
-    "actors.0.outlinePixels == 3440" "the outline pixel count vtk-fem must match")
+    "actors.0.outlinePixels == 2842" "the outline pixel count vtk-fem must match")
 toon_render_test(stl RENDER BASELINE
   ARGS @DATA@/teapot.stl -o @OUT@ ${small}
   CHECKS ${one_actor}
@@ -406,6 +406,21 @@ toon_render_test(dolly-smooth RENDER FRAMES 30 LOAD dolly-steps
   CHECKS
     "frames.12.actors.0.bands != 5" "the band count is blended (frame 12: between 5 and 6)"
     "sequence.maxChange*3 <= dolly-steps.sequence.maxChange" "no frame jumps: the largest change from one frame to the next is at most a third of that without --smooth-transitions")
+# The same two runs with the default outline, whose lines are as wide as the mapping says,
+# fractions included, so their width no longer steps. The line still changes the picture
+# from frame to frame, smooth transitions or not (it moves with the view and thins by 0.2 px
+# a frame), so the largest change falls by less than a third; its jumps above the changes
+# around them do.
+set(dolly_outline --size 160x100 --report json --frames 30 --dolly 1,5 --dolly-zoom)
+toon_render_test(dolly-steps-outline RENDER FRAMES 30 SAVE
+  ARGS @DATA@/teapot.stl -o @OUT@ ${dolly_outline}
+  CHECKS "frames.12.actors.0.bands == 5" "the band count is a whole number (frame 12: 5)")
+toon_render_test(dolly-smooth-outline RENDER FRAMES 30 LOAD dolly-steps-outline
+  ARGS @DATA@/teapot.stl -o @OUT@ ${dolly_outline} --smooth-transitions
+  CHECKS
+    "frames.12.actors.0.bands != 5" "the band count is blended (frame 12: between 5 and 6)"
+    "sequence.maxChange < dolly-steps-outline.sequence.maxChange" "the largest change from one frame to the next is smaller than without --smooth-transitions"
+    "sequence.maxJump*3 <= dolly-steps-outline.sequence.maxJump" "no frame jumps: the largest rise of a change above the changes around it is at most a third of that without --smooth-transitions")
 toon_render_test(frames-progress RENDER FRAMES 4
   ARGS @DATA@/sphere.vtp -o @OUT@ --size 160x100 --frames 4 --orbit 90
   ENVIRONMENT TOON_RENDER_PROGRESS_DELAY=0
@@ -418,10 +433,18 @@ if (TOONVTK_FFPROBE)
       "movie.width == 160" "160 pixels wide"
       "movie.height == 100" "100 high"
       "movie.duration == 0.48" "12 frames at 25 a second"
-      "movie.frames >= 8" "ffprobe decodes at least 8 of them (it decodes 8 of vtkOggTheoraWriter's 12)"
+      "movie.packets == 12" "the movie holds all 12 frames"
+      "movie.frames == movie.pictures" "ffprobe decodes every frame that is not a repeat of the one before (the built-in scene turns out of view: its last frames are blank, and Theora stores a frame like the one before as an empty packet, which ffmpeg shows again but neither decodes nor counts)"
       "frames.# == 12" "the report has the 12 frames"
       "frames.0.file == null" "a movie frame is no file of its own"
       "frames.11.camera.position.0 > frames.0.camera.position.0" "the camera turns")
+  # A teapot that turns in view: every frame differs, so ffprobe decodes all of them.
+  toon_render_test(movie-every-frame RENDER MOVIE
+    ARGS @DATA@/teapot.stl -o @OUT@ --size 160x100 --report json --frames 12 --orbit 60
+    CHECKS
+      "movie.packets == 12" "the movie holds all 12 frames"
+      "movie.repeats == 0" "no frame repeats the one before"
+      "movie.frames == 12" "ffprobe decodes all 12")
 endif ()
 
 # Bad camera paths and frame counts: exit code 2, one line, no frame left behind.

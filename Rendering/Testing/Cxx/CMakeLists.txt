@@ -19,8 +19,10 @@ vtk_add_test_cxx(ToonVTKRenderingCxxTests tests
   TestToonPositionalLight.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineSilhouette.cxx,NO_DATA
   TestToonOutlineHull.cxx,NO_DATA
+  TestToonOutlineHullBorders.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineWidth.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineSilhouetteWidth.cxx,NO_VALID,NO_DATA,NO_OUTPUT
+  TestToonOutlineLineAngles.cxx,NO_DATA
   TestToonOutlineHiddenEdges.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineNoRebuild.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineBadInput.cxx,NO_VALID,NO_DATA,NO_OUTPUT
