@@ -3,6 +3,7 @@
 set(classes
   vtkOFFReader
   vtkTeapotSource
+  vtkToonEdgeSegmentFilter
   vtkToonRemoveDuplicateFaces
   vtkToonSurfaceFilter
   vtkToonTopologySurfaceFilter)

@@ -22,6 +22,7 @@
 #include "vtkWeakPointer.h"
 
 #include <algorithm>
+#include <initializer_list>
 #include <utility>
 #include <vector>
 
@@ -54,6 +55,39 @@ void ConfigureMappers(vtkPolyDataMapper* silhouetteMapper, vtkPolyDataMapper* ed
 bool SameMatrix(vtkMatrix4x4* a, vtkMatrix4x4* b)
 {
   return std::equal(a->GetData(), a->GetData() + 16, b->GetData());
+}
+
+// What both kinds' line mappers get before each draw: the depth offset and the width.
+void SetLineDrawing(vtkRenderer* renderer, vtkProperty* property, double lineOffset, double width,
+  std::initializer_list<vtkPolyDataMapper*> mappers)
+{
+  // Net offset: none from the slope, lineOffset units towards the camera, whatever the
+  // process-wide line offset is.
+  double globalFactor, globalUnits;
+  vtkMapper::GetResolveCoincidentTopologyLineOffsetParameters(globalFactor, globalUnits);
+  const double wantFactor = -globalFactor;
+  const double wantUnits = -globalUnits - lineOffset;
+  for (vtkPolyDataMapper* mapper : mappers)
+  {
+    double factor, units;
+    mapper->GetRelativeCoincidentTopologyLineOffsetParameters(factor, units);
+    if (factor != wantFactor || units != wantUnits)
+    {
+      mapper->SetRelativeCoincidentTopologyLineOffsetParameters(wantFactor, wantUnits);
+    }
+  }
+
+  if (auto* lineProperty = vtkToonLineWidthProperty::SafeDownCast(property))
+  {
+    auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
+    const float hardware = window ? window->GetMaximumHardwareLineWidth() : 1.0f;
+    lineProperty->SetDrawLineWidth(static_cast<float>(width), hardware);
+  }
+  else if (property->GetLineWidth() != static_cast<float>(width))
+  {
+    // A property set by the user: the width still follows, at the cost of a rebuild.
+    property->SetLineWidth(static_cast<float>(width));
+  }
 }
 }
 
@@ -314,34 +348,8 @@ bool vtkToonSilhouetteActor::PrepareDraw(vtkRenderer* renderer, vtkCamera* camer
   internal.Pass->Viewport[0] = static_cast<float>(size[0]);
   internal.Pass->Viewport[1] = static_cast<float>(size[1]);
 
-  // Net offset: none from the slope, CoincidentLineOffset units towards the camera,
-  // whatever the process-wide line offset is.
-  double globalFactor, globalUnits;
-  vtkMapper::GetResolveCoincidentTopologyLineOffsetParameters(globalFactor, globalUnits);
-  const double wantFactor = -globalFactor;
-  const double wantUnits = -globalUnits - this->CoincidentLineOffset;
-  for (vtkPolyDataMapper* mapper : { view.SilhouetteMapper.Get(), view.EdgeMapper.Get() })
-  {
-    double factor, units;
-    mapper->GetRelativeCoincidentTopologyLineOffsetParameters(factor, units);
-    if (factor != wantFactor || units != wantUnits)
-    {
-      mapper->SetRelativeCoincidentTopologyLineOffsetParameters(wantFactor, wantUnits);
-    }
-  }
-
-  vtkProperty* property = this->GetProperty();
-  if (auto* lineProperty = vtkToonLineWidthProperty::SafeDownCast(property))
-  {
-    auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
-    const float hardware = window ? window->GetMaximumHardwareLineWidth() : 1.0f;
-    lineProperty->SetDrawLineWidth(static_cast<float>(width), hardware);
-  }
-  else if (property->GetLineWidth() != static_cast<float>(width))
-  {
-    // A property set by the user: the width still follows, at the cost of a rebuild.
-    property->SetLineWidth(static_cast<float>(width));
-  }
+  SetLineDrawing(renderer, this->GetProperty(), this->CoincidentLineOffset, width,
+    { view.SilhouetteMapper.Get(), view.EdgeMapper.Get() });
   return true;
 }
 

@@ -43,6 +43,18 @@ const char* vtkToonSilhouettePass::GetOutwardAttributeName()
 }
 
 //------------------------------------------------------------------------------
+std::string vtkToonSilhouettePass::MakeDeclarations(const std::string& geometryShader)
+{
+  std::string declarations = vtkToonSilhouetteDec;
+  const bool geometry = geometryShader.find(WideLineUniform) != std::string::npos;
+  vtkShaderProgram::Substitute(declarations,
+    WidenerTag,
+    std::string("const bool toonSilhouetteGeometryShader = ") + (geometry ? "true" : "false") + ";",
+    false);
+  return declarations;
+}
+
+//------------------------------------------------------------------------------
 bool vtkToonSilhouettePass::PreReplaceShaderValues(std::string& vertexShader,
   std::string& geometryShader,
   std::string&,
@@ -56,12 +68,7 @@ bool vtkToonSilhouettePass::PreReplaceShaderValues(std::string& vertexShader,
     return true;
   }
   this->CountShaderBuild();
-  std::string declarations = vtkToonSilhouetteDec;
-  const bool geometry = geometryShader.find(WideLineUniform) != std::string::npos;
-  vtkShaderProgram::Substitute(declarations,
-    WidenerTag,
-    std::string("const bool toonSilhouetteGeometryShader = ") + (geometry ? "true" : "false") + ";",
-    false);
+  const std::string declarations = MakeDeclarations(geometryShader);
   // Both of VTK's tags stay, after our code for the declarations and before it for the
   // position, so that VTK's own replacements still find them.
   vtkShaderProgram::Substitute(

@@ -39,6 +39,11 @@ public:
   static const char* GetOutwardAttributeName();
   ///@}
 
+  /// glsl/vtkToonSilhouetteDec.glsl (the attributes, uniforms and screen helpers of the shift)
+  /// for a program with this geometry shader source, which tells who widens the lines.
+  /// vtkToonGPUSilhouetteMapper inserts it too.
+  static std::string MakeDeclarations(const std::string& geometryShader);
+
   bool PreReplaceShaderValues(std::string& vertexShader,
     std::string& geometryShader,
     std::string& fragmentShader,

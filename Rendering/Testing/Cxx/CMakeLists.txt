@@ -32,6 +32,7 @@ vtk_add_test_cxx(ToonVTKRenderingCxxTests tests
   TestToonMixedDimensionGrids.cxx,NO_DATA
   TestToonCoarseShellShading.cxx,NO_DATA
   TestToonCPUSilhouetteExtractor.cxx,NO_VALID,NO_DATA,NO_OUTPUT
+  TestToonEdgeSegments.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   )
 vtk_test_cxx_executable(ToonVTKRenderingCxxTests tests RENDERING_FACTORY)
 target_include_directories(ToonVTKRenderingCxxTests
