@@ -6,6 +6,7 @@ set(classes
   vtkToonDistanceMapping
   vtkToonDistanceReference
   vtkToonEdgeExtractor
+  vtkToonGPUSilhouetteMapper
   vtkToonHullActor
   vtkToonOutline
   vtkToonOutlineActor
@@ -26,6 +27,8 @@ set(private_classes
 set(shader_files
   glsl/vtkToonBandsDec.glsl
   glsl/vtkToonBandsImpl.glsl
+  glsl/vtkToonGPUSilhouetteDec.glsl
+  glsl/vtkToonGPUSilhouetteImpl.glsl
   glsl/vtkToonHullDec.glsl
   glsl/vtkToonHullImpl.glsl
   glsl/vtkToonMappingDec.glsl

@@ -16,12 +16,15 @@
 #include "vtkSmartPointer.h"
 #include "vtkToonLineWidthProperty.h"
 #include "vtkToonCPUSilhouetteExtractor.h"
+#include "vtkToonEdgeSegmentFilter.h"
+#include "vtkToonGPUSilhouetteMapper.h"
 #include "vtkToonSilhouetteLineSplitter.h"
 #include "vtkToonSilhouettePass.h"
 #include "vtkTrivialProducer.h"
 #include "vtkWeakPointer.h"
 
 #include <algorithm>
+#include <cctype>
 #include <initializer_list>
 #include <utility>
 #include <vector>
@@ -130,6 +133,10 @@ struct vtkToonSilhouetteActor::Internals
   View* Current = nullptr;
   // What GetLines() and GetSilhouetteLines() give before the first draw.
   vtkNew<vtkPolyData> Empty;
+  // The GPU kind: every edge of the topology surface once, chosen in the vertex shader, one
+  // mapper for every renderer.
+  vtkNew<vtkToonEdgeSegmentFilter> Segments;
+  vtkNew<vtkToonGPUSilhouetteMapper> GPUMapper;
 
   View& ViewFor(vtkRenderer* renderer)
   {
@@ -195,6 +202,7 @@ vtkToonSilhouetteActor::vtkToonSilhouetteActor()
   this->SetMapper(internal.SilhouetteMapper);
   internal.Pass->Mapper = internal.SilhouetteMapper;
   internal.Pass->InstallOn(this);
+  internal.GPUMapper->SetInputConnection(internal.Segments->GetOutputPort());
 
   this->InitializeOutlineProperty();
   // Makes VTK apply the line mappers' coincident-topology offset (see the class notes).
@@ -236,6 +244,44 @@ void vtkToonSilhouetteActor::SetEdgeExtractor(vtkToonEdgeExtractor* extractor)
 }
 
 //------------------------------------------------------------------------------
+const char* vtkToonSilhouetteActor::GetSilhouetteExtractorAsString(int extractor)
+{
+  switch (extractor)
+  {
+    case CPUExtractor:
+      return "cpu";
+    case GPUExtractor:
+      return "gpu";
+    default:
+      return nullptr;
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkToonSilhouetteActor::GetSilhouetteExtractorFromString(const char* name)
+{
+  std::string lower(name ? name : "");
+  for (char& c : lower)
+  {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  for (int extractor : { CPUExtractor, GPUExtractor })
+  {
+    if (lower == GetSilhouetteExtractorAsString(extractor))
+    {
+      return extractor;
+    }
+  }
+  return -1;
+}
+
+//------------------------------------------------------------------------------
+vtkToonGPUSilhouetteMapper* vtkToonSilhouetteActor::GetGPUSilhouetteMapper()
+{
+  return this->Internal->GPUMapper;
+}
+
+//------------------------------------------------------------------------------
 vtkPolyData* vtkToonSilhouetteActor::GetLines()
 {
   Internals& internal = *this->Internal;
@@ -254,12 +300,18 @@ vtkPolyData* vtkToonSilhouetteActor::GetSilhouetteLines()
 //------------------------------------------------------------------------------
 int vtkToonSilhouetteActor::GetShaderBuildCount() const
 {
-  return this->Internal->Pass->GetShaderBuildCount();
+  return this->Internal->Pass->GetShaderBuildCount() +
+    this->Internal->GPUMapper->GetShaderBuildCount();
 }
 
 //------------------------------------------------------------------------------
 void vtkToonSilhouetteActor::Render(vtkRenderer* renderer, vtkMapper* mapper)
 {
+  if (this->SilhouetteExtractor == GPUExtractor && mapper == this->GetMapper())
+  {
+    this->Superclass::Render(renderer, this->Internal->GPUMapper);
+    return;
+  }
   Internals::View* view = this->Internal->Current;
   if (mapper != this->GetMapper() || !view || view->Renderer != renderer)
   {
@@ -277,6 +329,7 @@ void vtkToonSilhouetteActor::ReleaseGraphicsResources(vtkWindow* window)
   this->Superclass::ReleaseGraphicsResources(window);
   Internals& internal = *this->Internal;
   internal.EdgeMapper->ReleaseGraphicsResources(window);
+  internal.GPUMapper->ReleaseGraphicsResources(window);
   // Only the views drawn in that window (or whose renderer is gone): removing one renderer
   // must not make the others upload and build everything again.
   for (auto& view : internal.Views)
@@ -299,6 +352,10 @@ bool vtkToonSilhouetteActor::PrepareDraw(vtkRenderer* renderer, vtkCamera* camer
   if (size[0] <= 0 || size[1] <= 0)
   {
     return false;
+  }
+  if (this->SilhouetteExtractor == GPUExtractor)
+  {
+    return this->PrepareGPUDraw(renderer, width, size);
   }
   // The topology surface, brought up to date: part of what this view's lines depend on.
   vtkAlgorithmOutput* topology = this->GetTopologyPort();
@@ -354,10 +411,30 @@ bool vtkToonSilhouetteActor::PrepareDraw(vtkRenderer* renderer, vtkCamera* camer
 }
 
 //------------------------------------------------------------------------------
+bool vtkToonSilhouetteActor::PrepareGPUDraw(vtkRenderer* renderer, double width, const int size[2])
+{
+  Internals& internal = *this->Internal;
+  // Nothing here runs a pipeline or touches the edges: the mapper's own update finds the
+  // segments current unless the topology surface changed.
+  internal.Current = nullptr;
+  internal.Segments->SetInputConnection(this->GetTopologyPort());
+  vtkToonEdgeExtractor* extractor = internal.Extractor;
+  vtkToonGPUSilhouetteMapper* mapper = internal.GPUMapper;
+  mapper->SetEdgeKinds(
+    extractor->GetSilhouettes(), extractor->GetCreases(), extractor->GetBorders());
+  mapper->SetFeatureAngle(extractor->GetFeatureAngle());
+  mapper->SetLineWidthAndViewport(static_cast<float>(width), size);
+  SetLineDrawing(renderer, this->GetProperty(), this->CoincidentLineOffset, width, { mapper });
+  return true;
+}
+
+//------------------------------------------------------------------------------
 void vtkToonSilhouetteActor::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "EdgeExtractor: " << this->Internal->Extractor->GetClassName() << "\n";
+  os << indent << "SilhouetteExtractor: "
+     << GetSilhouetteExtractorAsString(this->SilhouetteExtractor) << "\n";
   os << indent << "CoincidentLineOffset: " << this->CoincidentLineOffset << "\n";
   os << indent << "ShaderBuildCount: " << this->GetShaderBuildCount() << "\n";
 }

@@ -70,6 +70,7 @@
 
 class vtkPolyData;
 class vtkToonEdgeExtractor;
+class vtkToonGPUSilhouetteMapper;
 
 class TOONVTKRENDERINGTOON_EXPORT vtkToonSilhouetteActor : public vtkToonOutlineActor
 {
@@ -91,6 +92,43 @@ public:
   void SetEdgeExtractor(vtkToonEdgeExtractor* extractor);
   ///@}
 
+  /// Where silhouettes are found (SetSilhouetteExtractor()).
+  enum SilhouetteExtractors
+  {
+    CPUExtractor = 0,
+    GPUExtractor = 1
+  };
+
+  ///@{
+  /**
+   * Where the lines are chosen. CPUExtractor (the default): on the host, by the edge extractor,
+   * for each camera of each renderer, as described above. GPUExtractor: in the vertex shader of
+   * a vtkToonGPUSilhouetteMapper, which gets every edge of the topology surface once
+   * (vtkToonEdgeSegmentFilter) and decides at each draw which are silhouettes, creases and
+   * borders, with the edge extractor's Silhouettes, Creases, Borders and FeatureAngle (a
+   * subclass's other settings do not apply), so that a camera move costs the host no work and
+   * one upload serves every renderer of a window. The GPU kind draws the same lines, with the
+   * same width, shift, depth offset and colour, but GetLines() and GetSilhouetteLines() stay
+   * empty, since the host never knows which edges were drawn. Clamped to [CPUExtractor,
+   * GPUExtractor].
+   */
+  vtkSetClampMacro(SilhouetteExtractor, int, CPUExtractor, GPUExtractor);
+  vtkGetMacro(SilhouetteExtractor, int);
+  void SetSilhouetteExtractorToCPU() { this->SetSilhouetteExtractor(CPUExtractor); }
+  void SetSilhouetteExtractorToGPU() { this->SetSilhouetteExtractor(GPUExtractor); }
+  ///@}
+
+  /// "cpu", "gpu"; nullptr for any other value.
+  static const char* GetSilhouetteExtractorAsString(int extractor);
+
+  /// The extractor named by "cpu" or "gpu", in any letter case; -1 for any other string,
+  /// nullptr included.
+  static int GetSilhouetteExtractorFromString(const char* name);
+
+  /// The GPU kind's mapper, for its counters (uploads, shader builds); it is the actor's own,
+  /// do not reconnect it.
+  vtkToonGPUSilhouetteMapper* GetGPUSilhouetteMapper();
+
   ///@{
   /**
    * How far line fragments are pulled towards the camera, in VTK coincident-topology units
@@ -104,14 +142,14 @@ public:
   /**
    * The lines of the last draw (in the renderer drawn last), as the extractor made them
    * (see vtkToonEdgeExtractor for the cell array that tells each line's kind). Empty before
-   * the first draw.
+   * the first draw, and with the GPU extractor.
    */
   vtkPolyData* GetLines();
 
   /**
    * The silhouette lines of the last draw, the ones moved off the object: on points of
    * their own, with the normals and outward vectors the shift reads as point arrays. Empty
-   * before the first draw and when no line is a silhouette.
+   * before the first draw, when no line is a silhouette, and with the GPU extractor.
    */
   vtkPolyData* GetSilhouetteLines();
 
@@ -119,7 +157,7 @@ public:
    * How many times the silhouette lines' mappers (one per renderer) built shader source with
    * the shift: at the first draw with silhouettes in each renderer and when the property changes
    * (the colour, lines as tubes, a width across one of the limits above), never for a camera move
-   * or a new width.
+   * or a new width. With the GPU extractor, its mapper's builds are counted too.
    */
   int GetShaderBuildCount() const;
 
@@ -140,10 +178,14 @@ protected:
   vtkProperty* MakeProperty() override;
 
   double CoincidentLineOffset = 20.0;
+  int SilhouetteExtractor = CPUExtractor;
 
 private:
   vtkToonSilhouetteActor(const vtkToonSilhouetteActor&) = delete;
   void operator=(const vtkToonSilhouetteActor&) = delete;
+
+  // PrepareDraw() of the GPU kind.
+  bool PrepareGPUDraw(vtkRenderer* renderer, double width, const int size[2]);
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -18,6 +18,7 @@ vtk_add_test_cxx(ToonVTKRenderingCxxTests tests
   TestToonLifetimes.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonPositionalLight.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineSilhouette.cxx,NO_DATA
+  TestToonOutlineGPUSilhouette.cxx,NO_DATA
   TestToonOutlineHull.cxx,NO_DATA
   TestToonOutlineWidth.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineSilhouetteWidth.cxx,NO_VALID,NO_DATA,NO_OUTPUT

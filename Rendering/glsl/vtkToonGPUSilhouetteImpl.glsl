@@ -1,0 +1,53 @@
+// SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
+// SPDX-License-Identifier: BSD-3-Clause
+  // ToonVTK: which edges are drawn for this view (vtkToonGPUSilhouetteMapper). gl_Position is
+  // the vertex in clip coordinates. A silhouette edge has one polygon facing the viewer and
+  // one facing away (vtkPolyDataSilhouette's rule, seen from the edge's midpoint, or along the
+  // direction of projection); it is moved off the object by half its thickness, as
+  // vtkToonSilhouetteImpl.glsl moves the CPU kind's silhouettes. Creases, non-manifold edges
+  // and borders stay on their edges. Every other edge is moved outside clip space, where it is
+  // clipped away whole.
+  {
+    int toonFlags = int(toonEdgeFlags + 0.5);
+    bool toonIsSilhouette = false;
+    if ((toonEdgeKinds & 1) != 0 && (toonFlags & 1) != 0)
+    {
+      vec3 toonView = toonEdgeParallel != 0
+        ? toonEdgeViewMC
+        : toonEdgeViewMC - 0.5 * (vertexMC.xyz + toonSilhouetteOtherEndMC);
+      float toonDotA = dot(toonView, toonEdgeNormalA);
+      float toonDotB = dot(toonView, toonEdgeNormalB);
+      // The sign test of d1 * d2 < 0, without the product's underflow in single precision.
+      toonIsSilhouette = (toonDotA < 0.0 && toonDotB > 0.0) || (toonDotA > 0.0 && toonDotB < 0.0);
+    }
+    bool toonIsCrease = (toonFlags & 4) != 0 ||
+      ((toonFlags & 8) != 0 && dot(toonEdgeNormalA, toonEdgeNormalB) < toonEdgeCreaseCos);
+    bool toonKeep = toonIsSilhouette || ((toonEdgeKinds & 2) != 0 && toonIsCrease) ||
+      ((toonEdgeKinds & 4) != 0 && (toonFlags & 2) != 0);
+    if (!toonKeep)
+    {
+      gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
+    }
+    else if (toonIsSilhouette)
+    {
+      vec2 toonHere = gl_Position.xy / gl_Position.w * 0.5 * toonSilhouetteViewport;
+      vec2 toonAlong = toonHere - toonSilhouetteScreen(MCDCMatrix, toonSilhouetteOtherEndMC);
+      vec4 toonOutwardDC = MCDCMatrix * vec4(toonSilhouetteOutwardMC, 0.0);
+      vec2 toonOutward = (toonOutwardDC.xy * gl_Position.w - gl_Position.xy * toonOutwardDC.w) *
+        toonSilhouetteViewport;
+      float toonLength = length(toonAlong);
+      if (toonLength > 1.0e-3)
+      {
+        toonAlong /= toonLength;
+        vec2 toonNormal = vec2(-toonAlong.y, toonAlong.x);
+        if (dot(toonNormal, toonOutward) < 0.0)
+        {
+          toonNormal = -toonNormal;
+        }
+        float toonThickness = toonSilhouetteThickness(toonNormal);
+        vec2 toonShift = max(0.0, 0.5 * toonThickness - toonSilhouetteOverlap) * toonNormal;
+        toonShift += (toonSilhouetteJoinOverlap + toonEdgeJoinReach * toonThickness) * toonAlong;
+        gl_Position.xy += toonShift * (2.0 / toonSilhouetteViewport) * gl_Position.w;
+      }
+    }
+  }
