@@ -309,6 +309,11 @@ void Declare(CLI::App& app, Options& o)
     ->group(group);
   value("--outline-color", o.OutlineColor, "COLOR", "the colour of the outline", Color())
     ->group(group);
+  value("--silhouette-extractor", o.SilhouetteExtractor, "WHERE",
+    "where --outline silhouette chooses its lines: cpu (on the host, for each camera) or gpu (in "
+    "the vertex shader, every edge uploaded once: a camera move costs the host nothing)",
+    Choice({ "cpu", "gpu" }))
+    ->group(group);
 }
 
 /// One line naming the option for a CLI11 parse error.

@@ -98,6 +98,7 @@ struct Options
   double MinWidth = 1.0;
   double MaxWidth = 4.0;
   std::string OutlineColor = "black";
+  std::string SilhouetteExtractor = "cpu"; // cpu or gpu: where silhouette lines are chosen
 };
 
 /**

@@ -130,6 +130,9 @@ void WriteJsonReport(std::ostream& out,
   out << "  \"height\": " << options.Height << ",\n";
   out << "  \"shading\": " << String(toon ? "toon" : "plain") << ",\n";
   out << "  \"outline\": " << String(lines ? options.Outline : "none") << ",\n";
+  out << "  \"silhouetteExtractor\": "
+      << (lines && options.Outline == "silhouette" ? String(options.SilhouetteExtractor) : "null")
+      << ",\n";
   out << "  \"sceneSize\": " << Number(scene.GetSceneSize()) << ",\n";
   out << "  \"distanceUnit\": " << Number(unit) << ",\n";
   out << "  \"bandMapping\": "

@@ -24,6 +24,7 @@
 #include "vtkToonOutline.h"
 #include "vtkToonOutlineActor.h"
 #include "vtkToonScreenOutlinePass.h"
+#include "vtkToonSilhouetteActor.h"
 #include "vtkToonSurfaceFilter.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -325,6 +326,11 @@ void Scene::SetUpOutlines()
       item->Outline->SetWidthMapping(this->WidthMapping);
       item->Outline->SetDistanceReference(this->Painter->GetDistanceReference());
       item->Outline->SetOutlineColor(color.data());
+    }
+    if (auto* silhouette = vtkToonSilhouetteActor::SafeDownCast(item->Outline))
+    {
+      silhouette->SetSilhouetteExtractor(vtkToonSilhouetteActor::GetSilhouetteExtractorFromString(
+        this->Opts.SilhouetteExtractor.c_str()));
     }
   }
 }

@@ -106,7 +106,7 @@ set(near_far
   "actors.# == 2" "two teapots"
   "actors.0.distance < actors.1.distance" "the first is the near one")
 
-toon_render_test(builtin RENDER BASELINE
+toon_render_test(builtin RENDER BASELINE SAVE
   ARGS -o @OUT@ --size 480x300 --report json
   CHECKS ${near_far}
     "actors.0.file == null" "the built-in scene reads no file"
@@ -177,6 +177,21 @@ toon_render_test(outline-screen RENDER BASELINE
     "actors.1.outlineWidth >= 1" "the far lines are measured too")
 toon_render_test(outline-unknown ERROR "--outline 'ink': must be one of none, silhouette, hull, screen"
   EXIT 2 ARGS -o @OUT@ --outline ink)
+# --silhouette-extractor gpu: the lines chosen in the vertex shader look like the CPU kind's
+# (the built-in scene's report, without the option), outline pixel for outline pixel to 3%.
+toon_render_test(silhouette-extractor-gpu RENDER BASELINE LOAD builtin
+  ARGS -o @OUT@ --size 480x300 --report json --silhouette-extractor gpu
+  CHECKS ${near_far}
+    "silhouetteExtractor == 'gpu'" "the report says gpu"
+    "builtin.silhouetteExtractor == 'cpu'" "without the option, cpu"
+    "actors.0.lineWidth == builtin.actors.0.lineWidth" "the near outline is as wide as the CPU kind's"
+    "actors.1.lineWidth == builtin.actors.1.lineWidth" "the far outline is as wide as the CPU kind's"
+    "actors.0.outlinePixels >= builtin.actors.0.outlinePixels*0.97" "the near teapot has at least 97% of the CPU kind's outline pixels"
+    "actors.0.outlinePixels <= builtin.actors.0.outlinePixels*1.03" "and at most 103%"
+    "actors.1.outlinePixels >= builtin.actors.1.outlinePixels*0.97" "the far teapot has at least 97% of the CPU kind's outline pixels"
+    "actors.1.outlinePixels <= builtin.actors.1.outlinePixels*1.03" "and at most 103%")
+toon_render_test(silhouette-extractor-unknown ERROR "--silhouette-extractor 'cuda': must be one of cpu, gpu"
+  EXIT 2 ARGS -o @OUT@ --silhouette-extractor cuda)
 toon_render_test(outline-none RENDER
   ARGS -o @OUT@ --size 480x300 --report json --outline none
   CHECKS ${near_far}
