@@ -11,6 +11,7 @@ target_link_libraries(toon-bench
     VTK::CommonDataModel
     VTK::FiltersCore
     VTK::FiltersGeometry
+    VTK::FiltersHybrid
     VTK::FiltersSources
     VTK::IOXML
     VTK::RenderingCore

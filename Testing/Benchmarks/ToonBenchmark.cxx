@@ -12,7 +12,9 @@
 //                                       [--only=GROUP[,GROUP]] [--toon-render=PATH]
 //                                       [--data=DIR]
 //
-// Groups: frame (frame time, camera turning), first (time to the first picture), filter
+// Groups: frame (frame time, camera turning), first (time to the first picture), view (the
+// host time of one camera change: vtkPolyDataSilhouette's update against the CPU extractor's
+// and the GPU silhouette kind's render path without its draw call), filter
 // (vtkToonSurfaceFilter against vtkDataSetSurfaceFilter + vtkPolyDataNormals), toon-render
 // (the tool end to end on a generated file, with the child's peak memory).
 //
@@ -28,17 +30,22 @@
 #include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkNew.h"
+#include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkPolyDataNormals.h"
+#include "vtkPolyDataSilhouette.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSMPTools.h"
 #include "vtkSphereSource.h"
+#include "vtkToonCPUSilhouetteExtractor.h"
+#include "vtkToonGPUSilhouetteMapper.h"
 #include "vtkToonOutline.h"
 #include "vtkToonScreenOutlinePass.h"
 #include "vtkToonOutlineActor.h"
 #include "vtkToonRenderEnvironment.h"
+#include "vtkToonSilhouetteActor.h"
 #include "vtkToonSurfaceFilter.h"
 #include "vtkVersion.h"
 #include "vtkXMLPolyDataWriter.h"
@@ -46,6 +53,7 @@
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -265,8 +273,11 @@ struct Scene
       vtkToonOutlineActor* outline = vtkToonOutline::AddOutline(this->Renderer, actor, kind);
       outline->SetTopologyInputData(spec.Topology);
       outline->SetDistanceReference(this->Painter->GetDistanceReference());
+      this->Outlines.push_back(outline);
     }
   }
+
+  std::vector<vtkProp*> Outlines; // the renderer keeps them
 
   void Draw()
   {
@@ -299,6 +310,16 @@ std::vector<RenderKind> RenderKinds()
       {
         s.AttachPainter();
         s.AddOutlines(spec, vtkToonOutline::Silhouette);
+      } },
+    { "painter+gpu-silhouette",
+      [](Scene& s, const SceneSpec& spec)
+      {
+        s.AttachPainter();
+        s.AddOutlines(spec, vtkToonOutline::Silhouette);
+        for (vtkProp* prop : s.Outlines)
+        {
+          vtkToonSilhouetteActor::SafeDownCast(prop)->SetSilhouetteExtractorToGPU();
+        }
       } },
     { "painter+screen",
       [](Scene& s, const SceneSpec&)
@@ -410,6 +431,185 @@ void CompareRendering(
 //------------------------------------------------------------------------------
 // Surface filter rows
 //------------------------------------------------------------------------------
+
+//------------------------------------------------------------------------------
+// Per camera change: the host's share
+//------------------------------------------------------------------------------
+
+/**
+ * The GPU silhouette kind with a stopwatch: the time of its render path (bounds for the
+ * renderer's culler, the distance and width, the mapper's state and uniforms) without the
+ * mapper's draw call, which on a GPU only queues the work and on llvmpipe runs the shaders.
+ */
+class TimedSilhouetteActor : public vtkToonSilhouetteActor
+{
+public:
+  static TimedSilhouetteActor* New();
+  vtkTypeMacro(TimedSilhouetteActor, vtkToonSilhouetteActor);
+
+  int RenderOpaqueGeometry(vtkViewport* viewport) override
+  {
+    // The GL work queued before (the shaded actors' draws) finished first, so that a GL call
+    // of this path that waits for it does not count as this path's time.
+    if (auto* renderer = vtkRenderer::SafeDownCast(viewport))
+    {
+      renderer->GetRenderWindow()->WaitForCompletion();
+    }
+    const Stopwatch start;
+    const int drawn = this->Superclass::RenderOpaqueGeometry(viewport);
+    // The draw call's CPU time is taken as its wall time: it runs on this thread.
+    const double draw = drawn ? this->GetGPUSilhouetteMapper()->GetLastDrawSeconds() : 0.0;
+    start.AddTo(this->HostWallSeconds, this->HostCpuSeconds, draw);
+    return drawn;
+  }
+  double* GetBounds() override
+  {
+    const Stopwatch start;
+    double* bounds = this->Superclass::GetBounds();
+    start.AddTo(this->HostWallSeconds, this->HostCpuSeconds, 0.0);
+    return bounds;
+  }
+
+  double HostWallSeconds = 0.0;
+  double HostCpuSeconds = 0.0; // this thread's
+
+private:
+  struct Stopwatch
+  {
+    std::chrono::steady_clock::time_point Wall = std::chrono::steady_clock::now();
+    double Cpu = ThreadSeconds();
+
+    static double ThreadSeconds()
+    {
+      timespec t{};
+      clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+      return t.tv_sec + 1e-9 * t.tv_nsec;
+    }
+    void AddTo(double& wall, double& cpu, double minus) const
+    {
+      wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - this->Wall).count() -
+        minus;
+      cpu += std::max(0.0, ThreadSeconds() - this->Cpu - minus);
+    }
+  };
+
+protected:
+  TimedSilhouetteActor() = default;
+  ~TimedSilhouetteActor() override = default;
+};
+vtkStandardNewMacro(TimedSilhouetteActor);
+
+/// Per camera change (1 degree), Views times: an extraction's update, on its own.
+class ExtractionTrial : public Trial
+{
+public:
+  ExtractionTrial(std::shared_ptr<SceneSpec> spec, bool reference, int views)
+    : Spec(std::move(spec))
+    , Reference(reference)
+    , Views(views)
+  {
+  }
+  void Prepare() override
+  {
+    this->Camera->SetPosition(0.3, 0.2, 3.0);
+    this->Camera->SetFocalPoint(0.0, 0.0, 0.0);
+    if (this->Reference)
+    {
+      // Silhouettes only, as the CPU extractor's per-view pass finds them.
+      auto vtk = vtkSmartPointer<vtkPolyDataSilhouette>::New();
+      vtk->SetEnableFeatureAngle(0);
+      vtk->BorderEdgesOff();
+      vtk->SetDirectionToCameraOrigin();
+      vtk->SetCamera(this->Camera);
+      this->Filter = vtk;
+    }
+    else
+    {
+      auto ours = vtkSmartPointer<vtkToonCPUSilhouetteExtractor>::New();
+      ours->SetCamera(this->Camera);
+      this->Filter = ours;
+    }
+    this->Filter->SetInputDataObject(this->Spec->Topology);
+    this->Filter->Update(); // the per-surface work, not timed
+  }
+  bool Run(Sample& sample) override
+  {
+    const double cpu = CpuMsOfSelf();
+    const auto start = std::chrono::steady_clock::now();
+    for (int v = 0; v < this->Views; ++v)
+    {
+      this->Camera->Azimuth(1.0);
+      this->Filter->Update();
+    }
+    sample.WallMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() /
+      this->Views;
+    sample.CpuMs = (CpuMsOfSelf() - cpu) / this->Views;
+    return true;
+  }
+
+private:
+  std::shared_ptr<SceneSpec> Spec;
+  bool Reference;
+  int Views;
+  vtkNew<vtkCamera> Camera;
+  vtkSmartPointer<vtkAlgorithm> Filter;
+};
+
+/// Per camera change (1 degree), Views frames: the GPU kind's host time in its render path.
+class GPUHostTrial : public Trial
+{
+public:
+  GPUHostTrial(std::shared_ptr<SceneSpec> spec, int views)
+    : Spec(std::move(spec))
+    , Views(views)
+  {
+  }
+  void Prepare() override
+  {
+    this->View = std::make_unique<Scene>(*this->Spec);
+    this->View->AttachPainter();
+    this->Outline->SetSilhouetteExtractorToGPU();
+    this->Outline->SetShadedActor(this->View->Actors[0]);
+    this->Outline->SetTopologyInputData(this->Spec->Topology);
+    this->Outline->SetDistanceReference(this->View->Painter->GetDistanceReference());
+    this->View->Renderer->AddActor(this->Outline);
+    this->View->Draw(); // the upload and the shader build, not timed
+  }
+  bool Run(Sample& sample) override
+  {
+    this->Outline->HostWallSeconds = 0.0;
+    this->Outline->HostCpuSeconds = 0.0;
+    for (int v = 0; v < this->Views; ++v)
+    {
+      this->View->Renderer->GetActiveCamera()->Azimuth(1.0);
+      this->View->Draw();
+    }
+    sample.WallMs = 1e3 * this->Outline->HostWallSeconds / this->Views;
+    sample.CpuMs = 1e3 * this->Outline->HostCpuSeconds / this->Views;
+    return true;
+  }
+
+private:
+  std::shared_ptr<SceneSpec> Spec;
+  int Views;
+  std::unique_ptr<Scene> View;
+  vtkNew<TimedSilhouetteActor> Outline;
+};
+
+void CompareViewChange(const std::string& name, double x, vtkIdType triangles, int repetitions,
+  int views)
+{
+  std::shared_ptr<SceneSpec> spec = MakeSpec(triangles, 1);
+  Compare("view", name, x,
+    { { "vtkPolyDataSilhouette",
+        [=]() { return std::unique_ptr<Trial>(new ExtractionTrial(spec, true, views)); } },
+      { "cpu extractor",
+        [=]() { return std::unique_ptr<Trial>(new ExtractionTrial(spec, false, views)); } },
+      { "gpu kind, host",
+        [=]() { return std::unique_ptr<Trial>(new GPUHostTrial(spec, views)); } } },
+    repetitions);
+}
 
 /// A surface kind: what it runs on a data set; the baseline first.
 struct FilterKind
@@ -610,6 +810,10 @@ void PrintRatios(std::ostream& os)
     {
       target = 1.05;
     }
+    else if (r.Group == "view" && r.Kind == "gpu kind, host")
+    {
+      target = 0.01;
+    }
     else if (r.Group == "filter" && r.Kind == "toon")
     {
       target = 1.2;
@@ -760,6 +964,16 @@ int main(int argc, char* argv[])
     {
       CompareRendering(group, std::to_string(n) + (n == 1 ? " actor" : " actors"), n,
         trianglesPerActor, n, repetitions, quick ? 3 : 10);
+    }
+  }
+
+  if (Wanted(only, "view") && canRender)
+  {
+    for (const vtkIdType t : quick ? std::vector<vtkIdType>{ 100000 }
+                                   : std::vector<vtkIdType>{ 1000000, 2000000 })
+    {
+      CompareViewChange(std::to_string(t / 1000) + "k triangles", static_cast<double>(t), t,
+        repetitions, quick ? 5 : 10);
     }
   }
 
