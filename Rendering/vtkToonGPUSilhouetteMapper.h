@@ -31,7 +31,8 @@
  *
  * Caveats: every edge is sent through the vertex shader at every draw (on llvmpipe that runs on
  * the CPU, about 3 vertices per triangle); at a sharp turn of the silhouette a notch can show on
- * its outer side. One mapper serves the renderers of one window.
+ * its outer side. One mapper serves the renderers of one window (VTK's buffers belong to one
+ * OpenGL context); vtkToonSilhouetteActor makes one per window.
  */
 #ifndef vtkToonGPUSilhouetteMapper_h
 #define vtkToonGPUSilhouetteMapper_h

@@ -12,6 +12,7 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkToonLineWidthProperty.h"
@@ -134,9 +135,45 @@ struct vtkToonSilhouetteActor::Internals
   // What GetLines() and GetSilhouetteLines() give before the first draw.
   vtkNew<vtkPolyData> Empty;
   // The GPU kind: every edge of the topology surface once, chosen in the vertex shader, one
-  // mapper for every renderer.
+  // mapper (with its buffers) for every renderer of a window: the first window's is the
+  // actor's own, other windows (other OpenGL contexts) get one each.
   vtkNew<vtkToonEdgeSegmentFilter> Segments;
   vtkNew<vtkToonGPUSilhouetteMapper> GPUMapper;
+  struct GPUView
+  {
+    vtkWeakPointer<vtkRenderWindow> Window;
+    vtkSmartPointer<vtkToonGPUSilhouetteMapper> Mapper;
+  };
+  std::vector<GPUView> GPUViews;
+  // The GPU mapper of the last draw, for Render().
+  vtkToonGPUSilhouetteMapper* CurrentGPUMapper = nullptr;
+
+  vtkToonGPUSilhouetteMapper* GPUMapperFor(vtkRenderWindow* window)
+  {
+    // Windows that were deleted: VTK released their graphics resources already.
+    this->GPUViews.erase(std::remove_if(this->GPUViews.begin(), this->GPUViews.end(),
+                           [](const GPUView& view) { return !view.Window; }),
+      this->GPUViews.end());
+    for (const GPUView& view : this->GPUViews)
+    {
+      if (view.Window == window)
+      {
+        return view.Mapper;
+      }
+    }
+    const bool ownInUse = std::any_of(this->GPUViews.begin(), this->GPUViews.end(),
+      [this](const GPUView& view) { return view.Mapper == this->GPUMapper.Get(); });
+    GPUView view;
+    view.Window = window;
+    view.Mapper = this->GPUMapper.Get();
+    if (ownInUse)
+    {
+      view.Mapper = vtkSmartPointer<vtkToonGPUSilhouetteMapper>::New();
+      view.Mapper->SetInputConnection(this->Segments->GetOutputPort());
+    }
+    this->GPUViews.push_back(view);
+    return view.Mapper;
+  }
 
   View& ViewFor(vtkRenderer* renderer)
   {
@@ -300,16 +337,21 @@ vtkPolyData* vtkToonSilhouetteActor::GetSilhouetteLines()
 //------------------------------------------------------------------------------
 int vtkToonSilhouetteActor::GetShaderBuildCount() const
 {
-  return this->Internal->Pass->GetShaderBuildCount() +
-    this->Internal->GPUMapper->GetShaderBuildCount();
+  int builds = this->Internal->Pass->GetShaderBuildCount();
+  for (const auto& view : this->Internal->GPUViews)
+  {
+    builds += view.Mapper->GetShaderBuildCount();
+  }
+  return builds;
 }
 
 //------------------------------------------------------------------------------
 void vtkToonSilhouetteActor::Render(vtkRenderer* renderer, vtkMapper* mapper)
 {
-  if (this->SilhouetteExtractor == GPUExtractor && mapper == this->GetMapper())
+  if (this->SilhouetteExtractor == GPUExtractor && mapper == this->GetMapper() &&
+    this->Internal->CurrentGPUMapper)
   {
-    this->Superclass::Render(renderer, this->Internal->GPUMapper);
+    this->Superclass::Render(renderer, this->Internal->CurrentGPUMapper);
     return;
   }
   Internals::View* view = this->Internal->Current;
@@ -329,7 +371,13 @@ void vtkToonSilhouetteActor::ReleaseGraphicsResources(vtkWindow* window)
   this->Superclass::ReleaseGraphicsResources(window);
   Internals& internal = *this->Internal;
   internal.EdgeMapper->ReleaseGraphicsResources(window);
-  internal.GPUMapper->ReleaseGraphicsResources(window);
+  for (const auto& view : internal.GPUViews)
+  {
+    if (!view.Window || !window || view.Window == window)
+    {
+      view.Mapper->ReleaseGraphicsResources(window);
+    }
+  }
   // Only the views drawn in that window (or whose renderer is gone): removing one renderer
   // must not make the others upload and build everything again.
   for (auto& view : internal.Views)
@@ -419,7 +467,8 @@ bool vtkToonSilhouetteActor::PrepareGPUDraw(vtkRenderer* renderer, double width,
   internal.Current = nullptr;
   internal.Segments->SetInputConnection(this->GetTopologyPort());
   vtkToonEdgeExtractor* extractor = internal.Extractor;
-  vtkToonGPUSilhouetteMapper* mapper = internal.GPUMapper;
+  vtkToonGPUSilhouetteMapper* mapper = internal.GPUMapperFor(renderer->GetRenderWindow());
+  internal.CurrentGPUMapper = mapper;
   mapper->SetEdgeKinds(
     extractor->GetSilhouettes(), extractor->GetCreases(), extractor->GetBorders());
   mapper->SetFeatureAngle(extractor->GetFeatureAngle());

@@ -107,7 +107,8 @@ public:
    * (vtkToonEdgeSegmentFilter) and decides at each draw which are silhouettes, creases and
    * borders, with the edge extractor's Silhouettes, Creases, Borders and FeatureAngle (a
    * subclass's other settings do not apply), so that a camera move costs the host no work and
-   * one upload serves every renderer of a window. The GPU kind draws the same lines, with the
+   * one upload serves every renderer of a window (each further window gets a mapper and an
+   * upload of its own). The GPU kind draws the same lines, with the
    * same width, shift, depth offset and colour, but GetLines() and GetSilhouetteLines() stay
    * empty, since the host never knows which edges were drawn. Clamped to [CPUExtractor,
    * GPUExtractor].
@@ -125,8 +126,8 @@ public:
   /// nullptr included.
   static int GetSilhouetteExtractorFromString(const char* name);
 
-  /// The GPU kind's mapper, for its counters (uploads, shader builds); it is the actor's own,
-  /// do not reconnect it.
+  /// The GPU kind's mapper of the first window it is drawn in, for its counters (uploads,
+  /// shader builds); it is the actor's own, do not reconnect it.
   vtkToonGPUSilhouetteMapper* GetGPUSilhouetteMapper();
 
   ///@{

@@ -11,6 +11,8 @@
 // - a camera move changes uniforms only: over ten camera moves in two renderers the edges are
 //   uploaded once, no shader is built again and the edge segments are not made again, while
 //   the picture changes;
+// - in a second window the GPU kind matches the CPU kind too, and the first window's upload is
+//   kept;
 // - the picture matches the baseline TestToonOutlineGPUSilhouette.png.
 #include "vtkCamera.h"
 #include "vtkDistanceBinnedToonPainter.h"
@@ -201,6 +203,41 @@ int TestToonOutlineGPUSilhouette(int argc, char* argv[])
     "ten camera moves in two renderers upload nothing, build no shader and make no segments");
   ok &= toontest::Check(toonoutline::CompareOutlines(still, moved).Changed > 0,
     "the camera moves changed the picture");
+
+  // A second window (another OpenGL context) gets a mapper and an upload of its own; the first
+  // window's are kept.
+  {
+    vtkNew<vtkRenderer> other;
+    other->SetBackground(1.0, 1.0, 1.0);
+    auto second = toonoutline::MakeWindowWith(other, 300, 300);
+    for (size_t i = 0; i < shaded.size(); ++i)
+    {
+      other->AddActor(shaded[i]);
+      other->AddActor(outlines[i]);
+    }
+    toonoutline::AimAtOrigin(other, -4.0, 4.0, 6.0);
+    ok &= SameAsCPU(second, outlines, "(in a second window)");
+    // (Changing the kind modifies the actor, which VTK's mapper answers with a new upload.)
+    toontest::Capture(window);
+    std::vector<int> firstUploads;
+    for (const auto& outline : outlines)
+    {
+      firstUploads.push_back(outline->GetGPUSilhouetteMapper()->GetBufferBuildCount());
+    }
+    for (int turn = 0; turn < 3; ++turn)
+    {
+      other->GetActiveCamera()->Azimuth(10.0);
+      toontest::Capture(second);
+      toontest::Capture(window);
+    }
+    bool kept = true;
+    for (size_t i = 0; i < outlines.size(); ++i)
+    {
+      kept &= outlines[i]->GetGPUSilhouetteMapper()->GetBufferBuildCount() == firstUploads[i];
+    }
+    ok &= toontest::Check(
+      kept, "drawing in turn in a second window uploads nothing again in the first");
+  }
 
   // The baseline: the GPU kind, black outlines, both renderers.
   for (auto& outline : outlines)
