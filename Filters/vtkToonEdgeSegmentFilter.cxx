@@ -105,8 +105,9 @@ const char* vtkToonEdgeSegmentFilter::GetFlagsArrayName()
 }
 
 //------------------------------------------------------------------------------
-int vtkToonEdgeSegmentFilter::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkToonEdgeSegmentFilter::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
@@ -140,7 +141,8 @@ int vtkToonEdgeSegmentFilter::RequestData(
 
   const vtkIdType faces = polys->GetNumberOfCells();
   std::vector<Polygon> polygons(faces);
-  vtkSMPTools::For(0, faces,
+  vtkSMPTools::For(0,
+    faces,
     [&](vtkIdType begin, vtkIdType end)
     {
       // A list of its own per thread: VTK 9.1's pointer-returning GetCellAtId() shares one.
@@ -158,7 +160,8 @@ int vtkToonEdgeSegmentFilter::RequestData(
   const vtkIdType* faceIds = edgeFaces->GetPointer(0);
   const unsigned char* tableFlags = edgeFlags->GetPointer(0);
   std::vector<unsigned char> flags(edges, 0);
-  vtkSMPTools::For(0, edges,
+  vtkSMPTools::For(0,
+    edges,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType e = begin; e < end; ++e)
@@ -167,8 +170,9 @@ int vtkToonEdgeSegmentFilter::RequestData(
         const vtkIdType left = faceIds[2 * e];
         const vtkIdType right = faceIds[2 * e + 1];
         unsigned char flag = 0;
-        if (left >= 0 && right >= 0 && !(tableFlags[e] & vtkToonTopologySurfaceFilter::OneWayEdge) &&
-          polygons[left].HasNormal && polygons[right].HasNormal)
+        if (left >= 0 && right >= 0 &&
+          !(tableFlags[e] & vtkToonTopologySurfaceFilter::OneWayEdge) && polygons[left].HasNormal &&
+          polygons[right].HasNormal)
         {
           flag |= SilhouetteCandidate;
         }
@@ -220,7 +224,8 @@ int vtkToonEdgeSegmentFilter::RequestData(
   vtkIdType* connectivityValues = connectivity->GetPointer(0);
   offsetValues[segments] = 2 * segments;
 
-  vtkSMPTools::For(0, edges,
+  vtkSMPTools::For(0,
+    edges,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType e = begin; e < end; ++e)

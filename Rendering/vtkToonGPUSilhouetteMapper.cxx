@@ -88,8 +88,9 @@ void vtkToonGPUSilhouetteMapper::SetLineWidthAndViewport(float width, const int 
 }
 
 //------------------------------------------------------------------------------
-void vtkToonGPUSilhouetteMapper::ReplaceShaderValues(
-  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+void vtkToonGPUSilhouetteMapper::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders,
+  vtkRenderer* ren,
+  vtkActor* act)
 {
   std::string vertexShader = shaders[vtkShader::Vertex]->GetSource();
   const std::string geometryShader = shaders[vtkShader::Geometry]->GetSource();
@@ -101,9 +102,8 @@ void vtkToonGPUSilhouetteMapper::ReplaceShaderValues(
     // put the position code before ours).
     vtkShaderProgram::Substitute(vertexShader,
       DeclarationTag,
-      std::string(DeclarationTag) + "\n" +
-        vtkToonSilhouettePass::MakeDeclarations(geometryShader) + "\n" +
-        vtkToonGPUSilhouetteDec + "\n",
+      std::string(DeclarationTag) + "\n" + vtkToonSilhouettePass::MakeDeclarations(geometryShader) +
+        "\n" + vtkToonGPUSilhouetteDec + "\n",
       false);
     vtkShaderProgram::Substitute(vertexShader,
       PositionTag,
@@ -115,8 +115,9 @@ void vtkToonGPUSilhouetteMapper::ReplaceShaderValues(
 }
 
 //------------------------------------------------------------------------------
-void vtkToonGPUSilhouetteMapper::SetMapperShaderParameters(
-  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+void vtkToonGPUSilhouetteMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO,
+  vtkRenderer* ren,
+  vtkActor* act)
 {
   this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
   vtkShaderProgram* program = cellBO.Program;

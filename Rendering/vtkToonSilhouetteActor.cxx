@@ -62,7 +62,10 @@ bool SameMatrix(vtkMatrix4x4* a, vtkMatrix4x4* b)
 }
 
 // What both kinds' line mappers get before each draw: the depth offset and the width.
-void SetLineDrawing(vtkRenderer* renderer, vtkProperty* property, double lineOffset, double width,
+void SetLineDrawing(vtkRenderer* renderer,
+  vtkProperty* property,
+  double lineOffset,
+  double width,
   std::initializer_list<vtkPolyDataMapper*> mappers)
 {
   // Net offset: none from the slope, lineOffset units towards the camera, whatever the
@@ -151,7 +154,8 @@ struct vtkToonSilhouetteActor::Internals
   vtkToonGPUSilhouetteMapper* GPUMapperFor(vtkRenderWindow* window)
   {
     // Windows that were deleted: VTK released their graphics resources already.
-    this->GPUViews.erase(std::remove_if(this->GPUViews.begin(), this->GPUViews.end(),
+    this->GPUViews.erase(std::remove_if(this->GPUViews.begin(),
+                           this->GPUViews.end(),
                            [](const GPUView& view) { return !view.Window; }),
       this->GPUViews.end());
     for (const GPUView& view : this->GPUViews)
@@ -161,7 +165,8 @@ struct vtkToonSilhouetteActor::Internals
         return view.Mapper;
       }
     }
-    const bool ownInUse = std::any_of(this->GPUViews.begin(), this->GPUViews.end(),
+    const bool ownInUse = std::any_of(this->GPUViews.begin(),
+      this->GPUViews.end(),
       [this](const GPUView& view) { return view.Mapper == this->GPUMapper.Get(); });
     GPUView view;
     view.Window = window;
@@ -453,7 +458,10 @@ bool vtkToonSilhouetteActor::PrepareDraw(vtkRenderer* renderer, vtkCamera* camer
   internal.Pass->Viewport[0] = static_cast<float>(size[0]);
   internal.Pass->Viewport[1] = static_cast<float>(size[1]);
 
-  SetLineDrawing(renderer, this->GetProperty(), this->CoincidentLineOffset, width,
+  SetLineDrawing(renderer,
+    this->GetProperty(),
+    this->CoincidentLineOffset,
+    width,
     { view.SilhouetteMapper.Get(), view.EdgeMapper.Get() });
   return true;
 }
@@ -482,8 +490,9 @@ void vtkToonSilhouetteActor::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "EdgeExtractor: " << this->Internal->Extractor->GetClassName() << "\n";
-  os << indent << "SilhouetteExtractor: "
-     << GetSilhouetteExtractorAsString(this->SilhouetteExtractor) << "\n";
+  os << indent
+     << "SilhouetteExtractor: " << GetSilhouetteExtractorAsString(this->SilhouetteExtractor)
+     << "\n";
   os << indent << "CoincidentLineOffset: " << this->CoincidentLineOffset << "\n";
   os << indent << "ShaderBuildCount: " << this->GetShaderBuildCount() << "\n";
 }

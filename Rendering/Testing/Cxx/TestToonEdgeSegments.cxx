@@ -49,8 +49,12 @@ bool Check(bool condition, const std::string& what)
 
 Edge MakeEdge(const double a[3], const double b[3], int kind)
 {
-  return { static_cast<float>(a[0]), static_cast<float>(a[1]), static_cast<float>(a[2]),
-    static_cast<float>(b[0]), static_cast<float>(b[1]), static_cast<float>(b[2]),
+  return { static_cast<float>(a[0]),
+    static_cast<float>(a[1]),
+    static_cast<float>(a[2]),
+    static_cast<float>(b[0]),
+    static_cast<float>(b[1]),
+    static_cast<float>(b[2]),
     static_cast<float>(kind) };
 }
 
@@ -228,8 +232,9 @@ int TestToonEdgeSegments(int, char*[])
     std::cout << mesh.first << ": " << mesh.second->GetNumberOfPolys() << " polygons, "
               << segments->GetNumberOfCells() << " segments\n";
     ok &= Check(segments->GetNumberOfCells() > 0 && WellFormed(segments),
-      mesh.first + ": each segment is one edge on points of its own, unit normals, outward "
-                   "square to the edge");
+      mesh.first +
+        ": each segment is one edge on points of its own, unit normals, outward "
+        "square to the edge");
     vtkNew<vtkToonCPUSilhouetteExtractor> cpu;
     cpu->SetInputData(mesh.second);
     for (double angle : { 30.0, 60.0 })
@@ -243,8 +248,10 @@ int TestToonEdgeSegments(int, char*[])
       std::cout << "  no camera, feature angle " << angle << ": " << expected.size()
                 << " CPU lines, " << got.size() << " from the segments\n";
       ok &= Check(got == expected,
-        mesh.first + ": the segments give the CPU extractor's creases, borders and non-manifold "
-                     "edges at " + std::to_string(int(angle)) + " degrees");
+        mesh.first +
+          ": the segments give the CPU extractor's creases, borders and non-manifold "
+          "edges at " +
+          std::to_string(int(angle)) + " degrees");
     }
     cpu->SetFeatureAngle(30.0);
     for (const auto& position : positions)
@@ -273,8 +280,9 @@ int TestToonEdgeSegments(int, char*[])
                   << ", " << position[1] << ", " << position[2] << "): " << expected.size()
                   << " CPU lines, " << differ << " differ\n";
         ok &= Check(differ <= expected.size() / 200,
-          mesh.first + ": the segments' view rule gives the CPU extractor's lines but for at most "
-                       "0.5%");
+          mesh.first +
+            ": the segments' view rule gives the CPU extractor's lines but for at most "
+            "0.5%");
       }
     }
     const int builds = segmentFilter->GetBuildCount();

@@ -48,8 +48,8 @@ std::vector<std::pair<int, int>> PixelsOf(const Mask& mask)
   return pixels;
 }
 
-void UseExtractor(
-  const std::vector<vtkSmartPointer<vtkToonSilhouetteActor>>& outlines, int extractor)
+void UseExtractor(const std::vector<vtkSmartPointer<vtkToonSilhouetteActor>>& outlines,
+  int extractor)
 {
   for (const auto& outline : outlines)
   {
@@ -102,8 +102,12 @@ int TestToonOutlineGPUSilhouette(int argc, char* argv[])
   vtkNew<vtkDistanceBinnedToonPainter> painter;
   std::vector<vtkSmartPointer<vtkToonSilhouetteActor>> outlines;
   bool ok = true;
-  if (!toonoutline::AddOutlines<vtkToonSilhouetteActor>(renderer, painter, shaded,
-        vtkToonOutline::Silhouette, "AddOutline(silhouette) makes a silhouette actor", outlines,
+  if (!toonoutline::AddOutlines<vtkToonSilhouetteActor>(renderer,
+        painter,
+        shaded,
+        vtkToonOutline::Silhouette,
+        "AddOutline(silhouette) makes a silhouette actor",
+        outlines,
         ok))
   {
     return EXIT_FAILURE;
@@ -201,8 +205,8 @@ int TestToonOutlineGPUSilhouette(int argc, char* argv[])
   std::cout << counts.str();
   ok &= toontest::Check(uniformsOnly,
     "ten camera moves in two renderers upload nothing, build no shader and make no segments");
-  ok &= toontest::Check(toonoutline::CompareOutlines(still, moved).Changed > 0,
-    "the camera moves changed the picture");
+  ok &= toontest::Check(
+    toonoutline::CompareOutlines(still, moved).Changed > 0, "the camera moves changed the picture");
 
   // A second window (another OpenGL context) gets a mapper and an upload of its own; the first
   // window's are kept.
