@@ -15,6 +15,8 @@
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkToonCPUSilhouetteExtractor.h"
+#include "vtkToonEdgeSegmentFilter.h"
+#include "vtkToonGPUSilhouetteMapper.h"
 #include "vtkToonSilhouetteLineSplitter.h"
 #include "vtkToonSilhouettePass.h"
 #include "vtkToonStrokeFilter.h"
@@ -22,6 +24,8 @@
 #include "vtkWeakPointer.h"
 
 #include <algorithm>
+#include <cctype>
+#include <initializer_list>
 #include <utility>
 #include <vector>
 
@@ -54,6 +58,34 @@ void ConfigureMappers(vtkPolyDataMapper* silhouetteMapper, vtkPolyDataMapper* ed
 bool SameMatrix(vtkMatrix4x4* a, vtkMatrix4x4* b)
 {
   return std::equal(a->GetData(), a->GetData() + 16, b->GetData());
+}
+
+// What both kinds' line mappers get before each draw: the depth offset, and the property's
+// own width held at 1. The width reaches the lines' geometry shader as a uniform
+// (vtkToonSilhouettePass, vtkToonGPUSilhouetteMapper), so the mappers add no wide-line code of
+// their own; a width set on the property is put back once, at the cost of one rebuild.
+void SetLineDrawing(
+  vtkProperty* property, double lineOffset, std::initializer_list<vtkPolyDataMapper*> mappers)
+{
+  // Net offset: none from the slope, lineOffset units towards the camera, whatever the
+  // process-wide line offset is.
+  double globalFactor, globalUnits;
+  vtkMapper::GetResolveCoincidentTopologyLineOffsetParameters(globalFactor, globalUnits);
+  const double wantFactor = -globalFactor;
+  const double wantUnits = -globalUnits - lineOffset;
+  for (vtkPolyDataMapper* mapper : mappers)
+  {
+    double factor, units;
+    mapper->GetRelativeCoincidentTopologyLineOffsetParameters(factor, units);
+    if (factor != wantFactor || units != wantUnits)
+    {
+      mapper->SetRelativeCoincidentTopologyLineOffsetParameters(wantFactor, wantUnits);
+    }
+  }
+  if (property->GetLineWidth() != 1.0f)
+  {
+    property->SetLineWidth(1.0f);
+  }
 }
 }
 
@@ -100,6 +132,48 @@ struct vtkToonSilhouetteActor::Internals
   View* Current = nullptr;
   // What GetLines() and GetSilhouetteLines() give before the first draw.
   vtkNew<vtkPolyData> Empty;
+  // The GPU kind: every edge of the topology surface once, chosen in the vertex shader, one
+  // mapper (with its buffers) for every renderer of a window: the first window's is the
+  // actor's own, other windows (other OpenGL contexts) get one each.
+  vtkNew<vtkToonEdgeSegmentFilter> Segments;
+  vtkNew<vtkToonGPUSilhouetteMapper> GPUMapper;
+  struct GPUView
+  {
+    vtkWeakPointer<vtkRenderWindow> Window;
+    vtkSmartPointer<vtkToonGPUSilhouetteMapper> Mapper;
+  };
+  std::vector<GPUView> GPUViews;
+  // The GPU mapper of the last draw, for Render().
+  vtkToonGPUSilhouetteMapper* CurrentGPUMapper = nullptr;
+
+  vtkToonGPUSilhouetteMapper* GPUMapperFor(vtkRenderWindow* window)
+  {
+    // Windows that were deleted: VTK released their graphics resources already.
+    this->GPUViews.erase(std::remove_if(this->GPUViews.begin(),
+                           this->GPUViews.end(),
+                           [](const GPUView& view) { return !view.Window; }),
+      this->GPUViews.end());
+    for (const GPUView& view : this->GPUViews)
+    {
+      if (view.Window == window)
+      {
+        return view.Mapper;
+      }
+    }
+    const bool ownInUse = std::any_of(this->GPUViews.begin(),
+      this->GPUViews.end(),
+      [this](const GPUView& view) { return view.Mapper == this->GPUMapper.Get(); });
+    GPUView view;
+    view.Window = window;
+    view.Mapper = this->GPUMapper.Get();
+    if (ownInUse)
+    {
+      view.Mapper = vtkSmartPointer<vtkToonGPUSilhouetteMapper>::New();
+      view.Mapper->SetInputConnection(this->Segments->GetOutputPort());
+    }
+    this->GPUViews.push_back(view);
+    return view.Mapper;
+  }
 
   View& ViewFor(vtkRenderer* renderer)
   {
@@ -165,6 +239,7 @@ vtkToonSilhouetteActor::vtkToonSilhouetteActor()
   this->SetMapper(internal.SilhouetteMapper);
   internal.Pass->Mapper = internal.SilhouetteMapper;
   internal.Pass->InstallOn(this);
+  internal.GPUMapper->SetInputConnection(internal.Segments->GetOutputPort());
 
   this->InitializeOutlineProperty();
   // Makes VTK apply the line mappers' coincident-topology offset (see the class notes).
@@ -212,6 +287,44 @@ void vtkToonSilhouetteActor::SetMinimumStrokeLength(double pixels)
 }
 
 //------------------------------------------------------------------------------
+const char* vtkToonSilhouetteActor::GetSilhouetteExtractorAsString(int extractor)
+{
+  switch (extractor)
+  {
+    case CPUExtractor:
+      return "cpu";
+    case GPUExtractor:
+      return "gpu";
+    default:
+      return nullptr;
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkToonSilhouetteActor::GetSilhouetteExtractorFromString(const char* name)
+{
+  std::string lower(name ? name : "");
+  for (char& c : lower)
+  {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  for (int extractor : { CPUExtractor, GPUExtractor })
+  {
+    if (lower == GetSilhouetteExtractorAsString(extractor))
+    {
+      return extractor;
+    }
+  }
+  return -1;
+}
+
+//------------------------------------------------------------------------------
+vtkToonGPUSilhouetteMapper* vtkToonSilhouetteActor::GetGPUSilhouetteMapper()
+{
+  return this->Internal->GPUMapper;
+}
+
+//------------------------------------------------------------------------------
 vtkPolyData* vtkToonSilhouetteActor::GetLines()
 {
   Internals& internal = *this->Internal;
@@ -230,12 +343,23 @@ vtkPolyData* vtkToonSilhouetteActor::GetSilhouetteLines()
 //------------------------------------------------------------------------------
 int vtkToonSilhouetteActor::GetShaderBuildCount() const
 {
-  return this->Internal->Pass->GetShaderBuildCount();
+  int builds = this->Internal->Pass->GetShaderBuildCount();
+  for (const auto& view : this->Internal->GPUViews)
+  {
+    builds += view.Mapper->GetShaderBuildCount();
+  }
+  return builds;
 }
 
 //------------------------------------------------------------------------------
 void vtkToonSilhouetteActor::Render(vtkRenderer* renderer, vtkMapper* mapper)
 {
+  if (this->SilhouetteExtractor == GPUExtractor && mapper == this->GetMapper() &&
+    this->Internal->CurrentGPUMapper)
+  {
+    this->Superclass::Render(renderer, this->Internal->CurrentGPUMapper);
+    return;
+  }
   Internals::View* view = this->Internal->Current;
   if (mapper != this->GetMapper() || !view || view->Renderer != renderer)
   {
@@ -253,6 +377,13 @@ void vtkToonSilhouetteActor::ReleaseGraphicsResources(vtkWindow* window)
   this->Superclass::ReleaseGraphicsResources(window);
   Internals& internal = *this->Internal;
   internal.EdgeMapper->ReleaseGraphicsResources(window);
+  for (const auto& view : internal.GPUViews)
+  {
+    if (!view.Window || !window || view.Window == window)
+    {
+      view.Mapper->ReleaseGraphicsResources(window);
+    }
+  }
   // Only the views drawn in that window (or whose renderer is gone): removing one renderer
   // must not make the others upload and build everything again.
   for (auto& view : internal.Views)
@@ -275,6 +406,10 @@ bool vtkToonSilhouetteActor::PrepareDraw(vtkRenderer* renderer, vtkCamera* camer
   if (size[0] <= 0 || size[1] <= 0)
   {
     return false;
+  }
+  if (this->SilhouetteExtractor == GPUExtractor)
+  {
+    return this->PrepareGPUDraw(renderer, width, size);
   }
   // The topology surface, brought up to date: part of what this view's lines depend on.
   vtkAlgorithmOutput* topology = this->GetTopologyPort();
@@ -346,30 +481,28 @@ bool vtkToonSilhouetteActor::PrepareDraw(vtkRenderer* renderer, vtkCamera* camer
   internal.Pass->Viewport[0] = static_cast<float>(size[0]);
   internal.Pass->Viewport[1] = static_cast<float>(size[1]);
 
-  // Net offset: none from the slope, CoincidentLineOffset units towards the camera,
-  // whatever the process-wide line offset is.
-  double globalFactor, globalUnits;
-  vtkMapper::GetResolveCoincidentTopologyLineOffsetParameters(globalFactor, globalUnits);
-  const double wantFactor = -globalFactor;
-  const double wantUnits = -globalUnits - this->CoincidentLineOffset;
-  for (vtkPolyDataMapper* mapper : { view.SilhouetteMapper.Get(), view.EdgeMapper.Get() })
-  {
-    double factor, units;
-    mapper->GetRelativeCoincidentTopologyLineOffsetParameters(factor, units);
-    if (factor != wantFactor || units != wantUnits)
-    {
-      mapper->SetRelativeCoincidentTopologyLineOffsetParameters(wantFactor, wantUnits);
-    }
-  }
+  SetLineDrawing(this->GetProperty(),
+    this->CoincidentLineOffset,
+    { view.SilhouetteMapper.Get(), view.EdgeMapper.Get() });
+  return true;
+}
 
-  // The width reaches the lines' geometry shader as a uniform (the pass). The property's
-  // own width stays 1, so that the mapper adds no wide-line code of its own; a width set
-  // there is put back once, at the cost of one rebuild.
-  vtkProperty* property = this->GetProperty();
-  if (property->GetLineWidth() != 1.0f)
-  {
-    property->SetLineWidth(1.0f);
-  }
+//------------------------------------------------------------------------------
+bool vtkToonSilhouetteActor::PrepareGPUDraw(vtkRenderer* renderer, double width, const int size[2])
+{
+  Internals& internal = *this->Internal;
+  // Nothing here runs a pipeline or touches the edges: the mapper's own update finds the
+  // segments current unless the topology surface changed.
+  internal.Current = nullptr;
+  internal.Segments->SetInputConnection(this->GetTopologyPort());
+  vtkToonEdgeExtractor* extractor = internal.Extractor;
+  vtkToonGPUSilhouetteMapper* mapper = internal.GPUMapperFor(renderer->GetRenderWindow());
+  internal.CurrentGPUMapper = mapper;
+  mapper->SetEdgeKinds(
+    extractor->GetSilhouettes(), extractor->GetCreases(), extractor->GetBorders());
+  mapper->SetFeatureAngle(extractor->GetFeatureAngle());
+  mapper->SetLineWidthAndViewport(static_cast<float>(width), size);
+  SetLineDrawing(this->GetProperty(), this->CoincidentLineOffset, { mapper });
   return true;
 }
 
@@ -378,6 +511,9 @@ void vtkToonSilhouetteActor::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "EdgeExtractor: " << this->Internal->Extractor->GetClassName() << "\n";
+  os << indent
+     << "SilhouetteExtractor: " << GetSilhouetteExtractorAsString(this->SilhouetteExtractor)
+     << "\n";
   os << indent << "CoincidentLineOffset: " << this->CoincidentLineOffset << "\n";
   os << indent << "MinimumStrokeLength: " << this->MinimumStrokeLength << "\n";
   os << indent << "ShaderBuildCount: " << this->GetShaderBuildCount() << "\n";

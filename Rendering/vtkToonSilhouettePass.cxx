@@ -53,36 +53,53 @@ const char* vtkToonSilhouettePass::GetOutwardAttributeName()
 }
 
 //------------------------------------------------------------------------------
+bool vtkToonSilhouettePass::ReplaceLineShaders(std::string& vertexShader,
+  std::string& geometryShader,
+  std::string& fragmentShader,
+  bool caps,
+  bool shiftDeclarations)
+{
+  if (geometryShader.find(AcrossVarying) != std::string::npos ||
+    vertexShader.find(DeclarationTag) == std::string::npos ||
+    vertexShader.find(PositionTag) == std::string::npos ||
+    fragmentShader.find(DeclarationTag) == std::string::npos ||
+    fragmentShader.find(ColourTag) == std::string::npos)
+  {
+    return false;
+  }
+  // The lines' own geometry shader, whatever VTK chose (none, or its wide lines when the
+  // property's width is above 1): VTK fills its tags next, as for its own.
+  geometryShader = vtkToonLineGS;
+  vtkShaderProgram::Substitute(geometryShader,
+    CapsTag,
+    std::string("const bool toonLineCaps = ") + (caps ? "true" : "false") + ";",
+    false);
+  InsertAfter(fragmentShader, DeclarationTag, vtkToonLineCoverageDec);
+  InsertAfter(fragmentShader, ColourTag, vtkToonLineCoverageImpl);
+  if (shiftDeclarations)
+  {
+    InsertAfter(vertexShader, DeclarationTag, vtkToonSilhouetteDec);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 bool vtkToonSilhouettePass::PreReplaceShaderValues(std::string& vertexShader,
   std::string& geometryShader,
   std::string& fragmentShader,
   vtkAbstractMapper* mapper,
   vtkProp*)
 {
-  if (!mapper || geometryShader.find(AcrossVarying) != std::string::npos ||
-    vertexShader.find(DeclarationTag) == std::string::npos ||
-    vertexShader.find(PositionTag) == std::string::npos ||
-    fragmentShader.find(DeclarationTag) == std::string::npos ||
-    fragmentShader.find(ColourTag) == std::string::npos)
+  const bool silhouette = mapper == this->Mapper;
+  if (!mapper ||
+    !ReplaceLineShaders(vertexShader, geometryShader, fragmentShader, !silhouette, silhouette))
   {
     return true;
   }
   this->CountShaderBuild();
-  const bool silhouette = mapper == this->Mapper;
-  // The lines' own geometry shader, whatever VTK chose (none, or its wide lines when the
-  // property's width is above 1): VTK fills its tags next, as for its own.
-  geometryShader = vtkToonLineGS;
-  vtkShaderProgram::Substitute(geometryShader,
-    CapsTag,
-    std::string("const bool toonLineCaps = ") + (silhouette ? "false" : "true") + ";",
-    false);
-  InsertAfter(fragmentShader, DeclarationTag, vtkToonLineCoverageDec);
-  InsertAfter(fragmentShader, ColourTag, vtkToonLineCoverageImpl);
   if (silhouette)
   {
-    // Both of VTK's tags stay, after our code for the declarations and before it for the
-    // position, so that VTK's own replacements still find them.
-    InsertAfter(vertexShader, DeclarationTag, vtkToonSilhouetteDec);
+    // After VTK's position tag, which stays for its own replacements.
     InsertAfter(vertexShader, PositionTag, vtkToonSilhouetteImpl);
   }
   return true;

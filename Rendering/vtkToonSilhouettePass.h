@@ -42,6 +42,22 @@ public:
   static const char* GetOutwardAttributeName();
   ///@}
 
+  /**
+   * The outline lines' shaders, for any mapper that draws them: makes `geometryShader` the
+   * lines' own (glsl/vtkToonLineGS.glsl: a quad of exactly the width uniform across, with
+   * square caps of half the width when `caps` is true), adds partial-pixel coverage to
+   * `fragmentShader` and, when `shiftDeclarations` is true, the silhouette shift's
+   * declarations (glsl/vtkToonSilhouetteDec.glsl: attributes, width and viewport uniforms,
+   * screen helpers) to `vertexShader`. VTK's tags stay, so its own replacements still find
+   * them. Returns false, changing nothing, when a shader lacks a tag or already has the lines'
+   * code. vtkToonGPUSilhouetteMapper uses it too, so both kinds draw lines alike.
+   */
+  static bool ReplaceLineShaders(std::string& vertexShader,
+    std::string& geometryShader,
+    std::string& fragmentShader,
+    bool caps,
+    bool shiftDeclarations);
+
   bool PreReplaceShaderValues(std::string& vertexShader,
     std::string& geometryShader,
     std::string& fragmentShader,

@@ -323,6 +323,12 @@ void Declare(CLI::App& app, Options& o)
     Number(vtkToonStrokeFilter::MinimumStrokeLength, vtkToonStrokeFilter::MaximumStrokeLength,
       strokeLimits))
     ->group(group);
+  value("--silhouette-extractor", o.SilhouetteExtractor, "WHERE",
+    "where --outline silhouette chooses its lines: cpu (on the host, for each camera) or gpu (in "
+    "the vertex shader, every edge uploaded once: a camera move costs the host nothing; mesh "
+    "edges only, every stroke drawn: no --smooth-silhouettes, --min-stroke does not apply)",
+    Choice({ "cpu", "gpu" }))
+    ->group(group);
 }
 
 /// One line naming the option for a CLI11 parse error.
@@ -375,6 +381,12 @@ void CheckTogether(const Options& o)
   {
     throw Error("--smooth-silhouettes draws silhouette lines: it needs --outline silhouette, not " +
         o.Outline,
+      Error::Usage);
+  }
+  if (o.SmoothSilhouettes && o.SilhouetteExtractor == "gpu")
+  {
+    throw Error("--smooth-silhouettes are found on the host: it needs --silhouette-extractor cpu, "
+                "not gpu",
       Error::Usage);
   }
   if (o.BandMapping != "kd" && o.Far <= o.Near)

@@ -102,6 +102,7 @@ struct Options
   std::string OutlineColor = "black";
   bool SmoothSilhouettes = false; // silhouettes of the smooth surface, not along mesh edges
   double MinStroke = vtkToonStrokeFilter::CleanStrokeLength; // pixels; shorter strokes dropped
+  std::string SilhouetteExtractor = "cpu"; // cpu or gpu: where silhouette lines are chosen
 };
 
 /**

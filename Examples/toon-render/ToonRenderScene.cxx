@@ -335,6 +335,8 @@ void Scene::SetUpOutlines()
       {
         cpu->SetSmoothSilhouettes(this->Opts.SmoothSilhouettes);
       }
+      silhouette->SetSilhouetteExtractor(vtkToonSilhouetteActor::GetSilhouetteExtractorFromString(
+        this->Opts.SilhouetteExtractor.c_str()));
     }
   }
 }

@@ -18,6 +18,7 @@ vtk_add_test_cxx(ToonVTKRenderingCxxTests tests
   TestToonLifetimes.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonPositionalLight.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineSilhouette.cxx,NO_DATA
+  TestToonOutlineGPUSilhouette.cxx,NO_DATA
   TestToonOutlineHull.cxx,NO_DATA
   TestToonOutlineHullBorders.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineWidth.cxx,NO_VALID,NO_DATA,NO_OUTPUT
@@ -36,6 +37,7 @@ vtk_add_test_cxx(ToonVTKRenderingCxxTests tests
   TestToonCoarseShellShading.cxx,NO_DATA
   TestToonCPUSilhouetteExtractor.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonSmoothSilhouettes.cxx,NO_VALID,NO_DATA,NO_OUTPUT
+  TestToonEdgeSegments.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   )
 vtk_test_cxx_executable(ToonVTKRenderingCxxTests tests RENDERING_FACTORY)
 target_include_directories(ToonVTKRenderingCxxTests
