@@ -8,6 +8,7 @@ set(classes
   vtkToonTopologySurfaceFilter)
 
 set(private_classes
+  vtkToonImageSurface
   vtkToonSurfaceKernels)
 
 vtk_module_add_module(ToonVTK::FiltersToon

@@ -20,6 +20,7 @@
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
@@ -34,6 +35,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkStaticCleanPolyData.h"
 #include "vtkToonFaceHash.h"
+#include "vtkToonImageSurface.h"
 #include "vtkToonRemoveDuplicateFaces.h"
 #include "vtkToonSurfaceKernels.h"
 #include "vtkToonTopologySurfaceFilter.h"
@@ -400,13 +402,23 @@ vtkSmartPointer<vtkPolyData> SurfaceCellsOnly(vtkPolyData* surface)
 
 /**
  * The polygons of merged (and the matching ones of triangles, see MatchMerged()) without the
- * copies of faces that appear twice after merging; false when there are none.
+ * copies of faces that appear twice after merging; false when there are none. links, when
+ * given, are merged's links, which find copies of triangles without a hash of all faces.
  */
-bool RemoveDuplicates(vtkSmartPointer<vtkPolyData>& triangles, vtkSmartPointer<vtkPolyData>& merged)
+bool RemoveDuplicates(vtkSmartPointer<vtkPolyData>& triangles,
+  vtkSmartPointer<vtkPolyData>& merged,
+  const vtkToonSurfaceKernels::PointPolygons* links)
 {
   std::vector<unsigned char> duplicate;
-  if (vtkToonRemoveDuplicateFaces::MarkDuplicates(
-        merged->GetPolys(), merged->GetNumberOfPoints(), duplicate) == 0)
+  vtkIdType found = links
+    ? vtkToonSurfaceKernels::MarkDuplicateTriangles(merged->GetPolys(), *links, duplicate)
+    : -1;
+  if (found < 0)
+  {
+    found = vtkToonRemoveDuplicateFaces::MarkDuplicates(
+      merged->GetPolys(), merged->GetNumberOfPoints(), duplicate);
+  }
+  if (found == 0)
   {
     return false;
   }
@@ -699,16 +711,15 @@ vtkSmartPointer<vtkPolyData> MixedDimensionSurface(vtkUnstructuredGrid* grid)
 
 /**
  * What vtkPolyDataNormals (SplittingOff, ConsistencyOn, point normals only) gives merged, into
- * topology: the same turned polygons and averaged normals, from vtkToonSurfaceKernels.
+ * topology: the same turned polygons and averaged normals, from vtkToonSurfaceKernels, with
+ * merged's links.
  */
-void OrientAndAverage(vtkPolyData* merged, vtkPolyData* topology)
+void OrientAndAverage(vtkPolyData* merged,
+  vtkPolyData* topology,
+  const vtkToonSurfaceKernels::PointPolygons& links)
 {
-  vtkNew<vtkCellArray> polys;
-  polys->DeepCopy(merged->GetPolys());
-  polys->ConvertTo64BitStorage();
-  vtkToonSurfaceKernels::PointPolygons links;
-  links.Build(polys, merged->GetNumberOfPoints());
-  vtkToonSurfaceKernels::OrientConsistently(polys, links);
+  vtkSmartPointer<vtkCellArray> polys =
+    vtkToonSurfaceKernels::OrientConsistently(merged->GetPolys(), links);
   vtkSmartPointer<vtkFloatArray> normals =
     vtkToonSurfaceKernels::AveragedNormals(merged->GetPoints(), polys, links);
   topology->Initialize();
@@ -852,6 +863,16 @@ void vtkToonSurfaceFilter::ProcessLeaf(vtkDataSet* input,
     return;
   }
 
+  // An image's surfaces follow from its grid (vtkToonImageSurface): the same points,
+  // triangles and normals as the stages below give it, without searching for any of them.
+  if (this->UseFastPaths && !this->AutoOrientNormals &&
+    vtkToonImageSurface::Extract(
+      vtkImageData::SafeDownCast(input), this->ComputeNormals, shading, topology))
+  {
+    ++this->DirectImageSurfaces;
+    return;
+  }
+
   // The outer surface; poly data already is one.
   vtkSmartPointer<vtkDataSet> copy = ShallowCopyOf(input);
   vtkSmartPointer<vtkPolyData> surface = vtkPolyData::SafeDownCast(copy);
@@ -919,13 +940,29 @@ void vtkToonSurfaceFilter::ProcessLeaf(vtkDataSet* input,
 
   // Coincident copies of one face (two boundary-condition sets on one triangle, a surface
   // exported twice) become one, in both outputs, before anything counts faces per edge.
-  RemoveDuplicates(triangles, merged);
+  // Merged's links serve the duplicate search, the winding, and the normals (turning polygons
+  // does not change them).
+  vtkToonSurfaceKernels::PointPolygons links;
+  const bool haveLinks = this->UseFastPaths && !this->AutoOrientNormals;
+  const auto buildLinks = [&]()
+  {
+    links.Build(
+      vtkToonSurfaceKernels::With64BitStorage(merged->GetPolys()), merged->GetNumberOfPoints());
+  };
+  if (haveLinks)
+  {
+    buildLinks();
+  }
+  if (RemoveDuplicates(triangles, merged, haveLinks ? &links : nullptr) && haveLinks)
+  {
+    buildLinks();
+  }
 
   // The winding is made consistent once, on the merged surface, where it can pass from a
   // triangle to its neighbours even when the input gives each triangle points of its own.
-  if (this->UseFastPaths && !this->AutoOrientNormals)
+  if (haveLinks)
   {
-    OrientAndAverage(merged, topology);
+    OrientAndAverage(merged, topology, links);
   }
   else
   {
@@ -957,15 +994,16 @@ void vtkToonSurfaceFilter::ProcessLeaf(vtkDataSet* input,
   vtkSmartPointer<vtkPolyData> split;
   if (this->ComputeNormals && this->UseFastPaths)
   {
-    split = vtkToonSurfaceKernels::SplitNormals(oriented, this->Splitting, this->FeatureAngle);
+    // When nothing merged, the shading triangles are the topology's, and so are their links.
+    split = vtkToonSurfaceKernels::SplitNormals(oriented,
+      this->Splitting,
+      this->FeatureAngle,
+      this->AngleWeightedNormals,
+      cleanAlready && haveLinks ? &links : nullptr);
   }
   if (split)
   {
     shading->ShallowCopy(split);
-    if (this->AngleWeightedNormals)
-    {
-      vtkToonSurfaceKernels::WeightNormalsByAngle(shading);
-    }
   }
   else if (this->ComputeNormals)
   {

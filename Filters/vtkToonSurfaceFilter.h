@@ -17,6 +17,13 @@
  * index: its position in a depth-first walk over all leaves of the tree, empty leaves counted,
  * so the ids do not change when one block is empty.
  *
+ * A 3D image (vtkImageData or vtkStructuredPoints of at least 2 points along each axis, with
+ * no ghost arrays and no point normals of its own) is not searched for its surface: both
+ * outputs are computed from its grid, the same points in the same order, triangles, arrays
+ * and normals as the steps above give it (vtkDataSetSurfaceFilter's six faces, each with its
+ * own points, so that the box's edges and corners are sharp at any FeatureAngle), in a
+ * fraction of the time. AutoOrientNormals takes the general path.
+ *
  * Vertices and lines are not surfaces. A leaf that has polygons, strips, 2D or 3D cells loses
  * its vertex and line cells (the curves and corners of a finite-element export), and the points
  * that only they used, in both outputs. A leaf with nothing but vertices and lines keeps them,
@@ -190,6 +197,12 @@ protected:
    * the same result) use them. Off only in the tests that compare both ways.
    */
   bool UseFastPaths = true;
+
+  /**
+   * How many data sets took the direct image path (vtkToonImageSurface), for the tests that
+   * compare it with the general path.
+   */
+  int DirectImageSurfaces = 0;
 
 private:
   vtkToonSurfaceFilter(const vtkToonSurfaceFilter&) = delete;

@@ -267,11 +267,17 @@ bool IsCleanAlready(vtkPolyData* triangles)
 }
 
 //------------------------------------------------------------------------------
-vtkIdType OrientConsistently(vtkCellArray* polys, const PointPolygons& links)
+vtkSmartPointer<vtkCellArray> OrientConsistently(vtkCellArray* input, const PointPolygons& links)
 {
+  vtkSmartPointer<vtkCellArray> polys = With64BitStorage(input);
   const Cells cells(polys);
-  // The links give the original point sets; turning a polygon keeps its points, so whether a
-  // polygon holds a point is read from the (turned) connectivity itself.
+  // The polygons are not turned as the waves go (that would need a copy of them all, while
+  // most meshes turn none): turned[c] says that polygon c runs against its stored order, and
+  // the corners of a turned polygon are read backwards, which is what reversing it in place
+  // would give to read. Whether a polygon holds a point does not depend on its winding.
+  std::vector<unsigned char> turned(cells.Count, 0);
+  const auto corner = [&](vtkIdType c, vtkIdType n, vtkIdType j)
+  { return cells.Begin(c)[turned[c] ? n - 1 - j : j]; };
   const auto holds = [&cells](vtkIdType c, vtkIdType p)
   {
     const vtkIdType* b = cells.Begin(c);
@@ -295,11 +301,10 @@ vtkIdType OrientConsistently(vtkCellArray* polys, const PointPolygons& links)
     {
       const vtkIdType cell = queue[head];
       const vtkIdType n = cells.Size(cell);
-      const vtkIdType* pts = cells.Begin(cell);
       for (vtkIdType j = 0; j < n; ++j)
       {
-        const vtkIdType p1 = pts[j];
-        const vtkIdType p2 = pts[(j + 1) % n];
+        const vtkIdType p1 = corner(cell, n, j);
+        const vtkIdType p2 = corner(cell, n, (j + 1) % n);
         // vtkPolyData::GetCellEdgeNeighbors(): the other polygons at p1 that hold p2.
         for (vtkIdType l = links.Offsets[p1]; l < links.Offsets[p1 + 1]; ++l)
         {
@@ -308,7 +313,8 @@ vtkIdType OrientConsistently(vtkCellArray* polys, const PointPolygons& links)
           {
             continue;
           }
-          vtkTypeInt64* nei = cells.Begin(neighbor);
+          // Unvisited, so not turned yet: its stored order is its order.
+          const vtkTypeInt64* nei = cells.Begin(neighbor);
           const vtkIdType m = cells.Size(neighbor);
           vtkIdType at = 0;
           while (at < m && nei[at] != p2)
@@ -317,7 +323,7 @@ vtkIdType OrientConsistently(vtkCellArray* polys, const PointPolygons& links)
           }
           if (nei[(at + 1) % m] != p1)
           {
-            std::reverse(nei, nei + m);
+            turned[neighbor] = 1;
             ++flips;
           }
           visited[neighbor] = 1;
@@ -326,11 +332,26 @@ vtkIdType OrientConsistently(vtkCellArray* polys, const PointPolygons& links)
       }
     }
   }
-  if (flips > 0)
+  if (flips == 0)
   {
-    polys->Modified();
+    return polys;
   }
-  return flips;
+  auto oriented = vtkSmartPointer<vtkCellArray>::New();
+  oriented->DeepCopy(polys);
+  const Cells out(oriented);
+  vtkSMPTools::For(0,
+    out.Count,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType c = begin; c < end; ++c)
+      {
+        if (turned[c])
+        {
+          std::reverse(out.Begin(c), out.Begin(c) + out.Size(c));
+        }
+      }
+    });
+  return oriented;
 }
 
 namespace
@@ -400,7 +421,72 @@ vtkSmartPointer<vtkFloatArray> AveragedNormals(
 }
 
 //------------------------------------------------------------------------------
-vtkSmartPointer<vtkPolyData> SplitNormals(vtkPolyData* surface, bool splitting, double featureAngle)
+//------------------------------------------------------------------------------
+vtkIdType MarkDuplicateTriangles(vtkCellArray* input,
+  const PointPolygons& links,
+  std::vector<unsigned char>& duplicate)
+{
+  vtkSmartPointer<vtkCellArray> polys = With64BitStorage(input);
+  const Cells cells(polys);
+  duplicate.assign(cells.Count, 0);
+  if (polys->IsHomogeneous() != 3)
+  {
+    return -1;
+  }
+  const auto sorted = [&cells](vtkIdType c, vtkIdType out[3])
+  {
+    const vtkIdType* t = cells.Begin(c);
+    std::copy(t, t + 3, out);
+    std::sort(out, out + 3);
+  };
+  // A copy of triangle t uses t's smallest point, so it is among that point's polygons; the
+  // links list them in increasing id, so the first equal one is found before t.
+  std::atomic<vtkIdType> marked(0);
+  vtkSMPTools::For(0,
+    cells.Count,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      vtkIdType found = 0;
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        vtkIdType mine[3];
+        sorted(t, mine);
+        for (vtkIdType l = links.Offsets[mine[0]]; l < links.Offsets[mine[0] + 1]; ++l)
+        {
+          const vtkIdType other = links.Polygons[l];
+          if (other >= t)
+          {
+            break;
+          }
+          vtkIdType theirs[3];
+          sorted(other, theirs);
+          if (std::equal(mine, mine + 3, theirs))
+          {
+            duplicate[t] = 1;
+            ++found;
+            break;
+          }
+        }
+      }
+      marked += found;
+    });
+  return marked;
+}
+
+namespace
+{
+void WeightByAngle(vtkPoints* points,
+  vtkCellArray* polys,
+  const PointPolygons& links,
+  vtkDataArray* weighted);
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkPolyData> SplitNormals(vtkPolyData* surface,
+  bool splitting,
+  double featureAngle,
+  bool angleWeighted,
+  const PointPolygons* surfaceLinks)
 {
   vtkPoints* inPoints = surface->GetPoints();
   if (!inPoints || surface->GetNumberOfCells() != surface->GetNumberOfPolys())
@@ -408,28 +494,43 @@ vtkSmartPointer<vtkPolyData> SplitNormals(vtkPolyData* surface, bool splitting, 
     return nullptr;
   }
   const vtkIdType numPoints = surface->GetNumberOfPoints();
-  vtkNew<vtkCellArray> polys;
-  polys->DeepCopy(surface->GetPolys());
-  polys->ConvertTo64BitStorage();
+  // The polygons are copied only when points split (most smooth meshes split none).
+  vtkSmartPointer<vtkCellArray> polys = With64BitStorage(surface->GetPolys());
   const Cells cells(polys);
-  PointPolygons links;
-  links.Build(polys, numPoints);
+  PointPolygons built;
+  if (!surfaceLinks)
+  {
+    built.Build(polys, numPoints);
+    surfaceLinks = &built;
+  }
+  const PointPolygons& links = *surfaceLinks;
 
   auto output = vtkSmartPointer<vtkPolyData>::New();
   output->GetCellData()->PassData(surface->GetCellData());
   vtkPointData* outPD = output->GetPointData();
   outPD->CopyNormalsOff();
+  // Splitting moves no point, so the polygons keep these normals on the split points.
+  const std::vector<float> cellNormals = PolygonNormals(inPoints, polys);
+  const auto finish =
+    [&](vtkPoints* points, vtkCellArray* finalPolys, const PointPolygons& finalLinks)
+  {
+    output->SetPoints(points);
+    output->SetPolys(finalPolys);
+    vtkSmartPointer<vtkFloatArray> normals =
+      SumNormals(points->GetNumberOfPoints(), finalLinks, cellNormals);
+    if (angleWeighted)
+    {
+      WeightByAngle(points, finalPolys, finalLinks, normals);
+    }
+    outPD->SetNormals(normals);
+    return output;
+  };
   if (!splitting)
   {
     outPD->PassData(surface->GetPointData());
-    output->SetPoints(inPoints);
-    output->SetPolys(polys);
-    outPD->SetNormals(AveragedNormals(inPoints, polys, links));
-    return output;
+    return finish(inPoints, polys, links);
   }
 
-  // Splitting moves no point, so the polygons keep these normals on the split points.
-  const std::vector<float> cellNormals = PolygonNormals(inPoints, polys);
   const double cosAngle = std::cos(vtkMath::RadiansFromDegrees(featureAngle));
 
   // vtkPolyDataNormals::MarkAndSplit: around each point, the polygons are grouped into
@@ -563,6 +664,15 @@ vtkSmartPointer<vtkPolyData> SplitNormals(vtkPolyData* surface, bool splitting, 
       }
     });
 
+  if (std::all_of(replace.begin(), replace.end(), [](const auto& r) { return r.empty(); }))
+  {
+    outPD->PassData(surface->GetPointData());
+    return finish(inPoints, polys, links);
+  }
+  vtkNew<vtkCellArray> splitPolys;
+  splitPolys->DeepCopy(polys);
+  const Cells split(splitPolys);
+
   // New points in point order, as vtkPolyDataNormals numbers them.
   std::vector<vtkIdType> from(numPoints);
   std::iota(from.begin(), from.end(), 0);
@@ -576,8 +686,8 @@ vtkSmartPointer<vtkPolyData> SplitNormals(vtkPolyData* surface, bool splitting, 
       {
         from.resize(id + 1, point);
       }
-      vtkTypeInt64* b = cells.Begin(entry.first);
-      *std::find(b, b + cells.Size(entry.first), point) = id;
+      vtkTypeInt64* b = split.Begin(entry.first);
+      *std::find(b, b + split.Size(entry.first), point) = id;
     }
   }
   const vtkIdType numNew = static_cast<vtkIdType>(from.size());
@@ -603,34 +713,27 @@ vtkSmartPointer<vtkPolyData> SplitNormals(vtkPolyData* surface, bool splitting, 
   std::iota(toIds->begin(), toIds->end(), 0);
   outPD->CopyAllocate(surface->GetPointData(), numNew);
   outPD->CopyData(surface->GetPointData(), fromIds, toIds);
-  polys->Modified();
-  output->SetPoints(newPoints);
-  output->SetPolys(polys);
+  splitPolys->Modified();
   PointPolygons newLinks;
-  newLinks.Build(polys, numNew);
-  outPD->SetNormals(SumNormals(numNew, newLinks, cellNormals));
-  return output;
+  newLinks.Build(splitPolys, numNew);
+  return finish(newPoints, splitPolys, newLinks);
 }
 
-//------------------------------------------------------------------------------
-void WeightNormalsByAngle(vtkPolyData* triangles)
+namespace
 {
-  vtkDataArray* normals = triangles->GetPointData()->GetNormals();
-  vtkPoints* points = triangles->GetPoints();
-  if (!normals || !points || normals->GetNumberOfComponents() != 3)
-  {
-    return;
-  }
-  vtkSmartPointer<vtkCellArray> polys = With64BitStorage(triangles->GetPolys());
+/**
+ * WeightNormalsByAngle() on polys (64-bit storage) with their links, writing into normals,
+ * where the points that only triangles without area use keep what they hold.
+ */
+void WeightByAngle(vtkPoints* points,
+  vtkCellArray* polys,
+  const PointPolygons& links,
+  vtkDataArray* weighted)
+{
   const Cells cells(polys);
-  const vtkIdType count = triangles->GetNumberOfPoints();
-  PointPolygons links;
-  links.Build(polys, count);
+  const vtkIdType count = points->GetNumberOfPoints();
   const std::vector<double> xyz = Coordinates(points);
 
-  vtkSmartPointer<vtkDataArray> weighted =
-    vtkSmartPointer<vtkDataArray>::Take(normals->NewInstance());
-  weighted->DeepCopy(normals);
   // Each point gathers from its triangles in triangle order, so the sum is the one a serial
   // pass over the triangles makes, whatever the threads.
   vtkSMPTools::For(0,
@@ -689,6 +792,30 @@ void WeightNormalsByAngle(vtkPolyData* triangles)
         }
       }
     });
+}
+}
+
+//------------------------------------------------------------------------------
+void WeightNormalsByAngle(vtkPolyData* triangles, const PointPolygons* links)
+{
+  vtkDataArray* normals = triangles->GetPointData()->GetNormals();
+  vtkPoints* points = triangles->GetPoints();
+  if (!normals || !points || normals->GetNumberOfComponents() != 3)
+  {
+    return;
+  }
+  vtkSmartPointer<vtkCellArray> polys = With64BitStorage(triangles->GetPolys());
+  PointPolygons built;
+  if (!links)
+  {
+    built.Build(polys, triangles->GetNumberOfPoints());
+    links = &built;
+  }
+  // A copy: the normals may be shared with another data set.
+  vtkSmartPointer<vtkDataArray> weighted =
+    vtkSmartPointer<vtkDataArray>::Take(normals->NewInstance());
+  weighted->DeepCopy(normals);
+  WeightByAngle(points, polys, *links, weighted);
   triangles->GetPointData()->SetNormals(weighted);
 }
 }

@@ -16,7 +16,9 @@
  *   back unchanged (no two points at the same coordinates, every point used, no triangle
  *   with a repeated point), so that the merge can be skipped.
  * - OrientConsistently(): the winding of vtkPolyDataNormals with ConsistencyOn (and
- *   AutoOrientNormals, FlipNormals off, NonManifoldTraversal on): the same polygons turn.
+ *   AutoOrientNormals, FlipNormals off, NonManifoldTraversal on): the same polygons turn,
+ *   copied only when some do.
+ * - MarkDuplicateTriangles(): vtkToonRemoveDuplicateFaces::MarkDuplicates() on triangles.
  * - AveragedNormals(): vtkPolyDataNormals' point normals without splitting.
  * - WeightNormalsByAngle(): the angle-weighted point normals of vtkToonSurfaceFilter.
  */
@@ -66,13 +68,23 @@ vtkSmartPointer<vtkPolyData> Triangulate(vtkPolyData* surface);
 bool IsCleanAlready(vtkPolyData* triangles);
 
 /**
- * Turns polygons of polys (in place) as vtkPolyDataNormals does with ConsistencyOn,
- * AutoOrientNormalsOff, FlipNormalsOff and NonManifoldTraversalOn: waves from the
- * lowest-numbered unvisited polygon to its edge neighbours, each neighbour turned to run
- * against the edge it was reached through. polys must have 64-bit storage. Returns how many
- * polygons turned.
+ * polys turned as vtkPolyDataNormals turns them with ConsistencyOn, AutoOrientNormalsOff,
+ * FlipNormalsOff and NonManifoldTraversalOn: waves from the lowest-numbered unvisited polygon
+ * to its edge neighbours, each neighbour turned to run against the edge it was reached
+ * through. Returns polys itself (with 64-bit storage, see With64BitStorage()) when no polygon
+ * turns, a turned copy otherwise; polys is not changed. links are polys' links.
  */
-vtkIdType OrientConsistently(vtkCellArray* polys, const PointPolygons& links);
+vtkSmartPointer<vtkCellArray> OrientConsistently(vtkCellArray* polys, const PointPolygons& links);
+
+/**
+ * vtkToonRemoveDuplicateFaces::MarkDuplicates() for a surface of triangles, read from its
+ * links instead of a hash of all faces: duplicate[t] is set when an earlier triangle uses the
+ * same three points. Returns how many are marked, or -1 (nothing marked) when polys holds
+ * other polygons than triangles.
+ */
+vtkIdType MarkDuplicateTriangles(vtkCellArray* polys,
+  const PointPolygons& links,
+  std::vector<unsigned char>& duplicate);
 
 /**
  * The point normals that vtkPolyDataNormals with SplittingOff gives polys on points: the sum
@@ -85,17 +97,24 @@ vtkSmartPointer<vtkFloatArray> AveragedNormals(
  * What vtkPolyDataNormals with ConsistencyOff, AutoOrientNormalsOff, ComputeCellNormalsOff
  * and the given Splitting and FeatureAngle gives surface (polygons only): the same points,
  * split points appended in the same order, the same polygons, point data copied to the split
- * points, cell data passed, and the averaged point normals ("Normals", float). nullptr when
- * surface holds other cells.
+ * points, cell data passed, and the averaged point normals ("Normals", float), weighted by
+ * angle as WeightNormalsByAngle() weighs them when angleWeighted is set. nullptr when surface
+ * holds other cells. links, when given, are surface's polygons' links (built otherwise).
+ * Where no point splits, the output shares surface's points and polygons.
  */
-vtkSmartPointer<vtkPolyData> SplitNormals(vtkPolyData* surface, bool splitting, double featureAngle);
+vtkSmartPointer<vtkPolyData> SplitNormals(vtkPolyData* surface,
+  bool splitting,
+  double featureAngle,
+  bool angleWeighted,
+  const PointPolygons* links = nullptr);
 
 /**
  * Replaces the point normals of triangles by the sum of the incident triangles' unit normals,
  * each weighted by the triangle's angle at that point; a point that only triangles without
- * area use keeps its normal. See vtkToonSurfaceFilter::AngleWeightedNormals.
+ * area use keeps its normal. See vtkToonSurfaceFilter::AngleWeightedNormals. links, when
+ * given, are the triangles' links (built otherwise).
  */
-void WeightNormalsByAngle(vtkPolyData* triangles);
+void WeightNormalsByAngle(vtkPolyData* triangles, const PointPolygons* links = nullptr);
 }
 
 #endif

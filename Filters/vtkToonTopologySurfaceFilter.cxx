@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -34,11 +35,14 @@ namespace
 std::atomic<int> EdgeTableBuilds{ 0 };
 
 // A polygon side as seen from its smaller point: the larger point and the polygon, with the
-// side's direction in the lowest bit (0: from the smaller id to the larger).
+// side's direction in the lowest bit (0: from the smaller id to the larger). Stored in 32 bits
+// when the surface's ids allow: the sides are the table's largest scratch space, and on the
+// machines measured (see docs/benchmarks.md) its first touch cost more than its sorting.
+template<typename S>
 struct Side
 {
-  vtkIdType Other;
-  vtkIdType FaceAndWay;
+  S Other;
+  S FaceAndWay;
 
   bool operator<(const Side& o) const
   {
@@ -47,7 +51,7 @@ struct Side
 };
 
 // The edge table of polygons given as offsets and connectivity (either storage width).
-template <typename Id>
+template<typename S, typename Id>
 void BuildTable(const Id* offsets,
   const Id* connectivity,
   vtkIdType polygons,
@@ -97,7 +101,8 @@ void BuildTable(const Id* offsets,
     start[p + 1] = start[p] + count[p].load(std::memory_order_relaxed);
     count[p].store(start[p], std::memory_order_relaxed);
   }
-  std::vector<Side> sides(start[points]);
+  // Not value-initialised: every slot is written below.
+  std::unique_ptr<Side<S>[]> sides(new Side<S>[start[points]]);
   vtkSMPTools::For(0, polygons,
     [&](vtkIdType begin, vtkIdType end)
     {
@@ -108,7 +113,8 @@ void BuildTable(const Id* offsets,
           {
             const vtkIdType low = std::min(a, b);
             const vtkIdType slot = count[low].fetch_add(1, std::memory_order_relaxed);
-            sides[slot] = Side{ std::max(a, b), 2 * f + (a < b ? 0 : 1) };
+            sides[slot] =
+              Side<S>{ static_cast<S>(std::max(a, b)), static_cast<S>(2 * f + (a < b ? 0 : 1)) };
           });
       }
     });
@@ -119,7 +125,7 @@ void BuildTable(const Id* offsets,
     {
       for (vtkIdType p = begin; p < end; ++p)
       {
-        std::sort(sides.begin() + start[p], sides.begin() + start[p + 1]);
+        std::sort(sides.get() + start[p], sides.get() + start[p + 1]);
         vtkIdType edges = 0;
         for (vtkIdType s = start[p]; s < start[p + 1]; ++s)
         {
@@ -250,17 +256,39 @@ void vtkToonTopologySurfaceFilter::AddEdgeTable(vtkPolyData* surface)
   const vtkIdType corners = polys ? polys->GetNumberOfConnectivityIds() : 0;
   if (polygons > 0 && points > 0)
   {
-    if (polys->IsStorage64Bit())
+    const auto build = [&](auto sideType)
     {
-      BuildTable(polys->GetOffsetsArray64()->GetPointer(0),
-        polys->GetConnectivityArray64()->GetPointer(0), polygons, points, edgePoints, edgeFaces,
-        edgeFlags);
+      using S = decltype(sideType);
+      if (polys->IsStorage64Bit())
+      {
+        BuildTable<S>(polys->GetOffsetsArray64()->GetPointer(0),
+          polys->GetConnectivityArray64()->GetPointer(0),
+          polygons,
+          points,
+          edgePoints,
+          edgeFaces,
+          edgeFlags);
+      }
+      else
+      {
+        BuildTable<S>(polys->GetOffsetsArray32()->GetPointer(0),
+          polys->GetConnectivityArray32()->GetPointer(0),
+          polygons,
+          points,
+          edgePoints,
+          edgeFaces,
+          edgeFlags);
+      }
+    };
+    // 32-bit sides hold point ids and 2 * polygon id + 1.
+    const vtkIdType limit = std::numeric_limits<vtkTypeUInt32>::max();
+    if (points <= limit && polygons <= (limit - 1) / 2)
+    {
+      build(vtkTypeUInt32());
     }
     else
     {
-      BuildTable(polys->GetOffsetsArray32()->GetPointer(0),
-        polys->GetConnectivityArray32()->GetPointer(0), polygons, points, edgePoints, edgeFaces,
-        edgeFlags);
+      build(vtkIdType());
     }
   }
   vtkNew<vtkIdTypeArray> source;

@@ -13,6 +13,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
 #include "vtkMath.h"
@@ -26,6 +27,7 @@
 
 #include <cmath>
 #include <functional>
+#include <numeric>
 #include <string>
 
 namespace
@@ -41,6 +43,16 @@ protected:
   GeneralPathSurfaceFilter() { this->UseFastPaths = false; }
 };
 vtkStandardNewMacro(GeneralPathSurfaceFilter);
+
+/// The filter as it ships, saying how many data sets took the direct image path.
+class FastPathSurfaceFilter : public vtkToonSurfaceFilter
+{
+public:
+  static FastPathSurfaceFilter* New();
+  vtkTypeMacro(FastPathSurfaceFilter, vtkToonSurfaceFilter);
+  int GetDirectImageSurfaces() const { return this->DirectImageSurfaces; }
+};
+vtkStandardNewMacro(FastPathSurfaceFilter);
 
 void CompareArrays(toon_test::Status& status,
   vtkDataSetAttributes* fast,
@@ -85,11 +97,36 @@ void CompareArrays(toon_test::Status& status,
   }
 }
 
+/// Whether a and b list the same corners in the same cyclic order (the same winding), with
+/// the same first corner unless anyFirst.
+bool SameCell(vtkIdList* a, vtkIdList* b, bool anyFirst)
+{
+  const vtkIdType n = a->GetNumberOfIds();
+  if (n != b->GetNumberOfIds())
+  {
+    return false;
+  }
+  for (vtkIdType shift = 0; shift < (anyFirst ? n : 1); ++shift)
+  {
+    bool same = true;
+    for (vtkIdType k = 0; same && k < n; ++k)
+    {
+      same = a->GetId(k) == b->GetId((k + shift) % n);
+    }
+    if (same)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 void CompareSurfaces(toon_test::Status& status,
   vtkPolyData* fast,
   vtkPolyData* general,
   const std::string& what,
-  bool topology)
+  bool topology,
+  bool anyFirstCorner)
 {
   if (!status.Equal(fast->GetNumberOfPoints(), general->GetNumberOfPoints(), what + " points") ||
     !status.Equal(fast->GetNumberOfPolys(), general->GetNumberOfPolys(), what + " triangles") ||
@@ -106,7 +143,9 @@ void CompareSurfaces(toon_test::Status& status,
     samePoints = a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
   }
   status.Check(samePoints, what + ": the same points in the same order");
-  // The same triangles, in the same order, each with the same first point and winding.
+  // The same triangles, in the same order, each with the same winding and (but on the direct
+  // image path, where vtkPolygon's ear cut of a rectangle starts at a corner that rounding
+  // decides) the same first point.
   vtkNew<vtkIdList> a;
   vtkNew<vtkIdList> b;
   vtkIdType differing = 0;
@@ -114,12 +153,7 @@ void CompareSurfaces(toon_test::Status& status,
   {
     fast->GetPolys()->GetCellAtId(c, a);
     general->GetPolys()->GetCellAtId(c, b);
-    bool same = a->GetNumberOfIds() == b->GetNumberOfIds();
-    for (vtkIdType k = 0; same && k < a->GetNumberOfIds(); ++k)
-    {
-      same = a->GetId(k) == b->GetId(k);
-    }
-    differing += same ? 0 : 1;
+    differing += SameCell(a, b, anyFirstCorner) ? 0 : 1;
   }
   status.Equal(differing, vtkIdType(0), what + ": triangles that differ (points or winding)");
   CompareArrays(status, fast->GetPointData(), general->GetPointData(), what + " point",
@@ -127,12 +161,13 @@ void CompareSurfaces(toon_test::Status& status,
   CompareArrays(status, fast->GetCellData(), general->GetCellData(), what + " cell");
 }
 
-void CompareBothWays(toon_test::Status& status,
+/// Compares both ways; returns how many data sets the fast filter took the image path for.
+int CompareBothWays(toon_test::Status& status,
   vtkDataObject* input,
   const std::string& what,
   const std::function<void(vtkToonSurfaceFilter*)>& configure = nullptr)
 {
-  vtkNew<vtkToonSurfaceFilter> fast;
+  vtkNew<FastPathSurfaceFilter> fast;
   vtkNew<GeneralPathSurfaceFilter> general;
   for (vtkToonSurfaceFilter* filter : { static_cast<vtkToonSurfaceFilter*>(fast),
          static_cast<vtkToonSurfaceFilter*>(general) })
@@ -145,10 +180,20 @@ void CompareBothWays(toon_test::Status& status,
     filter->Update();
   }
   status.Check(fast->GetShadingSurface()->GetNumberOfPolys() > 0, what + ": has triangles");
-  CompareSurfaces(status, fast->GetShadingSurface(), general->GetShadingSurface(),
-    what + ", shading surface", false);
-  CompareSurfaces(status, fast->GetTopologySurface(), general->GetTopologySurface(),
-    what + ", topology surface", true);
+  const bool image = fast->GetDirectImageSurfaces() > 0;
+  CompareSurfaces(status,
+    fast->GetShadingSurface(),
+    general->GetShadingSurface(),
+    what + ", shading surface",
+    false,
+    image);
+  CompareSurfaces(status,
+    fast->GetTopologySurface(),
+    general->GetTopologySurface(),
+    what + ", topology surface",
+    true,
+    image);
+  return fast->GetDirectImageSurfaces();
 }
 
 vtkSmartPointer<vtkPolyData> Sphere(int resolution)
@@ -179,6 +224,26 @@ vtkSmartPointer<vtkPolyData> Scrambled(vtkPolyData* sphere)
     scrambled->GetPolys()->ReverseCellAtId(c);
   }
   return scrambled;
+}
+
+/// sphere with copies of every seventh triangle (the same points, turned or rotated) after it.
+vtkSmartPointer<vtkPolyData> WithCopies(vtkPolyData* sphere)
+{
+  auto doubled = vtkSmartPointer<vtkPolyData>::New();
+  doubled->DeepCopy(sphere);
+  vtkCellArray* polys = doubled->GetPolys();
+  vtkIntArray* index = vtkIntArray::SafeDownCast(doubled->GetCellData()->GetArray("CellIndex"));
+  vtkNew<vtkIdList> ids;
+  const vtkIdType count = polys->GetNumberOfCells();
+  for (vtkIdType c = 0; c < count; c += 7)
+  {
+    sphere->GetPolys()->GetCellAtId(c, ids);
+    const vtkIdType turned[3] = { ids->GetId(2), ids->GetId(1), ids->GetId(0) };
+    const vtkIdType rotated[3] = { ids->GetId(1), ids->GetId(2), ids->GetId(0) };
+    polys->InsertNextCell(3, c % 2 ? turned : rotated);
+    index->InsertNextValue(static_cast<int>(-c));
+  }
+  return doubled;
 }
 
 /// Three triangles on one edge, and a Moebius strip: non-manifold and non-orientable.
@@ -273,6 +338,14 @@ int TestToonSurfaceFilterFastPaths(int, char*[])
   CompareBothWays(status, sphere, "sphere");
   CompareBothWays(status, Scrambled(sphere), "sphere with turned triangles");
   CompareBothWays(status, NonManifold(), "fins and a Moebius strip");
+  vtkSmartPointer<vtkPolyData> copies = WithCopies(sphere);
+  CompareBothWays(status, copies, "sphere with copies of triangles");
+  vtkNew<vtkToonSurfaceFilter> once;
+  once->SetInputData(copies);
+  once->Update();
+  status.Equal(once->GetShadingSurface()->GetNumberOfPolys(),
+    sphere->GetNumberOfPolys(),
+    "sphere with copies of triangles: each triangle once");
   CompareBothWays(status, Polygons(), "quads and a concave hexagon");
   CompareBothWays(status, sphere, "sphere, normals off",
     [](vtkToonSurfaceFilter* f) { f->ComputeNormalsOff(); });
@@ -293,10 +366,47 @@ int TestToonSurfaceFilterFastPaths(int, char*[])
   CompareBothWays(
     status, toonfem::MakeBlock(toonfem::Cells::HexahedraAndWedges, block), "hexahedra, wedges");
 
+  // Images take the direct path (vtkToonImageSurface), which must give what the general path
+  // gives: the same points in the same order, triangles, winding, arrays and normals.
   vtkNew<vtkImageData> image;
   image->SetDimensions(7, 6, 5);
   image->SetSpacing(0.5, 1.0, 2.0);
-  CompareBothWays(status, image, "image volume");
+  status.Equal(CompareBothWays(status, image, "image volume"), 1, "image volume: direct path");
+  vtkNew<vtkImageData> dressed;
+  dressed->SetExtent(2, 5, -1, 1, 3, 9);
+  dressed->SetOrigin(-1.5, 0.25, 3.0);
+  dressed->SetSpacing(0.3, 2.5, 0.7);
+  vtkNew<vtkIntArray> pointIndex;
+  pointIndex->SetName("PointIndex");
+  pointIndex->SetNumberOfTuples(dressed->GetNumberOfPoints());
+  std::iota(pointIndex->Begin(), pointIndex->End(), 0);
+  dressed->GetPointData()->AddArray(pointIndex);
+  vtkNew<vtkIntArray> cellIndex;
+  cellIndex->SetName("CellIndex");
+  cellIndex->SetNumberOfComponents(2);
+  cellIndex->SetNumberOfTuples(dressed->GetNumberOfCells());
+  std::iota(cellIndex->Begin(), cellIndex->End(), 0);
+  dressed->GetCellData()->AddArray(cellIndex);
+  status.Equal(CompareBothWays(status, dressed, "image with extent, origin and arrays"),
+    1,
+    "image with arrays: direct path");
+  status.Equal(CompareBothWays(status,
+                 dressed,
+                 "image, normals off, no splitting",
+                 [](vtkToonSurfaceFilter* f)
+                 {
+                   f->ComputeNormalsOff();
+                   f->SplittingOff();
+                 }),
+    1,
+    "image, normals off: direct path");
+  vtkNew<vtkImageData> thin;
+  thin->SetDimensions(2, 2, 3);
+  status.Equal(CompareBothWays(status, thin, "image one cell thick"), 1, "thin image: direct path");
+  // A flat image has no volume: the general path's.
+  vtkNew<vtkImageData> flat;
+  flat->SetDimensions(4, 3, 1);
+  status.Equal(CompareBothWays(status, flat, "flat image"), 0, "flat image: general path");
 
   return status.Result();
 }
