@@ -10,11 +10,13 @@
 //
 //   build/toon-run build/bin/toon-bench [--quick] [--repetitions=N] [--csv=FILE]
 //                                       [--only=GROUP[,GROUP]] [--toon-render=PATH]
-//                                       [--data=DIR]
+//                                       [--data=DIR] [--kinds=KIND[,KIND]]
 //
 // Groups: frame (frame time, camera turning), first (time to the first picture), filter
 // (vtkToonSurfaceFilter against vtkDataSetSurfaceFilter + vtkPolyDataNormals), toon-render
-// (the tool end to end on a generated file, with the child's peak memory).
+// (the tool end to end on a generated file, with the child's peak memory). --kinds keeps only
+// the named rendering kinds (plain, the baseline, is always kept): --kinds=painter for the
+// painter's rows alone.
 //
 // To add a row: a rendering kind is one entry of RenderKinds() (a name and what it adds to
 // a scene of shaded actors); a surface kind is one entry of FilterKinds(); a toon-render
@@ -138,6 +140,9 @@ std::vector<double> Field(const std::vector<Sample>& samples, double Sample::*fi
 }
 
 std::vector<Result> Results;
+
+/// The rendering kinds asked for with --kinds (empty: all).
+std::string RenderKindsWanted;
 
 /**
  * Measures kinds against kinds[0] (the baseline): a warm-up run of each, then repetitions
@@ -408,6 +413,11 @@ void CompareRendering(
   std::vector<Kind> kinds;
   for (const RenderKind& kind : RenderKinds())
   {
+    if (!RenderKindsWanted.empty() && kind.Name != "plain" &&
+      ("," + RenderKindsWanted + ",").find("," + kind.Name + ",") == std::string::npos)
+    {
+      continue;
+    }
     if (group == "frame")
     {
       kinds.push_back({ kind.Name,
@@ -723,6 +733,10 @@ int main(int argc, char* argv[])
     else if (!Value(a, "--data=").empty())
     {
       data = Value(a, "--data=");
+    }
+    else if (!Value(a, "--kinds=").empty())
+    {
+      RenderKindsWanted = Value(a, "--kinds=");
     }
     else if (!Value(a, "--toon-render=").empty())
     {
