@@ -337,7 +337,9 @@ int vtkDistanceBinnedToonPainter::GetShaderBuildCount()
 }
 
 //------------------------------------------------------------------------------
-bool vtkDistanceBinnedToonPainter::InjectShaderCode(std::string& fragmentShader)
+bool vtkDistanceBinnedToonPainter::InjectShaderCode(std::string& vertexShader,
+  const std::string& geometryShader,
+  std::string& fragmentShader)
 {
   // Only VTK's Blinn-Phong style light code leaves `diffuse` and `specular`
   // behind; unlit fragments (complexity 0, value passes) and PBR stay as VTK
@@ -357,8 +359,7 @@ bool vtkDistanceBinnedToonPainter::InjectShaderCode(std::string& fragmentShader)
   const std::string::size_type mainAt = fragmentShader.find("void main()");
   if (fragmentShader.find("vec3 diffuse =") == std::string::npos ||
     fragmentShader.find("vec3 specular =") == std::string::npos ||
-    fragmentShader.find("//VTK::Light::Impl") == std::string::npos ||
-    mainAt == std::string::npos)
+    fragmentShader.find("//VTK::Light::Impl") == std::string::npos || mainAt == std::string::npos)
   {
     if (!this->Internal->WarnedUnknownLightCode)
     {
@@ -369,14 +370,37 @@ bool vtkDistanceBinnedToonPainter::InjectShaderCode(std::string& fragmentShader)
     }
     return false;
   }
-  std::string declarations = vtkToonBandsDec;
+  std::string bands = vtkToonBandsDec;
   // The mapping's GLSL is shared with vtkToonScreenOutlinePass.
-  vtkShaderProgram::Substitute(declarations, "//TOON::Mapping::Dec", vtkToonMappingDec);
+  vtkShaderProgram::Substitute(bands, "//TOON::Mapping::Dec", vtkToonMappingDec);
+  // The band count is the same for the whole draw: it is computed once per vertex rather
+  // than once per fragment where the vertex shader's outputs reach the fragment shader
+  // directly (no geometry shader). Measured with toon-bench on llvmpipe (docs/benchmarks.md),
+  // computed per fragment it cost 15 to 25% of a frame.
+  const std::string::size_type vertexMainAt = vertexShader.find("void main()");
+  const std::string::size_type vertexBodyAt =
+    vertexMainAt == std::string::npos ? vertexMainAt : vertexShader.find('{', vertexMainAt);
+  const bool perVertex = geometryShader.empty() && vertexBodyAt != std::string::npos &&
+    vertexShader.find("toonBandCountVSOutput") == std::string::npos;
   // The band count is measured with the draw's model-view matrix, a uniform the mapper sets
-  // by name; positional lights already declare it in the fragment shader.
-  if (fragmentShader.find("uniform mat4 MCVCMatrix") == std::string::npos)
+  // by name; lit vertex shaders, and positional lights' fragment shaders, declare it already.
+  const auto withModelView = [](const std::string& shader, const std::string& code)
   {
-    declarations = "uniform mat4 MCVCMatrix;\n" + declarations;
+    return shader.find("uniform mat4 MCVCMatrix") == std::string::npos
+      ? "uniform mat4 MCVCMatrix;\n" + code
+      : code;
+  };
+  std::string declarations;
+  if (perVertex)
+  {
+    vertexShader.insert(vertexBodyAt + 1, "\n  toonBandCountVSOutput = toonBandCount();\n");
+    vertexShader.insert(vertexMainAt,
+      withModelView(vertexShader, "#define TOON_BAND_COUNT_IN_VERTEX_SHADER\n" + bands) + "\n");
+    declarations = "#define TOON_BAND_COUNT_FROM_VERTEX_SHADER\n" + bands;
+  }
+  else
+  {
+    declarations = withModelView(fragmentShader, bands);
   }
   fragmentShader.insert(mainAt, declarations + "\n");
   // Keep the tag so that later replacements still find it.

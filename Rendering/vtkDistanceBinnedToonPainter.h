@@ -20,7 +20,9 @@
  * and a far distance), clamped to [MinimumBandCount, MaximumBandCount]. The distance is
  * computed where the draw happens: the shader measures it with the model-view matrix of the
  * draw, from the reference point in model coordinates and the mapping's parameters, which
- * the painter passes as uniforms before every draw. So the band count is right for whatever
+ * the painter passes as uniforms before every draw (the vertex shader does, once per vertex,
+ * and hands the band count to the fragments unchanged; with a geometry shader in between,
+ * the fragment shader does). So the band count is right for whatever
  * renderer, camera or render pass draws the actor (two renderers with different cameras,
  * ParaView's compositing and offscreen passes), with no guess about who draws.
  * GetBandCount() and GetDistance() compute the same numbers on request, for a renderer's
@@ -207,7 +209,9 @@ private:
   friend class vtkToonPainterPass;
   // Called by the pass when a mapper builds shaders and before each draw. InjectShaderCode
   // returns whether it changed the shader.
-  bool InjectShaderCode(std::string& fragmentShader);
+  bool InjectShaderCode(std::string& vertexShader,
+    const std::string& geometryShader,
+    std::string& fragmentShader);
   void SetDrawUniforms(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkActor* actor);
   void CoverHolders(vtkActor* actor);
   void OnActorDeleted(vtkObject* caller, unsigned long event, void* data);

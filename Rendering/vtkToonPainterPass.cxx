@@ -9,13 +9,14 @@
 vtkStandardNewMacro(vtkToonPainterPass);
 
 //------------------------------------------------------------------------------
-bool vtkToonPainterPass::PostReplaceShaderValues(std::string&,
-  std::string&,
+bool vtkToonPainterPass::PostReplaceShaderValues(std::string& vertexShader,
+  std::string& geometryShader,
   std::string& fragmentShader,
   vtkAbstractMapper*,
   vtkProp* prop)
 {
-  if (this->Painter && prop == this->Actor && this->Painter->InjectShaderCode(fragmentShader))
+  if (this->Painter && prop == this->Actor &&
+    this->Painter->InjectShaderCode(vertexShader, geometryShader, fragmentShader))
   {
     this->CountShaderBuild();
   }

@@ -1,10 +1,11 @@
 // SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
 // SPDX-License-Identifier: BSD-3-Clause
 // ToonVTK: cel-shading declarations (vtkDistanceBinnedToonPainter).
-// Inserted before main() of a lit vtkOpenGLPolyDataMapper fragment shader.
+// Inserted before main() of a lit vtkOpenGLPolyDataMapper fragment shader, and of its vertex
+// shader (which only computes toonBandCount()).
 
-// The band count comes from the distance of this draw, measured here with the draw's own
-// model-view matrix (MCVCMatrix, set by the mapper), so it is right for whichever renderer
+// The band count comes from the distance of this draw, measured in the shader with the draw's
+// own model-view matrix (MCVCMatrix, set by the mapper), so it is right for whichever renderer
 // or render pass draws. The mapping is vtkToonMappingDec.glsl's; the rest mirrors
 // vtkToonDistanceMapping::Quantize() and vtkDistanceBinnedToonPainter::ComputeBandCount();
 // the painter sets:
@@ -28,7 +29,22 @@ uniform int toonQuantizeSpecular;
 // toonEvaluateMapping(d, mode, kNearFar, range): vtkToonDistanceMapping::Evaluate().
 //TOON::Mapping::Dec
 
-// The band count of this draw (vtkDistanceBinnedToonPainter::ComputeBandCount()).
+// The band count of this draw (vtkDistanceBinnedToonPainter::ComputeBandCount()). It is the
+// same for every vertex and fragment of a draw: the vertex shader computes it (with
+// TOON_BAND_COUNT_IN_VERTEX_SHADER defined) and hands it on flat, and the fragment shader
+// (with TOON_BAND_COUNT_FROM_VERTEX_SHADER defined) only reads it, since fragments outnumber
+// vertices on all but the densest meshes. With a geometry shader in between, the fragment
+// shader computes it.
+#if defined(TOON_BAND_COUNT_FROM_VERTEX_SHADER)
+flat in float toonBandCountVSOutput;
+float toonBandCount()
+{
+  return toonBandCountVSOutput;
+}
+#else
+#if defined(TOON_BAND_COUNT_IN_VERTEX_SHADER)
+flat out float toonBandCountVSOutput;
+#endif
 float toonBandCount()
 {
   vec4 reference = MCVCMatrix * vec4(toonReferenceMC, 1.0);
@@ -48,6 +64,7 @@ float toonBandCount()
   bands = clamp(bands, toonBandLimits.x, toonBandLimits.y);
   return toonSmoothTransitions == 0 ? floor(bands + 0.5) : bands;
 }
+#endif
 
 // Light level x in [0, 1] clamped into n bands; the bands' levels are
 // 1/n, 2/n, ..., 1 so that the darkest band still shows the object's colour.
