@@ -155,6 +155,46 @@ void CopyAt(vtkDataSetAttributes* from, vtkIdList* fromIds, vtkDataSetAttributes
 }
 
 /**
+ * The faces' points, face after face, each face's along B, then C (double, as
+ * vtkDataSetSurfaceFilter makes an image's): every point of each face, or (merged) only those
+ * a face adds to the merged surface. ids, when given, gets the image point id of each.
+ */
+vtkSmartPointer<vtkPoints> GridPoints(
+  vtkImageData* image, const Layout& layout, bool merged, vtkIdList* ids)
+{
+  const vtkIdType* start = merged ? layout.MergedStart : layout.PointStart;
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(start[6]);
+  double* xyz = vtkDoubleArray::FastDownCast(points->GetData())->GetPointer(0);
+  for (int f = 0; f < 6; ++f)
+  {
+    const Face& face = Faces[f];
+    const vtkIdType alongB = merged ? layout.NewAlong(f, face.B) : layout.Dims[face.B];
+    const vtkIdType firstB = merged ? layout.FirstNew(f, face.B) : 0;
+    const vtkIdType firstC = merged ? layout.FirstNew(f, face.C) : 0;
+    vtkSMPTools::For(start[f],
+      start[f + 1],
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType p = begin; p < end; ++p)
+        {
+          const vtkIdType local = p - start[f];
+          vtkIdType index[3];
+          layout.FaceIndex(f, local % alongB + firstB, local / alongB + firstC, index);
+          const vtkIdType id = layout.PointId(index);
+          image->GetPoint(id, xyz + 3 * p);
+          if (ids)
+          {
+            ids->SetId(p, id);
+          }
+        }
+      });
+  }
+  return points;
+}
+
+/**
  * Both surfaces' triangles: two per quad (q0, q1, q2, q3 as vtkDataSetSurfaceFilter winds
  * it), cut as vtkPolygon's ear cut cuts a rectangle, (q0, q1, q3) and (q2, q3, q1); on the
  * shading surface's points, and on the merged points. cellIds, when given, gets the image
@@ -288,34 +328,10 @@ bool Extract(vtkImageData* image, bool computeNormals, vtkPolyData* shading, vtk
   const bool pointArrays = image->GetPointData()->GetNumberOfArrays() > 0;
   const bool cellArrays = image->GetCellData()->GetNumberOfArrays() > 0;
 
-  // The shading surface's points (double, as vtkDataSetSurfaceFilter makes an image's), and
-  // the image point each one is.
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(pointCount);
-  double* xyz = vtkDoubleArray::FastDownCast(points->GetData())->GetPointer(0);
+  // The shading surface's points, and the image point each one is.
   vtkSmartPointer<vtkIdList> imageIds = IdList(pointArrays ? pointCount : 0);
-  for (int f = 0; f < 6; ++f)
-  {
-    const vtkIdType nb = layout.Dims[Faces[f].B];
-    vtkSMPTools::For(layout.PointStart[f],
-      layout.PointStart[f + 1],
-      [&](vtkIdType begin, vtkIdType end)
-      {
-        for (vtkIdType p = begin; p < end; ++p)
-        {
-          const vtkIdType local = p - layout.PointStart[f];
-          vtkIdType index[3];
-          layout.FaceIndex(f, local % nb, local / nb, index);
-          const vtkIdType id = layout.PointId(index);
-          image->GetPoint(id, xyz + 3 * p);
-          if (pointArrays)
-          {
-            imageIds->SetId(p, id);
-          }
-        }
-      });
-  }
+  vtkSmartPointer<vtkPoints> points =
+    GridPoints(image, layout, false, pointArrays ? imageIds.Get() : nullptr);
 
   // The triangles of both surfaces; 32-bit cell arrays where the ids fit, which halves them.
   vtkSmartPointer<vtkIdList> cellIds = IdList(cellArrays ? triangleCount : 0);
@@ -366,36 +382,9 @@ bool Extract(vtkImageData* image, bool computeNormals, vtkPolyData* shading, vtk
   }
 
   // The merged surface: each boundary point once, in the order of first appearance.
-  vtkNew<vtkPoints> mergedPoints;
-  mergedPoints->SetDataTypeToDouble();
-  mergedPoints->SetNumberOfPoints(mergedCount);
-  double* mergedXyz = vtkDoubleArray::FastDownCast(mergedPoints->GetData())->GetPointer(0);
   vtkSmartPointer<vtkIdList> mergedImageIds = IdList(pointArrays ? mergedCount : 0);
-  for (int f = 0; f < 6; ++f)
-  {
-    const Face& face = Faces[f];
-    const vtkIdType newAlongB = layout.NewAlong(f, face.B);
-    vtkSMPTools::For(layout.MergedStart[f],
-      layout.MergedStart[f + 1],
-      [&](vtkIdType begin, vtkIdType end)
-      {
-        for (vtkIdType m = begin; m < end; ++m)
-        {
-          const vtkIdType local = m - layout.MergedStart[f];
-          vtkIdType index[3];
-          layout.FaceIndex(f,
-            local % newAlongB + layout.FirstNew(f, face.B),
-            local / newAlongB + layout.FirstNew(f, face.C),
-            index);
-          const vtkIdType id = layout.PointId(index);
-          image->GetPoint(id, mergedXyz + 3 * m);
-          if (pointArrays)
-          {
-            mergedImageIds->SetId(m, id);
-          }
-        }
-      });
-  }
+  vtkSmartPointer<vtkPoints> mergedPoints =
+    GridPoints(image, layout, true, pointArrays ? mergedImageIds.Get() : nullptr);
 
   // Averaged normals: the incident triangles' unit normals summed in float, in triangle order,
   // and normalised, as vtkToonSurfaceKernels::AveragedNormals() has them.

@@ -11,12 +11,14 @@
 //   build/toon-run build/bin/toon-bench [--quick] [--repetitions=N] [--csv=FILE]
 //                                       [--only=GROUP[,GROUP]] [--toon-render=PATH]
 //                                       [--data=DIR] [--kinds=KIND[,KIND]]
+//                                       [--max-triangles=N]
 //
 // Groups: frame (frame time, camera turning), first (time to the first picture), filter
 // (vtkToonSurfaceFilter against vtkDataSetSurfaceFilter + vtkPolyDataNormals), toon-render
 // (the tool end to end on a generated file, with the child's peak memory). --kinds keeps only
 // the named rendering kinds (plain, the baseline, is always kept): --kinds=painter for the
-// painter's rows alone.
+// painter's rows alone. --max-triangles leaves out the surface-filter rows of spheres above N
+// triangles (the 8M one), for a full run that must fit a time.
 //
 // To add a row: a rendering kind is one entry of RenderKinds() (a name and what it adds to
 // a scene of shaded actors); a surface kind is one entry of FilterKinds(); a toon-render
@@ -710,6 +712,7 @@ int main(int argc, char* argv[])
 {
   bool quick = false;
   int repetitions = 5;
+  vtkIdType maxTriangles = 0;
   std::string csv, only, data = ".", tool;
   for (int i = 1; i < argc; ++i)
   {
@@ -733,6 +736,10 @@ int main(int argc, char* argv[])
     else if (!Value(a, "--data=").empty())
     {
       data = Value(a, "--data=");
+    }
+    else if (!Value(a, "--max-triangles=").empty())
+    {
+      maxTriangles = std::atoll(a + 16);
     }
     else if (!Value(a, "--kinds=").empty())
     {
@@ -799,6 +806,10 @@ int main(int argc, char* argv[])
       quick ? std::vector<vtkIdType>{ 200000 } : std::vector<vtkIdType>{ 2000000, 8000000 };
     for (const vtkIdType t : spheres)
     {
+      if (maxTriangles > 0 && t > maxTriangles)
+      {
+        continue;
+      }
       CompareFilters("poly data " + std::to_string(t / 1000) + "k tri", Sphere(t), repetitions);
     }
     toonfem::Block block;
