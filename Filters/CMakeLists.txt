@@ -9,6 +9,7 @@ set(classes
   vtkToonTopologySurfaceFilter)
 
 set(private_classes
+  vtkToonImageSurface
   vtkToonSurfaceKernels)
 
 vtk_module_add_module(ToonVTK::FiltersToon

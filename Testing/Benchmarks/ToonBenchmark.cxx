@@ -10,13 +10,17 @@
 //
 //   build/toon-run build/bin/toon-bench [--quick] [--repetitions=N] [--csv=FILE]
 //                                       [--only=GROUP[,GROUP]] [--toon-render=PATH]
-//                                       [--data=DIR]
+//                                       [--data=DIR] [--kinds=KIND[,KIND]]
+//                                       [--max-triangles=N]
 //
 // Groups: frame (frame time, camera turning), first (time to the first picture), view (the
 // host time of one camera change: vtkPolyDataSilhouette's update against the CPU extractor's
 // and the GPU silhouette kind's render path without its draw call), filter
 // (vtkToonSurfaceFilter against vtkDataSetSurfaceFilter + vtkPolyDataNormals), toon-render
-// (the tool end to end on a generated file, with the child's peak memory).
+// (the tool end to end on a generated file, with the child's peak memory). --kinds keeps only
+// the named rendering kinds (plain, the baseline, is always kept): --kinds=painter for the
+// painter's rows alone. --max-triangles leaves out the surface-filter rows of spheres above N
+// triangles (the 8M one), for a full run that must fit a time.
 //
 // To add a row: a rendering kind is one entry of RenderKinds() (a name and what it adds to
 // a scene of shaded actors); a surface kind is one entry of FilterKinds(); a toon-render
@@ -144,6 +148,9 @@ std::vector<double> Field(const std::vector<Sample>& samples, double Sample::*fi
 }
 
 std::vector<Result> Results;
+
+/// The rendering kinds asked for with --kinds (empty: all).
+std::string RenderKindsWanted;
 
 /**
  * Measures kinds against kinds[0] (the baseline): a warm-up run of each, then repetitions
@@ -427,6 +434,11 @@ void CompareRendering(
   std::vector<Kind> kinds;
   for (const RenderKind& kind : RenderKinds())
   {
+    if (!RenderKindsWanted.empty() && kind.Name != "plain" &&
+      ("," + RenderKindsWanted + ",").find("," + kind.Name + ",") == std::string::npos)
+    {
+      continue;
+    }
     if (group == "frame")
     {
       kinds.push_back({ kind.Name,
@@ -902,6 +914,7 @@ int main(int argc, char* argv[])
 {
   bool quick = false;
   int repetitions = 5;
+  vtkIdType maxTriangles = 0;
   std::string csv, only, data = ".", tool;
   for (int i = 1; i < argc; ++i)
   {
@@ -925,6 +938,14 @@ int main(int argc, char* argv[])
     else if (!Value(a, "--data=").empty())
     {
       data = Value(a, "--data=");
+    }
+    else if (!Value(a, "--max-triangles=").empty())
+    {
+      maxTriangles = std::atoll(a + 16);
+    }
+    else if (!Value(a, "--kinds=").empty())
+    {
+      RenderKindsWanted = Value(a, "--kinds=");
     }
     else if (!Value(a, "--toon-render=").empty())
     {
@@ -997,6 +1018,10 @@ int main(int argc, char* argv[])
       quick ? std::vector<vtkIdType>{ 200000 } : std::vector<vtkIdType>{ 2000000, 8000000 };
     for (const vtkIdType t : spheres)
     {
+      if (maxTriangles > 0 && t > maxTriangles)
+      {
+        continue;
+      }
       CompareFilters("poly data " + std::to_string(t / 1000) + "k tri", Sphere(t), repetitions);
     }
     toonfem::Block block;
