@@ -23,6 +23,7 @@ vtk_add_test_cxx(ToonVTKRenderingCxxTests tests
   TestToonOutlineSilhouetteWidth.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineHiddenEdges.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineNoRebuild.cxx,NO_VALID,NO_DATA,NO_OUTPUT
+  TestToonOutlineSteadyState.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineBadInput.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineTwoRenderers.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineTeapot.cxx,NO_DATA
