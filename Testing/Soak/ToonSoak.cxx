@@ -6,10 +6,24 @@
 //
 // Phase 1: FRAMES frames of a scene of 24 cel-shaded actors with silhouette and hull
 // outlines, the camera orbiting and dollying, and every band, outline and distance setting
-// changing from frame to frame. Phase 2: ACTORS actors added and removed, each with its own
-// painter and outline. Resident memory is printed every 1,000 frames (every 100 actors),
-// and frame time at the start and the end. Exit code 1 when resident memory grows by more
-// than LIMIT percent after the first 1,000 frames (after the first 100 actors).
+// changing from frame to frame, on a path that repeats every 1,000 frames. Phase 2: ACTORS
+// actors added and removed, each with its own painter and outline.
+//
+// Printed: resident memory every 1,000 frames (every 100 actors), with the median frame time
+// of the first 100 frames of each 1,000 (the same poses and settings every time); the frame
+// time of frames 1001-1100 against that of the last 1,000's first 100 frames (frames 1-100
+// are printed too, but they hold the first frame's shader builds and uploads).
+//
+// What the bound is on: the floor of resident memory. Exit code 1 when the smallest of the
+// last three samples exceeds the smallest of the first three samples after frame 1000 (after
+// actor 100) by more than LIMIT percent. A leak raises every sample, the floor with them;
+// what llvmpipe allocates while it draws a frame comes and goes from one sample to the next
+// (up to +-4 MB on a 160 MB process with this scene, with no trend: valgrind's massif puts
+// every byte that varies inside Mesa, under vtkOpenGLPolyDataMapper::RenderPieceDraw's draw
+// calls), so the largest single sample is printed but not bounded. Frame time is printed, not
+// bounded: on a loaded machine it moves by 2x between identical windows. The counters that
+// must stay constant over frames (observers, OpenGL objects) are checked by
+// TestToonOutlineSteadyState.
 //
 //   build/toon-run build/bin/toon-soak [--frames 10000] [--actors 1000] [--limit 5]
 #include "vtkActor.h"
@@ -29,6 +43,7 @@
 #include "vtkToonOutlineActor.h"
 #include "vtkToonRenderEnvironment.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -72,6 +87,32 @@ vtkSmartPointer<vtkActor> MakeActor(vtkSphereSource* source, double x, double y,
 double Growth(double base, double value)
 {
   return base > 0.0 ? 100.0 * (value - base) / base : 0.0;
+}
+
+/// Growth of the floor: the smallest of the last three samples against the smallest of the
+/// first three (of the first and the last when there are fewer than six), in percent.
+double FloorGrowth(const std::vector<double>& samples)
+{
+  if (samples.empty())
+  {
+    return 0.0;
+  }
+  const size_t k = std::max<size_t>(1, std::min<size_t>(3, samples.size() / 2));
+  const double first = *std::min_element(samples.begin(), samples.begin() + k);
+  const double last = *std::min_element(samples.end() - k, samples.end());
+  return Growth(first, last);
+}
+
+/// The median of `values` (which it sorts).
+double Median(std::vector<double>& values)
+{
+  if (values.empty())
+  {
+    return 0.0;
+  }
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 }
 
@@ -148,14 +189,16 @@ int main(int argc, char* argv[])
   vtkNew<vtkTimerLog> timer;
   double baseline = 0.0;
   double worst = 0.0;
-  double firstFrameMs = 0.0;
-  double lastFrameMs = 0.0;
-  double windowStart = 0.0;
+  std::vector<double> samples;
+  // Median frame time of the first 100 frames of each cycle: the median, as one frame in
+  // which another process took the cores must not move it.
+  std::vector<double> cycleMs;
+  std::vector<double> frameMs;
   // The camera path and every setting repeat every Cycle frames, so the samples taken once
-  // a cycle (memory) and the first 100 frames of the first and the last cycle (frame time)
-  // compare the same pictures: only history differs.
+  // a cycle (memory) and the first 100 frames of each cycle (frame time) compare the same
+  // pictures: only history differs.
   constexpr int Cycle = 1000;
-  const int lastCycleStart = (frames / Cycle - 1) * Cycle;
+  constexpr int TimedFrames = 100;
   for (int frame = 0; frame < frames; ++frame)
   {
     const int phase = frame % Cycle;
@@ -193,48 +236,52 @@ int main(int argc, char* argv[])
       outline->SetMaximumWidth(2.0 + phase % 4);
       outline->SetOutlineColor(0.1 * (phase % 3), 0.0, 0.0);
     }
-    if (frame % 100 == 0)
-    {
-      windowStart = timer->GetUniversalTime();
-    }
+    const double start = timer->GetUniversalTime();
     window->Render();
-    if (frame % 100 == 99)
+    if (phase < TimedFrames)
     {
-      const double ms = 1000.0 * (timer->GetUniversalTime() - windowStart) / 100.0;
-      if (frame == 99)
+      frameMs.push_back(1000.0 * (timer->GetUniversalTime() - start));
+      if (phase == TimedFrames - 1)
       {
-        firstFrameMs = ms;
-      }
-      if (frame == lastCycleStart + 99)
-      {
-        lastFrameMs = ms;
+        cycleMs.push_back(Median(frameMs));
+        frameMs.clear();
       }
     }
-    if ((frame + 1) % 1000 == 0)
+    if ((frame + 1) % Cycle == 0)
     {
       const double rss = ResidentMiB();
-      if (frame + 1 == 1000)
+      if (frame + 1 == Cycle)
       {
         baseline = rss;
       }
+      samples.push_back(rss);
       worst = std::max(worst, Growth(baseline, rss));
-      std::printf("  frame %6d: resident %8.1f MiB (%+.1f%% since frame 1000)\n", frame + 1, rss,
-        Growth(baseline, rss));
+      std::printf("  frame %6d: resident %8.1f MiB (%+.1f%% since frame 1000), frame time "
+                  "%.2f ms (median of frames %d-%d)\n",
+        frame + 1, rss, Growth(baseline, rss), cycleMs.back(), frame + 2 - Cycle,
+        frame + 1 - Cycle + TimedFrames);
       std::fflush(stdout);
     }
   }
-  std::printf("  frame time: %.2f ms over frames 1-100, %.2f ms over frames %d-%d (the same "
-              "camera and settings; ratio %.2f)\n",
-    firstFrameMs, lastFrameMs, lastCycleStart + 1, lastCycleStart + 100,
-    firstFrameMs > 0.0 ? lastFrameMs / firstFrameMs : 0.0);
-  const bool framesOk = worst <= limit;
-  std::printf("  largest growth after frame 1000: %.1f%% (limit %.1f%%): %s\n", worst, limit,
-    framesOk ? "ok" : "FAILED");
+  const double startMs = cycleMs.size() > 1 ? cycleMs[1] : cycleMs.front();
+  const double endMs = cycleMs.back();
+  const int lastCycleStart = static_cast<int>(cycleMs.size() - 1) * Cycle;
+  std::printf("  frame time: %.2f ms over frames 1-100 (first frame's shader builds included), "
+              "%.2f ms over frames 1001-1100, %.2f ms over frames %d-%d (medians; the same "
+              "camera and settings; ratio end / 1001-1100 %.2f)\n",
+    cycleMs.front(), startMs, endMs, lastCycleStart + 1, lastCycleStart + TimedFrames,
+    startMs > 0.0 ? endMs / startMs : 0.0);
+  const double floorGrowth = FloorGrowth(samples);
+  const bool framesOk = floorGrowth <= limit;
+  std::printf("  resident floor, last samples against first: %+.1f%% (limit %.1f%%): %s; "
+              "largest single sample %+.1f%% (not bounded)\n",
+    floorGrowth, limit, framesOk ? "ok" : "FAILED", worst);
 
   std::cout << "phase 2: " << actorsToCycle << " actors added and removed, each with a painter "
                                               "and an outline\n";
   double actorBaseline = 0.0;
   double actorWorst = 0.0;
+  std::vector<double> actorSamples;
   for (int i = 0; i < actorsToCycle; ++i)
   {
     auto actor = MakeActor(sphere, 0.0, 0.0, -2.0);
@@ -253,14 +300,17 @@ int main(int argc, char* argv[])
       {
         actorBaseline = rss;
       }
+      actorSamples.push_back(rss);
       actorWorst = std::max(actorWorst, Growth(actorBaseline, rss));
       std::printf("  actor %5d: resident %8.1f MiB (%+.1f%% since actor 100)\n", i + 1, rss,
         Growth(actorBaseline, rss));
       std::fflush(stdout);
     }
   }
-  const bool actorsOk = actorWorst <= limit;
-  std::printf("  largest growth after actor 100: %.1f%% (limit %.1f%%): %s\n", actorWorst, limit,
-    actorsOk ? "ok" : "FAILED");
+  const double actorFloorGrowth = FloorGrowth(actorSamples);
+  const bool actorsOk = actorFloorGrowth <= limit;
+  std::printf("  resident floor, last samples against first: %+.1f%% (limit %.1f%%): %s; "
+              "largest single sample %+.1f%% (not bounded)\n",
+    actorFloorGrowth, limit, actorsOk ? "ok" : "FAILED", actorWorst);
   return framesOk && actorsOk ? EXIT_SUCCESS : EXIT_FAILURE;
 }
