@@ -12,7 +12,8 @@
 // Printed: resident memory every 1,000 frames (every 100 actors), with the median frame time
 // of the first 100 frames of each 1,000 (the same poses and settings every time); the frame
 // time of frames 1001-1100 against that of the last 1,000's first 100 frames (frames 1-100
-// are printed too, but they hold the first frame's shader builds and uploads).
+// are printed too, but they hold the first frame's shader builds and uploads), and the CPU
+// time per frame of the same frames (all threads), which waits for no other process.
 //
 // What the bound is on: the floor of resident memory. Exit code 1 when the smallest of the
 // last three samples exceeds the smallest of the first three samples after frame 1000 (after
@@ -50,6 +51,7 @@
 #include <cstring>
 #include <iostream>
 #include <string>
+#include <ctime>
 #include <unistd.h>
 #include <vector>
 
@@ -81,6 +83,15 @@ vtkSmartPointer<vtkActor> MakeActor(vtkSphereSource* source, double x, double y,
   actor->GetProperty()->SetColor(0.95, 0.55, 0.2);
   actor->GetProperty()->SetSpecular(0.3);
   return actor;
+}
+
+/// CPU time of this process (all its threads: VTK's and llvmpipe's), in ms. On a loaded
+/// machine wall time waits for the cores; this counts only the work done.
+double ProcessCpuMs()
+{
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return 1000.0 * static_cast<double>(now.tv_sec) + 1e-6 * static_cast<double>(now.tv_nsec);
 }
 
 /// Growth from `base` to `value`, in percent.
@@ -194,6 +205,9 @@ int main(int argc, char* argv[])
   // which another process took the cores must not move it.
   std::vector<double> cycleMs;
   std::vector<double> frameMs;
+  // CPU time per frame over the same frames.
+  std::vector<double> cycleCpuMs;
+  double cpuStart = 0.0;
   // The camera path and every setting repeat every Cycle frames, so the samples taken once
   // a cycle (memory) and the first 100 frames of each cycle (frame time) compare the same
   // pictures: only history differs.
@@ -236,6 +250,10 @@ int main(int argc, char* argv[])
       outline->SetMaximumWidth(2.0 + phase % 4);
       outline->SetOutlineColor(0.1 * (phase % 3), 0.0, 0.0);
     }
+    if (phase == 0)
+    {
+      cpuStart = ProcessCpuMs();
+    }
     const double start = timer->GetUniversalTime();
     window->Render();
     if (phase < TimedFrames)
@@ -244,6 +262,7 @@ int main(int argc, char* argv[])
       if (phase == TimedFrames - 1)
       {
         cycleMs.push_back(Median(frameMs));
+        cycleCpuMs.push_back((ProcessCpuMs() - cpuStart) / TimedFrames);
         frameMs.clear();
       }
     }
@@ -257,8 +276,8 @@ int main(int argc, char* argv[])
       samples.push_back(rss);
       worst = std::max(worst, Growth(baseline, rss));
       std::printf("  frame %6d: resident %8.1f MiB (%+.1f%% since frame 1000), frame time "
-                  "%.2f ms (median of frames %d-%d)\n",
-        frame + 1, rss, Growth(baseline, rss), cycleMs.back(), frame + 2 - Cycle,
+                  "%.2f ms, CPU %.2f ms (frames %d-%d)\n",
+        frame + 1, rss, Growth(baseline, rss), cycleMs.back(), cycleCpuMs.back(), frame + 2 - Cycle,
         frame + 1 - Cycle + TimedFrames);
       std::fflush(stdout);
     }
@@ -271,6 +290,11 @@ int main(int argc, char* argv[])
               "camera and settings; ratio end / 1001-1100 %.2f)\n",
     cycleMs.front(), startMs, endMs, lastCycleStart + 1, lastCycleStart + TimedFrames,
     startMs > 0.0 ? endMs / startMs : 0.0);
+  const double startCpuMs = cycleCpuMs.size() > 1 ? cycleCpuMs[1] : cycleCpuMs.front();
+  std::printf("  CPU time per frame: %.2f ms over frames 1001-1100, %.2f ms over frames %d-%d "
+              "(ratio %.2f)\n",
+    startCpuMs, cycleCpuMs.back(), lastCycleStart + 1, lastCycleStart + TimedFrames,
+    startCpuMs > 0.0 ? cycleCpuMs.back() / startCpuMs : 0.0);
   const double floorGrowth = FloorGrowth(samples);
   const bool framesOk = floorGrowth <= limit;
   std::printf("  resident floor, last samples against first: %+.1f%% (limit %.1f%%): %s; "
