@@ -3,7 +3,7 @@
 #
 # toon-soak: memory and frame time over a long run (README, Tests). The full run is by hand
 # (build/toon-run build/bin/toon-soak); the test is a shorter one with a bound on memory
-# growth, not a timing: 10% between its two samples (with two, the floor is each sample
+# growth, not a timing: 10% between its two samples (with two, the median is each sample
 # itself), where resident memory moves by up to 5% from one sample to the next without a
 # trend on this machine.
 add_executable(toon-soak ToonSoak.cxx)

@@ -15,9 +15,9 @@
 // are printed too, but they hold the first frame's shader builds and uploads), and the CPU
 // time per frame of the same frames (all threads), which waits for no other process.
 //
-// What the bound is on: the floor of resident memory. Exit code 1 when the smallest of the
-// last three samples exceeds the smallest of the first three samples after frame 1000 (after
-// actor 100) by more than LIMIT percent. A leak raises every sample, the floor with them;
+// What the bound is on: the middle of resident memory. Exit code 1 when the median of the
+// last three samples exceeds the median of the first three samples from frame 1000 (from
+// actor 100) by more than LIMIT percent. A leak raises every sample, the median with them;
 // what llvmpipe allocates while it draws a frame comes and goes from one sample to the next
 // (up to +-4 MB on a 160 MB process with this scene, with no trend: valgrind's massif puts
 // every byte that varies inside Mesa, under vtkOpenGLPolyDataMapper::RenderPieceDraw's draw
@@ -100,20 +100,6 @@ double Growth(double base, double value)
   return base > 0.0 ? 100.0 * (value - base) / base : 0.0;
 }
 
-/// Growth of the floor: the smallest of the last three samples against the smallest of the
-/// first three (of the first and the last when there are fewer than six), in percent.
-double FloorGrowth(const std::vector<double>& samples)
-{
-  if (samples.empty())
-  {
-    return 0.0;
-  }
-  const size_t k = std::max<size_t>(1, std::min<size_t>(3, samples.size() / 2));
-  const double first = *std::min_element(samples.begin(), samples.begin() + k);
-  const double last = *std::min_element(samples.end() - k, samples.end());
-  return Growth(first, last);
-}
-
 /// The median of `values` (which it sorts).
 double Median(std::vector<double>& values)
 {
@@ -124,6 +110,20 @@ double Median(std::vector<double>& values)
   std::sort(values.begin(), values.end());
   const size_t n = values.size();
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+/// Growth of the middle: the median of the last three samples against the median of the
+/// first three (of the first and the last when there are fewer than six), in percent.
+double MedianGrowth(const std::vector<double>& samples)
+{
+  if (samples.empty())
+  {
+    return 0.0;
+  }
+  const size_t k = std::max<size_t>(1, std::min<size_t>(3, samples.size() / 2));
+  std::vector<double> first(samples.begin(), samples.begin() + k);
+  std::vector<double> last(samples.end() - k, samples.end());
+  return Growth(Median(first), Median(last));
 }
 }
 
@@ -295,11 +295,11 @@ int main(int argc, char* argv[])
               "(ratio %.2f)\n",
     startCpuMs, cycleCpuMs.back(), lastCycleStart + 1, lastCycleStart + TimedFrames,
     startCpuMs > 0.0 ? cycleCpuMs.back() / startCpuMs : 0.0);
-  const double floorGrowth = FloorGrowth(samples);
-  const bool framesOk = floorGrowth <= limit;
-  std::printf("  resident floor, last samples against first: %+.1f%% (limit %.1f%%): %s; "
+  const double middleGrowth = MedianGrowth(samples);
+  const bool framesOk = middleGrowth <= limit;
+  std::printf("  resident median, last three samples against first three: %+.1f%% (limit %.1f%%): %s; "
               "largest single sample %+.1f%% (not bounded)\n",
-    floorGrowth, limit, framesOk ? "ok" : "FAILED", worst);
+    middleGrowth, limit, framesOk ? "ok" : "FAILED", worst);
 
   std::cout << "phase 2: " << actorsToCycle << " actors added and removed, each with a painter "
                                               "and an outline\n";
@@ -331,10 +331,10 @@ int main(int argc, char* argv[])
       std::fflush(stdout);
     }
   }
-  const double actorFloorGrowth = FloorGrowth(actorSamples);
-  const bool actorsOk = actorFloorGrowth <= limit;
-  std::printf("  resident floor, last samples against first: %+.1f%% (limit %.1f%%): %s; "
+  const double actorMiddleGrowth = MedianGrowth(actorSamples);
+  const bool actorsOk = actorMiddleGrowth <= limit;
+  std::printf("  resident median, last three samples against first three: %+.1f%% (limit %.1f%%): %s; "
               "largest single sample %+.1f%% (not bounded)\n",
-    actorFloorGrowth, limit, actorsOk ? "ok" : "FAILED", actorWorst);
+    actorMiddleGrowth, limit, actorsOk ? "ok" : "FAILED", actorWorst);
   return framesOk && actorsOk ? EXIT_SUCCESS : EXIT_FAILURE;
 }
