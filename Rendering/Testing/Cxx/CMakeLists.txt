@@ -26,6 +26,7 @@ vtk_add_test_cxx(ToonVTKRenderingCxxTests tests
   TestToonOutlineLineAngles.cxx,NO_DATA
   TestToonOutlineHiddenEdges.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineNoRebuild.cxx,NO_VALID,NO_DATA,NO_OUTPUT
+  TestToonOutlineSteadyState.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineBadInput.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineTwoRenderers.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineTeapot.cxx,NO_DATA
