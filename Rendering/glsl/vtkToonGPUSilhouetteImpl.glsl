@@ -46,7 +46,9 @@
         }
         float toonThickness = toonLineWidth;
         vec2 toonShift = max(0.0, 0.5 * toonThickness - toonSilhouetteOverlap) * toonNormal;
-        toonShift += (toonSilhouetteJoinOverlap + toonEdgeJoinReach * toonThickness) * toonAlong;
+        // The fixed overlap shrinks with thin lines, where it would add whole pixels.
+        float toonJoin = min(toonSilhouetteJoinOverlap, 0.6 * toonThickness);
+        toonShift += (toonJoin + toonEdgeJoinReach * toonThickness) * toonAlong;
         gl_Position.xy += toonShift * (2.0 / toonLineViewport) * gl_Position.w;
       }
     }
