@@ -30,3 +30,29 @@ vec2 toonSilhouetteScreen(mat4 mcdc, vec3 pointMC)
   vec4 clip = mcdc * vec4(pointMC, 1.0);
   return clip.xy / clip.w * 0.5 * toonLineViewport;
 }
+
+// The screen frame of a silhouette segment at this vertex (clip position `clip`): `here`, the
+// vertex in pixels from the viewport's centre; `along`, the unit direction away from the
+// segment's other end; `normal`, the unit direction square to it on the outward side (the
+// outward vector's screen direction: the derivative of clip.xy / clip.w along it, times
+// w * w). False, with the outputs unset, where the segment has no length on screen.
+bool toonSilhouetteFrame(mat4 mcdc, vec4 clip, vec3 otherEndMC, vec3 outwardMC,
+  out vec2 here, out vec2 along, out vec2 normal)
+{
+  here = clip.xy / clip.w * 0.5 * toonLineViewport;
+  along = here - toonSilhouetteScreen(mcdc, otherEndMC);
+  float toonLength = length(along);
+  if (toonLength <= 1.0e-3)
+  {
+    return false;
+  }
+  along /= toonLength;
+  vec4 toonOutwardDC = mcdc * vec4(outwardMC, 0.0);
+  vec2 toonOutward = (toonOutwardDC.xy * clip.w - clip.xy * toonOutwardDC.w) * toonLineViewport;
+  normal = vec2(-along.y, along.x);
+  if (dot(normal, toonOutward) < 0.0)
+  {
+    normal = -normal;
+  }
+  return true;
+}

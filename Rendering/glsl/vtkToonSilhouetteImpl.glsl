@@ -7,22 +7,10 @@
   // silhouette, which turns towards the viewer, cannot hide half of it. The geometry shader
   // (vtkToonLineGS.glsl) then widens the moved segment by exactly the width on screen.
   {
-    vec2 toonHere = gl_Position.xy / gl_Position.w * 0.5 * toonLineViewport;
-    vec2 toonAlong = toonHere - toonSilhouetteScreen(MCDCMatrix, toonSilhouetteOtherEndMC);
-    // The outward vector's screen direction: the derivative of gl_Position.xy /
-    // gl_Position.w along it, times w * w, in pixels.
-    vec4 toonOutwardDC = MCDCMatrix * vec4(toonSilhouetteOutwardMC, 0.0);
-    vec2 toonOutward = (toonOutwardDC.xy * gl_Position.w - gl_Position.xy * toonOutwardDC.w) *
-      toonLineViewport;
-    float toonLength = length(toonAlong);
-    if (toonLength > 1.0e-3)
+    vec2 toonHere, toonAlong, toonNormal;
+    if (toonSilhouetteFrame(MCDCMatrix, gl_Position, toonSilhouetteOtherEndMC,
+          toonSilhouetteOutwardMC, toonHere, toonAlong, toonNormal))
     {
-      toonAlong /= toonLength;
-      vec2 toonNormal = vec2(-toonAlong.y, toonAlong.x);
-      if (dot(toonNormal, toonOutward) < 0.0)
-      {
-        toonNormal = -toonNormal;
-      }
       float toonThickness = toonLineWidth;
       vec2 toonShift = max(0.0, 0.5 * toonThickness - toonSilhouetteOverlap) * toonNormal;
 
