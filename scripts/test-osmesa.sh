@@ -66,7 +66,7 @@ export CMAKE_PREFIX_PATH="$dir${CMAKE_PREFIX_PATH:+:$CMAKE_PREFIX_PATH}"
 cmake -S "$top" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DVTK_DIR="$vtk_dir" -DCMAKE_PREFIX_PATH="$dir"
 # find_package(VTK) goes on to Debian's VTK when the one in DIR does not suit.
-used=$(sed -n 's/^VTK_DIR:PATH=//p' "$build/CMakeCache.txt")
+used=$(sed -n 's/^VTK_DIR:[A-Z]*=//p' "$build/CMakeCache.txt")
 [ "$used" = "$vtk_dir" ] || fail "the build uses the VTK in '$used', not $vtk_dir"
 grep -q '^needs_x=OFF$' "$build/toon-run" || fail "$build/toon-run would start Xvfb (needs_x is not OFF)"
 nice -n "${TOONVTK_NICE:-10}" ninja -C "$build" -j"$jobs"
