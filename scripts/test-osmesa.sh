@@ -70,8 +70,12 @@ used=$(sed -n 's/^VTK_DIR:[A-Z]*=//p' "$build/CMakeCache.txt")
 [ "$used" = "$vtk_dir" ] || fail "the build uses the VTK in '$used', not $vtk_dir"
 grep -q '^needs_x=OFF$' "$build/toon-run" || fail "$build/toon-run would start Xvfb (needs_x is not OFF)"
 nice -n "${TOONVTK_NICE:-10}" ninja -C "$build" -j"$jobs"
-if ldd "$build/bin/toon-render" | grep -E 'libX11|libGLX|libxcb'; then
-  fail "toon-render links X libraries"
+# X's OpenGL (libGL/libGLX) anywhere, or X in VTK's own rendering library. (libX11 itself may
+# come in through Debian's libtheoradec, which links cairo: not a display connection.)
+gl_lib=$(ls "$dir"/lib/libvtkRenderingOpenGL2-*.so.1 2>/dev/null | head -n 1)
+if ldd "$build/bin/toon-render" | grep -E 'libGLX|libGL\.so' ||
+  { [ -n "$gl_lib" ] && readelf -d "$gl_lib" | grep -E 'NEEDED.*(libX11|libGLX|libGL\.so)'; }; then
+  fail "toon-render or VTK's OpenGL library links X's OpenGL"
 fi
 
 status=0
