@@ -33,7 +33,8 @@ vtkStandardNewMacro(vtkToonEdgeSegmentFilter);
 
 namespace
 {
-// vtkToonCPUSilhouetteExtractor's rule for a polygon too thin for the crease test.
+// A polygon whose area vector is shorter than this fraction of its longest edge squared
+// has no usable normal (ComputeUsableArea()).
 constexpr double DegenerateAreaRatio = 1e-10;
 
 using Vector = std::array<double, 3>;
@@ -51,25 +52,18 @@ Polygon Describe(vtkPoints* points, vtkIdType n, const vtkIdType* pts)
   Polygon polygon;
   vtkPolygon::ComputeNormal(points, static_cast<int>(n), pts, polygon.Normal.data());
   polygon.HasNormal = vtkMath::Norm(polygon.Normal.data()) > 0.5;
+  double area[3];
+  polygon.Usable = vtkToonEdgeSegmentFilter::ComputeUsableArea(points, n, pts, area);
   polygon.Centre = { 0.0, 0.0, 0.0 };
-  Vector area = { 0.0, 0.0, 0.0 };
-  double longest = 0.0;
   for (vtkIdType i = 0; i < n; ++i)
   {
-    double p[3], q[3];
+    double p[3];
     points->GetPoint(pts[i], p);
-    points->GetPoint(pts[(i + 1) % n], q);
-    area[0] += (p[1] - q[1]) * (p[2] + q[2]);
-    area[1] += (p[2] - q[2]) * (p[0] + q[0]);
-    area[2] += (p[0] - q[0]) * (p[1] + q[1]);
-    longest = std::max(longest, vtkMath::Distance2BetweenPoints(p, q));
     for (int c = 0; c < 3; ++c)
     {
       polygon.Centre[c] += p[c] / n;
     }
   }
-  const double length = vtkMath::Norm(area.data());
-  polygon.Usable = n >= 3 && length > DegenerateAreaRatio * longest && std::isfinite(length);
   return polygon;
 }
 }
@@ -102,6 +96,26 @@ const char* vtkToonEdgeSegmentFilter::GetOutwardArrayName()
 const char* vtkToonEdgeSegmentFilter::GetFlagsArrayName()
 {
   return "ToonEdgeFlags";
+}
+
+//------------------------------------------------------------------------------
+bool vtkToonEdgeSegmentFilter::ComputeUsableArea(
+  vtkPoints* points, vtkIdType npts, const vtkIdType* pts, double area[3])
+{
+  area[0] = area[1] = area[2] = 0.0;
+  double longest = 0.0;
+  for (vtkIdType i = 0; i < npts; ++i)
+  {
+    double p[3], q[3];
+    points->GetPoint(pts[i], p);
+    points->GetPoint(pts[(i + 1) % npts], q);
+    area[0] += (p[1] - q[1]) * (p[2] + q[2]);
+    area[1] += (p[2] - q[2]) * (p[0] + q[0]);
+    area[2] += (p[0] - q[0]) * (p[1] + q[1]);
+    longest = std::max(longest, vtkMath::Distance2BetweenPoints(p, q));
+  }
+  const double length = vtkMath::Norm(area);
+  return npts >= 3 && length > DegenerateAreaRatio * longest && std::isfinite(length);
 }
 
 //------------------------------------------------------------------------------

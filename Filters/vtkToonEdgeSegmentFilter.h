@@ -44,6 +44,8 @@
 #include "ToonVTKFiltersToonModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
 
+class vtkPoints;
+
 class TOONVTKFILTERSTOON_EXPORT vtkToonEdgeSegmentFilter : public vtkPolyDataAlgorithm
 {
 public:
@@ -68,6 +70,16 @@ public:
   static const char* GetNormalBArrayName();
   static const char* GetOutwardArrayName();
   static const char* GetFlagsArrayName();
+
+  /**
+   * The rule every edge stage shares (this filter, vtkToonCPUSilhouetteExtractor,
+   * vtkToonPolyDataSilhouetteExtractor) for a polygon too thin to have a normal: puts its
+   * Newell area vector in `area` and returns false when that vector is not longer than 1e-10
+   * times the polygon's longest edge squared, or is not finite (fewer than three points give
+   * a zero vector).
+   */
+  static bool ComputeUsableArea(
+    vtkPoints* points, vtkIdType npts, const vtkIdType* pts, double area[3]);
   ///@}
 
   /// How many times this filter made its output: once per new input surface.

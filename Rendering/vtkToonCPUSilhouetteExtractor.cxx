@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkToonCPUSilhouetteExtractor.h"
+#include "vtkToonEdgeSegmentFilter.h"
 
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
@@ -47,10 +48,6 @@ vtkStandardNewMacro(vtkToonCPUSilhouetteExtractor);
 
 namespace
 {
-// A polygon whose area vector is shorter than this fraction of its longest edge squared
-// has no usable normal for the crease test (vtkToonPolyDataSilhouetteExtractor's rule).
-constexpr double DegenerateAreaRatio = 1e-10;
-
 // The smooth silhouette of one view: its points (the zeros of n . v on the edges), their
 // interpolated normals, and its segments, each between two of those points, with the
 // direction that is outside the object on screen.
@@ -190,24 +187,9 @@ void vtkToonCPUSilhouetteExtractor::Internals::Build(vtkPolyData* input)
       double normal[3] = { 0.0, 0.0, 0.0 };
       vtkPolygon::ComputeNormal(points, static_cast<int>(n), pts, normal);
       this->Normals[f] = glm::dvec3(normal[0], normal[1], normal[2]);
-      // The crease test's own degeneracy rule, on Newell's area vector.
-      glm::dvec3 area(0.0);
-      double longest = 0.0;
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        double pd[3], qd[3];
-        points->GetPoint(pts[i], pd);
-        points->GetPoint(pts[(i + 1) % n], qd);
-        const glm::dvec3 p(pd[0], pd[1], pd[2]);
-        const glm::dvec3 q(qd[0], qd[1], qd[2]);
-        area += glm::dvec3((p.y - q.y) * (p.z + q.z), (p.z - q.z) * (p.x + q.x),
-          (p.x - q.x) * (p.y + q.y));
-        const glm::dvec3 side = p - q;
-        longest = std::max(longest, glm::dot(side, side));
-      }
-      const double length = glm::length(area);
-      this->Usable[f] =
-        n >= 3 && length > DegenerateAreaRatio * longest && std::isfinite(length) ? 1 : 0;
+      // The crease test's degeneracy rule, on Newell's area vector.
+      double area[3];
+      this->Usable[f] = vtkToonEdgeSegmentFilter::ComputeUsableArea(points, n, pts, area) ? 1 : 0;
     });
 
   // The candidates: two polygons of opposite windings, both with a normal.

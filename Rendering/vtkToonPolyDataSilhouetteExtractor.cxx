@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkToonPolyDataSilhouetteExtractor.h"
+#include "vtkToonEdgeSegmentFilter.h"
 
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
@@ -29,10 +30,6 @@ vtkStandardNewMacro(vtkToonPolyDataSilhouetteExtractor);
 
 namespace
 {
-// A polygon whose area vector is shorter than this fraction of its longest edge squared
-// has no usable normal.
-constexpr double DegenerateAreaRatio = 1e-10;
-
 using Edge = std::pair<vtkIdType, vtkIdType>; // smaller id first
 
 Edge MakeEdge(vtkIdType a, vtkIdType b)
@@ -43,23 +40,12 @@ Edge MakeEdge(vtkIdType a, vtkIdType b)
 // Unit normal of a polygon (Newell's method); false when the polygon is degenerate.
 bool PolygonNormal(vtkPoints* points, vtkIdType npts, const vtkIdType* pts, double normal[3])
 {
-  double area[3] = { 0.0, 0.0, 0.0 };
-  double longest = 0.0;
-  for (vtkIdType i = 0; i < npts; ++i)
-  {
-    double p[3], q[3];
-    points->GetPoint(pts[i], p);
-    points->GetPoint(pts[(i + 1) % npts], q);
-    area[0] += (p[1] - q[1]) * (p[2] + q[2]);
-    area[1] += (p[2] - q[2]) * (p[0] + q[0]);
-    area[2] += (p[0] - q[0]) * (p[1] + q[1]);
-    longest = std::max(longest, vtkMath::Distance2BetweenPoints(p, q));
-  }
-  const double length = vtkMath::Norm(area);
-  if (!(length > DegenerateAreaRatio * longest) || !std::isfinite(length))
+  double area[3];
+  if (!vtkToonEdgeSegmentFilter::ComputeUsableArea(points, npts, pts, area))
   {
     return false;
   }
+  const double length = vtkMath::Norm(area);
   for (int c = 0; c < 3; ++c)
   {
     normal[c] = area[c] / length;
