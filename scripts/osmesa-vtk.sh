@@ -9,11 +9,11 @@
 #
 # Sources are Debian's own: `apt-get source vtk9 glew` (a deb-src entry for the
 # mirrors and suites of the existing deb entries is added to /etc/apt/sources.list.d when
-# there is none),
-# OSMesa is Debian's libosmesa6-dev. Debian's VTK source has its bundled GLEW
-# removed and Debian's libGLEW is built for GLX only, while VTK 9.1 calls
-# glewInit() on every context; so GLEW is built from its Debian source with
-# `make SYSTEM=linux-osmesa` and installed into DIR next to VTK (same soname as
+# there is none), OSMesa is Debian's libosmesa6-dev, and scripts/patches/vtk-9.1-*.patch
+# are applied to VTK's source (a VTK bug on OSMesa that one actor in two windows meets).
+# Debian's VTK source has its bundled GLEW removed and Debian's libGLEW is built for GLX
+# only, while VTK 9.1 calls glewInit() on every context; so GLEW is built from its Debian
+# source with `make SYSTEM=linux-osmesa` and installed into DIR next to VTK (same soname as
 # Debian's libGLEW.so.2.2, found first through VTK's RUNPATH $ORIGIN).
 #
 # DIR afterwards: src/ (the sources), build/ (VTK's build tree, build.log),
@@ -51,7 +51,7 @@ if ! grep -rqsE '^(deb-src|Types:.*deb-src)' /etc/apt/sources.list /etc/apt/sour
 fi
 # The libraries VTK's enabled modules use from the system, as Debian's own build does
 # (TBB too: Debian's amd64 VTK runs vtkSMPTools on TBB, and so does this one).
-packages="dpkg-dev build-essential cmake ninja-build libosmesa6-dev
+packages="dpkg-dev build-essential patch cmake ninja-build libosmesa6-dev
   libdouble-conversion-dev libeigen3-dev libexpat1-dev libfreetype-dev libjpeg-dev
   libjsoncpp-dev liblz4-dev liblzma-dev libogg-dev libpng-dev libtheora-dev libtiff-dev
   libutfcpp-dev zlib1g-dev libtbb-dev"
@@ -79,6 +79,17 @@ if [ -z "$vtk_src" ] || [ -z "$glew_src" ]; then
     exit 1
   fi
 fi
+
+# VTK's own fixes this project needs on that VTK, each described at the top of its file
+# (applied once; a second run finds them applied).
+here=$(cd "$(dirname "$0")" && pwd)
+for p in "$here"/patches/vtk-9.1-*.patch; do
+  if patch -d "$vtk_src" -p1 -R -s -f --dry-run < "$p" > /dev/null 2>&1; then
+    continue
+  fi
+  say "applying $(basename "$p")"
+  patch -d "$vtk_src" -p1 -N -s < "$p" || { echo "osmesa-vtk: $p does not apply to $vtk_src" >&2; exit 1; }
+done
 
 # 3. GLEW for OSMesa: glewInit() through OSMesaGetProcAddress, no GLX.
 if [ ! -e "$dir/lib/libGLEW.so" ]; then
