@@ -357,6 +357,15 @@ void vtkToonSilhouetteActor::Render(vtkRenderer* renderer, vtkMapper* mapper)
   if (this->SilhouetteExtractor == GPUExtractor && mapper == this->GetMapper() &&
     this->Internal->CurrentGPUMapper)
   {
+    // This window's buffers exist in its own context only. VTK's OSMesa window (9.1, without
+    // scripts/patches/vtk-9.1-osmesa-push-context.patch) leaves another window's context
+    // current after releasing that window's resources in the middle of this frame; drawing
+    // these buffers there crashes inside Mesa.
+    vtkRenderWindow* window = renderer->GetRenderWindow();
+    if (window && !window->IsCurrent())
+    {
+      window->MakeCurrent();
+    }
     this->Superclass::Render(renderer, this->Internal->CurrentGPUMapper);
     return;
   }

@@ -152,11 +152,20 @@ int TestToonOutlineGPUSilhouette(int argc, char* argv[])
   toonoutline::AimAtOrigin(renderer, 0.0, 2.0, 9.0);
 
   // One actor in two renderers of one window, each with its own camera: the left half keeps
-  // the front view, the right half looks from the side.
+  // the front view, the right half looks from the side. The window is resized first and drawn
+  // once: VTK's OSMesa window makes a new OpenGL context on every resize (so everything is
+  // uploaded again), the X one keeps its context.
+  renderer->SetViewport(0.0, 0.0, 0.5, 1.0);
+  window->SetSize(800, 300);
+  toontest::Capture(window);
+  std::vector<int> oneRenderer;
+  for (const auto& outline : outlines)
+  {
+    oneRenderer.push_back(outline->GetGPUSilhouetteMapper()->GetBufferBuildCount());
+  }
   vtkNew<vtkRenderer> side;
   side->SetBackground(1.0, 1.0, 1.0);
   window->AddRenderer(side);
-  renderer->SetViewport(0.0, 0.0, 0.5, 1.0);
   side->SetViewport(0.5, 0.0, 1.0, 1.0);
   for (size_t i = 0; i < shaded.size(); ++i)
   {
@@ -164,7 +173,6 @@ int TestToonOutlineGPUSilhouette(int argc, char* argv[])
     side->AddActor(outlines[i]);
   }
   toonoutline::AimAtOrigin(side, 7.0, 3.0, 5.0);
-  window->SetSize(800, 300);
   ok &= SameAsCPU(window, outlines, "(two renderers, two cameras)");
 
   // Camera moves change uniforms only.
@@ -194,17 +202,20 @@ int TestToonOutlineGPUSilhouette(int argc, char* argv[])
   for (size_t i = 0; i < outlines.size(); ++i)
   {
     vtkToonGPUSilhouetteMapper* mapper = outlines[i]->GetGPUSilhouetteMapper();
-    counts << "  " << shapes.Names[i] << ": uploads " << uploads[i] << " -> "
+    counts << "  " << shapes.Names[i] << ": uploads " << oneRenderer[i] << " (one renderer), "
+           << uploads[i] << " (two) -> "
            << mapper->GetBufferBuildCount() << ", shader builds " << builds[i] << " -> "
            << outlines[i]->GetShaderBuildCount() << ", segments "
            << (mapper->GetInput()->GetMTime() == segmentTimes[i] ? "kept" : "made again") << "\n";
-    uniformsOnly &= uploads[i] == 1 && mapper->GetBufferBuildCount() == uploads[i] &&
+    // The second renderer drew from the first one's upload, and the camera moves uploaded
+    // nothing.
+    uniformsOnly &= uploads[i] == oneRenderer[i] && mapper->GetBufferBuildCount() == uploads[i] &&
       outlines[i]->GetShaderBuildCount() == builds[i] &&
       mapper->GetInput()->GetMTime() == segmentTimes[i];
   }
   std::cout << counts.str();
   ok &= toontest::Check(uniformsOnly,
-    "ten camera moves in two renderers upload nothing, build no shader and make no segments");
+    "a second renderer and ten camera moves upload nothing, build no shader and make no segments");
   ok &= toontest::Check(
     toonoutline::CompareOutlines(still, moved).Changed > 0, "the camera moves changed the picture");
 
