@@ -19,5 +19,5 @@ vtk_module_autoinit(TARGETS toon-soak MODULES ToonVTK::RenderingToon VTK::Render
 
 add_test(NAME ToonVTK-Soak
   COMMAND "${TOONVTK_TEST_LAUNCHER}" $<TARGET_FILE:toon-soak> --frames 2000 --actors 300
-    --limit 10)
+    --limit 10 --time-limit none)
 set_tests_properties(ToonVTK-Soak PROPERTIES LABELS "ToonVTK::Soak")

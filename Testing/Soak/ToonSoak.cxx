@@ -15,18 +15,25 @@
 // are printed too, but they hold the first frame's shader builds and uploads), and the CPU
 // time per frame of the same frames (all threads), which waits for no other process.
 //
+// The control: every frame, a second window draws the same 24 spheres with plain VTK (no
+// painter, no outline) from the same camera, timed on its own. VTK 9.1 on Mesa's llvmpipe
+// slows down with the number of frames a process has drawn (plain VTK alone: 6.4 ms over its
+// first 50 frames, 17.0 ms over frames 1001-1050 of the same camera path), so ToonVTK's own
+// growth is ours / plain at the end against ours / plain over frames 1001-1100. Exit code 1
+// when that grows by more than TIME-LIMIT percent (--time-limit none: printed only, as ctest
+// runs it: no timed tests).
+//
 // What the bound is on: the middle of resident memory. Exit code 1 when the median of the
 // last three samples exceeds the median of the first three samples from frame 1000 (from
 // actor 100) by more than LIMIT percent. A leak raises every sample, the median with them;
 // what llvmpipe allocates while it draws a frame comes and goes from one sample to the next
 // (up to +-4 MB on a 160 MB process with this scene, with no trend: valgrind's massif puts
 // every byte that varies inside Mesa, under vtkOpenGLPolyDataMapper::RenderPieceDraw's draw
-// calls), so the largest single sample is printed but not bounded. Frame time is printed, not
-// bounded: on a loaded machine it moves by 2x between identical windows. The counters that
-// must stay constant over frames (observers, OpenGL objects) are checked by
-// TestToonOutlineSteadyState.
+// calls), so the largest single sample is printed but not bounded. The counters that must stay
+// constant over frames (observers, OpenGL objects) are checked by TestToonOutlineSteadyState.
 //
 //   build/toon-run build/bin/toon-soak [--frames 10000] [--actors 1000] [--limit 5]
+//                                      [--time-limit 25|none]
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkDistanceBinnedToonPainter.h"
@@ -132,6 +139,7 @@ int main(int argc, char* argv[])
   int frames = 10000;
   int actorsToCycle = 1000;
   double limit = 5.0;
+  double timeLimit = 25.0; // <= 0: printed, not bounded
   for (int i = 1; i + 1 < argc; i += 2)
   {
     const std::string option = argv[i];
@@ -147,15 +155,30 @@ int main(int argc, char* argv[])
     {
       limit = std::atof(argv[i + 1]);
     }
+    else if (option == "--time-limit")
+    {
+      const std::string value = argv[i + 1];
+      timeLimit = value == "none" ? 0.0 : std::atof(value.c_str());
+      if (value != "none" && !(timeLimit > 0.0))
+      {
+        std::cerr << "toon-soak: --time-limit must be a percentage > 0 or none\n";
+        return 2;
+      }
+    }
     else
     {
       std::cerr << "toon-soak: unknown option " << option << "\n";
       return 2;
     }
   }
-  if (frames < 1000 || actorsToCycle < 100 || !(limit > 0.0))
+  if (argc % 2 == 0)
   {
-    std::cerr << "toon-soak: --frames must be >= 1000, --actors >= 100, --limit > 0\n";
+    std::cerr << "toon-soak: " << argv[argc - 1] << " needs a value\n";
+    return 2;
+  }
+  if (frames < 2000 || actorsToCycle < 100 || !(limit > 0.0))
+  {
+    std::cerr << "toon-soak: --frames must be >= 2000, --actors >= 100, --limit > 0\n";
     return 2;
   }
   if (!vtkToonRenderEnvironment::CanRender())
@@ -191,6 +214,20 @@ int main(int argc, char* argv[])
     actors.push_back(actor);
     outlines.push_back(outline);
   }
+  // The control: the same spheres, plain VTK, the same camera, in a window of its own.
+  vtkNew<vtkRenderer> plainRenderer;
+  plainRenderer->SetBackground(1.0, 1.0, 1.0);
+  plainRenderer->SetActiveCamera(renderer->GetActiveCamera());
+  vtkNew<vtkRenderWindow> plainWindow;
+  plainWindow->SetOffScreenRendering(1);
+  plainWindow->SetMultiSamples(0);
+  plainWindow->SetSize(200, 200);
+  plainWindow->AddRenderer(plainRenderer);
+  for (const auto& actor : actors)
+  {
+    const double* position = actor->GetPosition();
+    plainRenderer->AddActor(MakeActor(sphere, position[0], position[1], position[2]));
+  }
   vtkCamera* camera = renderer->GetActiveCamera();
   vtkToonDistanceMapping* bands = painter->GetBandMapping();
   vtkToonDistanceReference* reference = painter->GetDistanceReference();
@@ -205,6 +242,9 @@ int main(int argc, char* argv[])
   // which another process took the cores must not move it.
   std::vector<double> cycleMs;
   std::vector<double> frameMs;
+  // The same for the plain control window.
+  std::vector<double> plainCycleMs;
+  std::vector<double> plainFrameMs;
   // CPU time per frame over the same frames.
   std::vector<double> cycleCpuMs;
   double cpuStart = 0.0;
@@ -221,6 +261,7 @@ int main(int argc, char* argv[])
       18.0 * std::sin(t), 3.0 * std::sin(3.0 * t), 18.0 * std::cos(t) + 6.0 * std::sin(2.0 * t));
     camera->SetFocalPoint(0.0, 0.0, -4.0);
     renderer->ResetCameraClippingRange();
+    plainRenderer->ResetCameraClippingRange();
     bands->SetMode(phase % 3);
     bands->SetK(20.0 + 10.0 * std::sin(5.0 * t));
     bands->SetNearDistance(2.0 + (phase % 30) * 0.1);
@@ -256,14 +297,23 @@ int main(int argc, char* argv[])
     }
     const double start = timer->GetUniversalTime();
     window->Render();
+    const double middle = timer->GetUniversalTime();
+    const double cpuMiddle = ProcessCpuMs();
+    plainWindow->Render();
+    const double end = timer->GetUniversalTime();
     if (phase < TimedFrames)
     {
-      frameMs.push_back(1000.0 * (timer->GetUniversalTime() - start));
+      frameMs.push_back(1000.0 * (middle - start));
+      plainFrameMs.push_back(1000.0 * (end - middle));
+      // CPU time of ours only: the control's frame is taken out.
+      cpuStart += ProcessCpuMs() - cpuMiddle;
       if (phase == TimedFrames - 1)
       {
         cycleMs.push_back(Median(frameMs));
+        plainCycleMs.push_back(Median(plainFrameMs));
         cycleCpuMs.push_back((ProcessCpuMs() - cpuStart) / TimedFrames);
         frameMs.clear();
+        plainFrameMs.clear();
       }
     }
     if ((frame + 1) % Cycle == 0)
@@ -276,8 +326,9 @@ int main(int argc, char* argv[])
       samples.push_back(rss);
       worst = std::max(worst, Growth(baseline, rss));
       std::printf("  frame %6d: resident %8.1f MiB (%+.1f%% since frame 1000), frame time "
-                  "%.2f ms, CPU %.2f ms (frames %d-%d)\n",
-        frame + 1, rss, Growth(baseline, rss), cycleMs.back(), cycleCpuMs.back(), frame + 2 - Cycle,
+                  "%.2f ms, CPU %.2f ms, plain VTK %.2f ms, ours / plain %.2f (frames %d-%d)\n",
+        frame + 1, rss, Growth(baseline, rss), cycleMs.back(), cycleCpuMs.back(),
+        plainCycleMs.back(), cycleMs.back() / plainCycleMs.back(), frame + 2 - Cycle,
         frame + 1 - Cycle + TimedFrames);
       std::fflush(stdout);
     }
@@ -295,11 +346,26 @@ int main(int argc, char* argv[])
               "(ratio %.2f)\n",
     startCpuMs, cycleCpuMs.back(), lastCycleStart + 1, lastCycleStart + TimedFrames,
     startCpuMs > 0.0 ? cycleCpuMs.back() / startCpuMs : 0.0);
+  // Frames 1001-1100 against the last cycle's first 100, ours over the control's.
+  const double plainStartMs = plainCycleMs[1];
+  const double plainEndMs = plainCycleMs.back();
+  const double startRatio = startMs / plainStartMs;
+  const double endRatio = endMs / plainEndMs;
+  const double ratioGrowth = Growth(startRatio, endRatio);
+  const bool timeOk = timeLimit <= 0.0 || ratioGrowth <= timeLimit;
+  std::printf("  plain VTK control: %.2f ms over frames 1001-1100, %.2f ms over frames %d-%d "
+              "(ratio %.2f); ours / plain %.2f then %.2f: %+.1f%% (%s)\n",
+    plainStartMs, plainEndMs, lastCycleStart + 1, lastCycleStart + TimedFrames,
+    plainEndMs / plainStartMs, startRatio, endRatio, ratioGrowth,
+    timeLimit <= 0.0 ? "not bounded"
+                     : (std::string("limit ") + std::to_string(static_cast<int>(timeLimit)) +
+                         "%: " + (timeOk ? "ok" : "FAILED"))
+                         .c_str());
   const double middleGrowth = MedianGrowth(samples);
-  const bool framesOk = middleGrowth <= limit;
+  const bool framesOk = middleGrowth <= limit && timeOk;
   std::printf("  resident median, last three samples against first three: %+.1f%% (limit %.1f%%): %s; "
               "largest single sample %+.1f%% (not bounded)\n",
-    middleGrowth, limit, framesOk ? "ok" : "FAILED", worst);
+    middleGrowth, limit, middleGrowth <= limit ? "ok" : "FAILED", worst);
 
   std::cout << "phase 2: " << actorsToCycle << " actors added and removed, each with a painter "
                                               "and an outline\n";
