@@ -17,11 +17,14 @@
 //
 // The control: every frame, a second window draws the same 24 spheres with plain VTK (no
 // painter, no outline) from the same camera, timed on its own. VTK 9.1 on Mesa's llvmpipe
-// slows down with the number of frames a process has drawn (plain VTK alone: 6.4 ms over its
-// first 50 frames, 17.0 ms over frames 1001-1050 of the same camera path), so ToonVTK's own
-// growth is ours / plain at the end against ours / plain over frames 1001-1100. Exit code 1
-// when that grows by more than TIME-LIMIT percent (--time-limit none: printed only, as ctest
-// runs it: no timed tests).
+// slowed down with the number of frames drawn in one earlier measurement (plain VTK alone:
+// 6.4 ms over its first 50 frames, 17.0 ms over frames 1001-1050 of the same camera path), and
+// a shared machine's load comes and goes, so ToonVTK's own growth is measured against the
+// control: each timed frame gives the ratio of our frame to the control's frame drawn right
+// after it, each cycle the median of its 100 ratios, and the bound is on the median of the
+// last three cycles' ratios against that of the first three from frame 1000 (as for memory).
+// Exit code 1 when it grows by more than TIME-LIMIT percent (--time-limit none: printed only,
+// as ctest runs it: no timed tests).
 //
 // What the bound is on: the middle of resident memory. Exit code 1 when the median of the
 // last three samples exceeds the median of the first three samples from frame 1000 (from
@@ -242,9 +245,11 @@ int main(int argc, char* argv[])
   // which another process took the cores must not move it.
   std::vector<double> cycleMs;
   std::vector<double> frameMs;
-  // The same for the plain control window.
+  // The same for the plain control window, and the median of the per-frame ratios.
   std::vector<double> plainCycleMs;
   std::vector<double> plainFrameMs;
+  std::vector<double> cycleRatios;
+  std::vector<double> frameRatios;
   // CPU time per frame over the same frames.
   std::vector<double> cycleCpuMs;
   double cpuStart = 0.0;
@@ -305,12 +310,15 @@ int main(int argc, char* argv[])
     {
       frameMs.push_back(1000.0 * (middle - start));
       plainFrameMs.push_back(1000.0 * (end - middle));
+      frameRatios.push_back((middle - start) / std::max(end - middle, 1e-9));
       // CPU time of ours only: the control's frame is taken out.
       cpuStart += ProcessCpuMs() - cpuMiddle;
       if (phase == TimedFrames - 1)
       {
         cycleMs.push_back(Median(frameMs));
         plainCycleMs.push_back(Median(plainFrameMs));
+        cycleRatios.push_back(Median(frameRatios));
+        frameRatios.clear();
         cycleCpuMs.push_back((ProcessCpuMs() - cpuStart) / TimedFrames);
         frameMs.clear();
         plainFrameMs.clear();
@@ -328,7 +336,7 @@ int main(int argc, char* argv[])
       std::printf("  frame %6d: resident %8.1f MiB (%+.1f%% since frame 1000), frame time "
                   "%.2f ms, CPU %.2f ms, plain VTK %.2f ms, ours / plain %.2f (frames %d-%d)\n",
         frame + 1, rss, Growth(baseline, rss), cycleMs.back(), cycleCpuMs.back(),
-        plainCycleMs.back(), cycleMs.back() / plainCycleMs.back(), frame + 2 - Cycle,
+        plainCycleMs.back(), cycleRatios.back(), frame + 2 - Cycle,
         frame + 1 - Cycle + TimedFrames);
       std::fflush(stdout);
     }
@@ -346,15 +354,21 @@ int main(int argc, char* argv[])
               "(ratio %.2f)\n",
     startCpuMs, cycleCpuMs.back(), lastCycleStart + 1, lastCycleStart + TimedFrames,
     startCpuMs > 0.0 ? cycleCpuMs.back() / startCpuMs : 0.0);
-  // Frames 1001-1100 against the last cycle's first 100, ours over the control's.
+  // Ours over the control's: the median of the last three cycles' ratios against the first
+  // three's from frame 1000 (cycle 1-100 holds the first frame's builds).
   const double plainStartMs = plainCycleMs[1];
   const double plainEndMs = plainCycleMs.back();
-  const double startRatio = startMs / plainStartMs;
-  const double endRatio = endMs / plainEndMs;
-  const double ratioGrowth = Growth(startRatio, endRatio);
+  const std::vector<double> laterRatios(cycleRatios.begin() + 1, cycleRatios.end());
+  const size_t k = std::max<size_t>(1, std::min<size_t>(3, laterRatios.size() / 2));
+  std::vector<double> firstRatios(laterRatios.begin(), laterRatios.begin() + k);
+  std::vector<double> lastRatios(laterRatios.end() - k, laterRatios.end());
+  const double startRatio = Median(firstRatios);
+  const double endRatio = Median(lastRatios);
+  const double ratioGrowth = MedianGrowth(laterRatios);
   const bool timeOk = timeLimit <= 0.0 || ratioGrowth <= timeLimit;
   std::printf("  plain VTK control: %.2f ms over frames 1001-1100, %.2f ms over frames %d-%d "
-              "(ratio %.2f); ours / plain %.2f then %.2f: %+.1f%% (%s)\n",
+              "(ratio %.2f); ours / plain (per-frame pairs), median of the first three cycles "
+              "from frame 1000 %.2f, of the last three %.2f: %+.1f%% (%s)\n",
     plainStartMs, plainEndMs, lastCycleStart + 1, lastCycleStart + TimedFrames,
     plainEndMs / plainStartMs, startRatio, endRatio, ratioGrowth,
     timeLimit <= 0.0 ? "not bounded"
