@@ -197,10 +197,21 @@ fi
 grep -q '^#define VTK_OPENGL_HAS_OSMESA' "$dir/build/Rendering/OpenGL2/vtkRenderingOpenGLConfigure.h" || {
   echo "osmesa-vtk: the configured VTK does not have VTK_OPENGL_HAS_OSMESA" >&2; exit 1; }
 
+# The CPU time of the compilers (user + system, from the shell's `times`), which a busy
+# machine does not stretch as it stretches the wall time: on N idle cores the build takes
+# about CPU / N.
+# (`times` runs in this shell, not in a $(...) subshell, which has no children of its own.)
+children_cpu_s() {
+  awk 'NR == 2 { n = split($1 " " $2, t, " "); s = 0;
+    for (i = 1; i <= n; i++) { split(t[i], p, /[ms]/); s += 60 * p[1] + p[2] } printf "%d", s }' "$1"
+}
 say "building VTK (log: $dir/build/build.log)"
 start=$(date +%s)
+times > "$dir/build/times-before.txt"
 nice -n "$nice_n" ninja -C "$dir/build" -j"$jobs" > "$dir/build/build.log" 2>&1 ||
   { tail -n 30 "$dir/build/build.log" >&2; echo "osmesa-vtk: VTK build failed ($dir/build/build.log)" >&2; exit 1; }
+times > "$dir/build/times-after.txt"
+cpu=$(( $(children_cpu_s "$dir/build/times-after.txt") - $(children_cpu_s "$dir/build/times-before.txt") ))
 ninja -C "$dir/build" install > "$dir/build/install.log" 2>&1 ||
   { tail -n 30 "$dir/build/install.log" >&2; echo "osmesa-vtk: VTK install failed ($dir/build/install.log)" >&2; exit 1; }
-say "built in $(( ($(date +%s) - start) / 60 )) min; VTK_DIR=$dir/lib/cmake/vtk-9.1"
+say "built in $(( ($(date +%s) - start) / 60 )) min wall, $(( cpu / 60 )) min CPU ($jobs jobs); VTK_DIR=$dir/lib/cmake/vtk-9.1"
