@@ -63,8 +63,18 @@
 //   first frame, and compares it with the second.
 //
 // Five textures at the renderer's size: the delegate's colour (RGBA8) and depth (32-bit
-// float, so that the linearized depth is good to the far plane), normals (RGBA16F), seeds
-// and row budgets (R32F).
+// fixed point, the format of the render window's own framebuffer, so that one
+// glBlitFramebuffer copies both into it; its texels read as floats of 24 bits, as a 32-bit
+// float depth would be near the far plane), normals (RGBA16F), seeds and row budgets (R32F).
+//
+// Where the time goes (llvmpipe, 800x600, 2 cores shared with other work; each fragment
+// costs CPU there): the ink stage used to copy the delegate's colour and depth through a
+// full-screen fragment shader writing gl_FragDepth, every pixel. The pass now blits both
+// into the renderer's framebuffer right after the delegate (a copy, no fragment shading),
+// and the ink stage discards every fragment without a line, with the depth test off. Where
+// the blit is refused (the destination's depth or sample count differs from the pass's,
+// glBlitFramebuffer's GL_INVALID_OPERATION), the pass notes it and goes back to the copying
+// ink stage for good: the same picture, at the former cost.
 
 vtkStandardNewMacro(vtkToonScreenOutlinePass);
 
@@ -142,6 +152,8 @@ struct vtkToonScreenOutlinePass::Internals
   vtkSmartPointer<vtkTextureObject> Budgets;
   std::array<std::unique_ptr<vtkOpenGLQuadHelper>, NumberOfStages> Stages;
   vtkNew<vtkMatrix4x4> DCVC;
+  // False once a blit of the delegate's picture into the destination has been refused.
+  bool CanBlit = true;
 
   void Allocate(vtkOpenGLRenderWindow* window, int w, int h)
   {
@@ -155,7 +167,7 @@ struct vtkToonScreenOutlinePass::Internals
       this->Depth->SetContext(window);
       this->Depth->SetMinificationFilter(vtkTextureObject::Nearest);
       this->Depth->SetMagnificationFilter(vtkTextureObject::Nearest);
-      this->Depth->AllocateDepth(w, h, vtkTextureObject::Float32);
+      this->Depth->AllocateDepth(w, h, vtkTextureObject::Fixed32);
       this->Normals = MakeTexture(window, GL_RGBA16F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, w, h);
       this->Seeds = MakeTexture(window, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, w, h);
       this->Budgets = MakeTexture(window, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, w, h);
@@ -207,6 +219,31 @@ struct vtkToonScreenOutlinePass::Internals
     this->Framebuffer->RestorePreviousBindingsAndBuffers();
   }
 
+  /// Copies the delegate's colour and depth (the pass's framebuffer, depth still attached)
+  /// into the framebuffer bound for drawing, at (x, y); false (and no more tries) where GL
+  /// refuses it, as it does for a destination of another depth format or multisampled.
+  bool BlitPicture(vtkOpenGLState* state, int x, int y, int w, int h)
+  {
+    if (!this->CanBlit)
+    {
+      return false;
+    }
+    state->PushReadFramebufferBinding();
+    this->Framebuffer->Bind(GL_READ_FRAMEBUFFER);
+    this->Framebuffer->ActivateReadBuffer(0);
+    state->vtkglDisable(GL_SCISSOR_TEST);
+    state->vtkglDepthMask(GL_TRUE);
+    while (glGetError() != GL_NO_ERROR)
+    {
+      // errors left by others are not this blit's
+    }
+    state->vtkglBlitFramebuffer(
+      0, 0, w, h, x, y, x + w, y + h, GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    this->CanBlit = glGetError() == GL_NO_ERROR;
+    state->PopReadFramebufferBinding();
+    return this->CanBlit;
+  }
+
   void Release(vtkWindow* window)
   {
     for (auto& quad : this->Stages)
@@ -233,6 +270,7 @@ struct vtkToonScreenOutlinePass::Internals
       this->Framebuffer->ReleaseGraphicsResources(window);
     }
     this->Framebuffer = nullptr;
+    this->CanBlit = true;
     this->Color = this->Depth = this->Normals = this->Seeds = this->Budgets = nullptr;
   }
 };
@@ -363,10 +401,12 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
   inner.SetRequiredKeys(s->GetRequiredKeys());
   this->DelegatePass->Render(&inner);
   this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
-  // The stages read the depth texture: it must not stay attached while they draw.
-  internal.Framebuffer->RemoveDepthAttachment();
   internal.Framebuffer->UnBind();
   internal.Framebuffer->RestorePreviousBindingsAndBuffers();
+  // The picture goes to the destination now, so the ink stage only adds the lines.
+  const bool blitted = internal.BlitPicture(state, x, y, w, h);
+  // The stages read the depth texture: it must not stay attached while they draw.
+  internal.Framebuffer->RemoveDepthAttachment();
 
   std::array<vtkShaderProgram*, NumberOfStages> programs;
   for (int stage = 0; stage < NumberOfStages; ++stage)
@@ -449,7 +489,8 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
     internal.Seeds->Deactivate();
   }
 
-  // 5. The dilation's columns, composed into the renderer's framebuffer with the depth.
+  // 5. The dilation's columns: the lines over the blitted picture, or the picture with its
+  // lines and depth where the blit was refused.
   {
     vtkShaderProgram* program = internal.Ready(window, InkStage);
     common(program);
@@ -462,10 +503,14 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
       static_cast<float>(this->OutlineColor[1]),
       static_cast<float>(this->OutlineColor[2]) };
     program->SetUniform3f("toonOutlineColor", color);
+    program->SetUniformi("toonCopyPicture", blitted ? 0 : 1);
     state->vtkglViewport(x, y, w, h);
-    state->vtkglEnable(GL_DEPTH_TEST);
-    state->vtkglDepthFunc(GL_ALWAYS);
-    state->vtkglDepthMask(GL_TRUE);
+    if (!blitted)
+    {
+      state->vtkglEnable(GL_DEPTH_TEST);
+      state->vtkglDepthFunc(GL_ALWAYS);
+      state->vtkglDepthMask(GL_TRUE);
+    }
     internal.Stages[InkStage]->Render();
     internal.Budgets->Deactivate();
     internal.Color->Deactivate();

@@ -9,8 +9,12 @@
  * its delegate (usually a vtkRenderStepsPass, see vtkToonOutline::AddScreenOutline()) into
  * a framebuffer with a colour and a 32-bit depth texture, then finds the lines in that
  * picture alone and writes the picture, inked, with its depth, to the renderer's
- * framebuffer. Its cost grows with the picture's size and the widest line, not with the
- * number of triangles or props; nothing is added to any mapper's shader.
+ * framebuffer: the picture and its depth by one copy (glBlitFramebuffer), then the lines
+ * drawn over it; where that copy is refused (a destination whose depth format is not
+ * 32-bit fixed point, or multisampled), by a full-screen draw that writes both (the same
+ * picture, at more cost on a software GL such as llvmpipe). Its cost grows with the picture's size and
+ * the widest line, not with the number of triangles or props; nothing is added to any
+ * mapper's shader.
  *
  * A pixel is on a line where, towards one of its four neighbours:
  * - a surface meets the background (the contour of an object);
