@@ -131,8 +131,11 @@ vtkToonScreenOutlinePass* vtkToonOutline::AddScreenOutline(vtkRenderer* renderer
   }
   else
   {
+    // The delegate draws this renderer's props and nothing else: the stages can keep to
+    // where they are.
     vtkNew<vtkRenderStepsPass> steps;
     pass->SetDelegatePass(steps);
+    pass->RestrictToPropBoundsOn();
   }
   renderer->SetPass(pass); // the renderer keeps it
   return pass;

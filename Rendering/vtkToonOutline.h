@@ -88,7 +88,8 @@ public:
    * the renderer keeps. The renderer's existing pass, if it has one, becomes the outline
    * pass's delegate, so the outline is drawn over what that pass renders (a vtkSSAOPass, a
    * vtkRenderStepsPass of one's own...); without one, a new vtkRenderStepsPass (what the
-   * renderer draws by default) is the delegate. A renderer whose pass is already a screen
+   * renderer draws by default) is the delegate, and the pass's RestrictToPropBounds is
+   * turned on (that delegate draws the renderer's own props only). A renderer whose pass is already a screen
    * outline gets that pass back, unchanged. nullptr renderer: nullptr, with no error.
    * RemoveScreenOutline() undoes it.
    */

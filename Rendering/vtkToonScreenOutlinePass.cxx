@@ -14,12 +14,14 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
+#include "vtkPropCollection.h"
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtkToonDistanceMapping.h"
 #include "vtkToonDistanceReference.h"
+#include "vtkToonOutlineActor.h"
 
 #include "vtkToonMappingDec.h"
 #include "vtkToonScreenCommon.h"
@@ -51,8 +53,8 @@
 //   nearest seed, which is wrong where a thin line passes near a thick one; for the widths
 //   outlines use (up to 16 pixels by default, 64 at most) the dilation is cheaper or even.
 //
-// - Every draw into the pass's own textures sets the viewport to the whole texture, and the
-//   stages draw with the scissor test off. vtkOpenGLFramebufferObject::StartNonOrtho() (VTK
+// - Every draw into the pass's own textures sets the viewport to the whole texture, and
+//   its scissor box to the part searched (below). vtkOpenGLFramebufferObject::StartNonOrtho() (VTK
 //   9.1 and 9.2) binds and checks the framebuffer but leaves the viewport alone (Start()
 //   would set it), and vtkCameraPass puts the viewport back as it found it after the
 //   delegate. A window's first frame can find the viewport at 1 x 1 (read back from GL in
@@ -61,6 +63,12 @@
 //   written: the whole picture inked. Later frames found the viewport the previous frame
 //   had left, the renderer's size, which hid it. TestToonOutlineScreenWidth measures the
 //   first frame, and compares it with the second.
+//
+// - Where the props are: with RestrictToPropBounds the stages search only the screen
+//   rectangle of the visible props' bounds (widened as the header says), by scissor box and
+//   by a rectangle the shaders read as the picture's edge (toonInside), so texels left from
+//   an earlier frame outside it are never read. On a software GL such as llvmpipe each
+//   searched pixel costs CPU time: an object covering a third of the picture costs a third.
 //
 // Five textures at the renderer's size: the delegate's colour (RGBA8) and depth (32-bit
 // fixed point, the format of the render window's own framebuffer, so that one
@@ -111,6 +119,73 @@ const char* StageSource(int stage)
     default:
       return vtkToonScreenInkFS;
   }
+}
+
+/**
+ * The pixels [x0, x1) x [y0, y1) of a w x h picture where the renderer's visible props are,
+ * widened by `margin` pixels: the screen rectangle of their bounds' corners; the whole
+ * picture when a corner is at or behind the camera's plane, an empty one when no prop is
+ * visible.
+ */
+std::array<int, 4> PropRectangle(vtkRenderer* renderer, int w, int h, int margin)
+{
+  const std::array<int, 4> whole = { 0, 0, w, h };
+  double bounds[6];
+  renderer->ComputeVisiblePropBounds(bounds);
+  if (!vtkMath::AreBoundsInitialized(bounds))
+  {
+    return { 0, 0, 0, 0 };
+  }
+  vtkMatrix4x4* toClip = renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+    renderer->GetTiledAspectRatio(), -1.0, 1.0);
+  double low[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  double high[2] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const double world[4] = { bounds[corner & 1], bounds[2 + ((corner >> 1) & 1)],
+      bounds[4 + ((corner >> 2) & 1)], 1.0 };
+    double clip[4];
+    toClip->MultiplyPoint(world, clip);
+    if (clip[3] <= 1e-12 * (std::abs(clip[0]) + std::abs(clip[1]) + std::abs(clip[2]) + 1.0))
+    {
+      return whole;
+    }
+    for (int axis = 0; axis < 2; ++axis)
+    {
+      const double pixel = (0.5 * clip[axis] / clip[3] + 0.5) * (axis ? h : w);
+      low[axis] = std::min(low[axis], pixel);
+      high[axis] = std::max(high[axis], pixel);
+    }
+  }
+  const auto clamp = [](double value, int limit)
+  { return static_cast<int>(std::min(std::max(value, 0.0), static_cast<double>(limit))); };
+  std::array<int, 4> rect = { clamp(std::floor(low[0]) - margin, w),
+    clamp(std::floor(low[1]) - margin, h), clamp(std::ceil(high[0]) + margin, w),
+    clamp(std::ceil(high[1]) + margin, h) };
+  if (rect[0] >= rect[2] || rect[1] >= rect[3])
+  {
+    return { 0, 0, 0, 0 };
+  }
+  return rect;
+}
+
+/// The widest line a visible outline actor of the renderer may draw, in pixels (0 if none):
+/// its lines and hulls reach that far past its prop's bounds.
+int WidestOutlineActor(vtkRenderer* renderer)
+{
+  double widest = 0.0;
+  vtkPropCollection* props = renderer->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it))
+  {
+    auto* outline = vtkToonOutlineActor::SafeDownCast(prop);
+    if (outline && outline->GetVisibility())
+    {
+      widest = std::max(widest, outline->GetWidthMapping()->GetMaximum());
+    }
+  }
+  return static_cast<int>(std::ceil(std::min(widest, static_cast<double>(vtkToonOutlineActor::HighestWidth))));
 }
 
 const char* StageName(int stage)
@@ -206,7 +281,9 @@ struct vtkToonScreenOutlinePass::Internals
 
   /// Draws the stage into `target` (a texture of the renderer's size), all of it: the
   /// viewport is set here (StartNonOrtho() leaves it as it is; see Render()).
-  void DrawInto(vtkOpenGLState* state, vtkTextureObject* target, int stage, int w, int h)
+  /// Draws a stage into a texture, on the pixels of `rect` only (x0, y0, x1, y1).
+  void DrawInto(vtkOpenGLState* state, vtkTextureObject* target, int stage, int w, int h,
+    const std::array<int, 4>& rect)
   {
     this->Framebuffer->SaveCurrentBindingsAndBuffers();
     this->Framebuffer->Bind();
@@ -214,6 +291,7 @@ struct vtkToonScreenOutlinePass::Internals
     this->Framebuffer->ActivateDrawBuffers(1);
     this->Framebuffer->StartNonOrtho(w, h);
     state->vtkglViewport(0, 0, w, h);
+    state->vtkglScissor(rect[0], rect[1], rect[2] - rect[0], rect[3] - rect[1]);
     this->Stages[stage]->Render();
     this->Framebuffer->UnBind();
     this->Framebuffer->RestorePreviousBindingsAndBuffers();
@@ -362,6 +440,7 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
   vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(state);
   vtkOpenGLState::ScopedglEnableDisable scissorTestSaver(state, GL_SCISSOR_TEST);
   vtkOpenGLState::ScopedglViewport viewportSaver(state);
+  vtkOpenGLState::ScopedglScissor scissorSaver(state);
 
   // The picture's size and where it goes: the renderer's tile, or all of an outer pass's
   // framebuffer.
@@ -427,24 +506,38 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
   internal.DCVC->Invert();
   internal.DCVC->Transpose();
   const int size[2] = { w, h };
+  const double widest = std::min(this->MaximumWidth,
+    std::max(static_cast<double>(LowestWidth), this->WidthMapping->GetMaximum()));
+  const int radius = static_cast<int>(std::ceil(0.5 * widest));
+  // Where the stages run (the header says why this margin).
+  const std::array<int, 4> rect = this->RestrictToPropBounds
+    ? PropRectangle(renderer, w, h, radius + 2 + WidestOutlineActor(renderer))
+    : std::array<int, 4>{ 0, 0, w, h };
+  this->LastStageArea = static_cast<double>(rect[2] - rect[0]) * (rect[3] - rect[1]) / (w * h);
   auto common = [&](vtkShaderProgram* program)
   {
     internal.Depth->Activate();
     program->SetUniformi("toonDepthTexture", internal.Depth->GetTextureUnit());
     program->SetUniform2i("toonSize", size);
+    program->SetUniform2i("toonRectLow", rect.data());
+    program->SetUniform2i("toonRectHigh", rect.data() + 2);
     program->SetUniformMatrix("toonDCVCMatrix", internal.DCVC);
   };
-  const double widest = std::min(this->MaximumWidth,
-    std::max(static_cast<double>(LowestWidth), this->WidthMapping->GetMaximum()));
-  const int radius = static_cast<int>(std::ceil(0.5 * widest));
 
   state->vtkglDisable(GL_BLEND);
   state->vtkglDisable(GL_DEPTH_TEST);
-  state->vtkglDisable(GL_SCISSOR_TEST);
+  // Every stage sets its scissor box: the rectangle, or for a copying ink stage all of it.
+  state->vtkglEnable(GL_SCISSOR_TEST);
+  // With no prop visible nothing is searched, and the ink stage only copies (or, after a
+  // blit, has nothing to do).
+  const bool search = rect[2] > rect[0] && rect[3] > rect[1];
 
   // 2. Normals.
   common(internal.Ready(window, NormalsStage));
-  internal.DrawInto(state, internal.Normals, NormalsStage, w, h);
+  if (search)
+  {
+    internal.DrawInto(state, internal.Normals, NormalsStage, w, h, rect);
+  }
 
   // 3. Seeds, with their widths.
   {
@@ -474,7 +567,10 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
       static_cast<float>(mapping->GetMaximum()) };
     program->SetUniform2f("toonMappingRange", range);
     program->SetUniformf("toonMaximumWidth", static_cast<float>(this->MaximumWidth));
-    internal.DrawInto(state, internal.Seeds, EdgesStage, w, h);
+    if (search)
+    {
+      internal.DrawInto(state, internal.Seeds, EdgesStage, w, h, rect);
+    }
     internal.Normals->Deactivate();
   }
 
@@ -485,7 +581,10 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
     internal.Seeds->Activate();
     program->SetUniformi("toonSeedTexture", internal.Seeds->GetTextureUnit());
     program->SetUniformi("toonRadius", radius);
-    internal.DrawInto(state, internal.Budgets, SpreadStage, w, h);
+    if (search)
+    {
+      internal.DrawInto(state, internal.Budgets, SpreadStage, w, h, rect);
+    }
     internal.Seeds->Deactivate();
   }
 
@@ -505,13 +604,21 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
     program->SetUniform3f("toonOutlineColor", color);
     program->SetUniformi("toonCopyPicture", blitted ? 0 : 1);
     state->vtkglViewport(x, y, w, h);
-    if (!blitted)
+    if (blitted)
     {
+      state->vtkglScissor(x + rect[0], y + rect[1], rect[2] - rect[0], rect[3] - rect[1]);
+    }
+    else
+    {
+      state->vtkglScissor(x, y, w, h);
       state->vtkglEnable(GL_DEPTH_TEST);
       state->vtkglDepthFunc(GL_ALWAYS);
       state->vtkglDepthMask(GL_TRUE);
     }
-    internal.Stages[InkStage]->Render();
+    if (search || !blitted)
+    {
+      internal.Stages[InkStage]->Render();
+    }
     internal.Budgets->Deactivate();
     internal.Color->Deactivate();
   }

@@ -135,6 +135,31 @@ public:
 
   ///@{
   /**
+   * Whether the stages run only where the renderer's props are: inside the screen
+   * rectangle of the visible props' bounds (vtkRenderer::ComputeVisiblePropBounds()),
+   * widened by the widest line, by 2 pixels for the normals and by the widest line of the
+   * renderer's visible vtkToonOutlineActors (a hull or silhouette line reaches that far past
+   * its prop's bounds); the whole picture when the camera is inside those bounds. Outside the
+   * rectangle the picture is copied, not searched, so the cost follows the part of the
+   * picture the data covers. Default off: turn it on only where the delegate draws this
+   * renderer's own props and nothing else (vtkToonOutline::AddScreenOutline() does when it
+   * makes the delegate itself), never behind a compositing delegate, whose picture holds
+   * other processes' props (ParaView's Toon Render View). Props that report no bounds
+   * (UseBounds off) get no line outside the others' rectangle.
+   */
+  vtkSetMacro(RestrictToPropBounds, bool);
+  vtkGetMacro(RestrictToPropBounds, bool);
+  vtkBooleanMacro(RestrictToPropBounds, bool);
+  ///@}
+
+  /**
+   * The part of the picture (0 to 1) the last Render() searched for lines: 1 unless
+   * RestrictToPropBounds is on.
+   */
+  vtkGetMacro(LastStageArea, double);
+
+  ///@{
+  /**
    * The colour of the lines, RGB in [0, 1]. Default black.
    */
   vtkSetVector3Macro(OutlineColor, double);
@@ -171,6 +196,8 @@ private:
   double MaximumWidth = 16.0;
   double FeatureAngle = 30.0;
   double DepthThreshold = 0.02;
+  bool RestrictToPropBounds = false;
+  double LastStageArea = 0.0;
   double OutlineColor[3] = { 0.0, 0.0, 0.0 };
 };
 

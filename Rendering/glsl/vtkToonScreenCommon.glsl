@@ -7,6 +7,11 @@
 uniform sampler2D toonDepthTexture;
 // The picture's size in pixels.
 uniform ivec2 toonSize;
+// The pixels the stages work on, [low, high): the whole picture, or the part where
+// the renderer's props are (vtkToonScreenOutlinePass::RestrictToPropBounds); nothing is
+// drawn outside it, so what lies there reads as background.
+uniform ivec2 toonRectLow;
+uniform ivec2 toonRectHigh;
 // The inverse of the camera's projection: normalized device to view coordinates.
 uniform mat4 toonDCVCMatrix;
 
@@ -18,10 +23,10 @@ ivec2 toonPixel()
 
 bool toonInside(ivec2 p)
 {
-  return p.x >= 0 && p.y >= 0 && p.x < toonSize.x && p.y < toonSize.y;
+  return all(greaterThanEqual(p, toonRectLow)) && all(lessThan(p, toonRectHigh));
 }
 
-// Window depth at a pixel; pixels outside the picture read as background.
+// Window depth at a pixel; pixels outside the rectangle read as background.
 float toonDepthAt(ivec2 p)
 {
   return toonInside(p) ? texelFetch(toonDepthTexture, p, 0).r : 1.0;

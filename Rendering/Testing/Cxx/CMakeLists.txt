@@ -33,6 +33,7 @@ vtk_add_test_cxx(ToonVTKRenderingCxxTests tests
   TestToonOutlineSmooth.cxx,NO_DATA
   TestToonOutlineScreen.cxx,NO_DATA
   TestToonOutlineScreenLines.cxx,NO_VALID,NO_DATA,NO_OUTPUT
+  TestToonOutlineScreenRestrict.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonOutlineScreenWidth.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonMixedDimensionGrids.cxx,NO_DATA
   TestToonCoarseShellShading.cxx,NO_DATA
