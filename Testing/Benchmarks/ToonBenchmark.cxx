@@ -17,7 +17,10 @@
 // host time of one camera change: vtkPolyDataSilhouette's update against the CPU extractor's
 // and the GPU silhouette kind's render path without its draw call), filter
 // (vtkToonSurfaceFilter against vtkDataSetSurfaceFilter + vtkPolyDataNormals), toon-render
-// (the tool end to end on a generated file, with the child's peak memory). --kinds keeps only
+// (the tool end to end on a generated file, with the child's peak memory), screen (the screen
+// outline's frame against the painter's alone at 100k, 2M and 8M triangles, and the pass's
+// own stages timed on their own: from the end of the scene's draw, finished, to the end of
+// the frame, finished; not in --quick runs unless named). --kinds keeps only
 // the named rendering kinds (plain, the baseline, is always kept): --kinds=painter for the
 // painter's rows alone. --max-triangles leaves out the surface-filter rows of spheres above N
 // triangles (the 8M one), for a full run that must fit a time.
@@ -39,6 +42,9 @@
 #include "vtkPolyDataMapper.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkPolyDataSilhouette.h"
+#include "vtkRenderPass.h"
+#include "vtkRenderState.h"
+#include "vtkRenderStepsPass.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSMPTools.h"
@@ -235,6 +241,8 @@ struct SceneSpec
   vtkSmartPointer<vtkPolyData> Shading;
   vtkSmartPointer<vtkPolyData> Topology;
   int Actors = 1;
+  // The window's multisampling: -1 leaves VTK's default (8 samples where the driver has them).
+  int MultiSamples = -1;
 };
 
 /// A window with the actors of a spec, shaded as VTK shades them.
@@ -249,6 +257,10 @@ struct Scene
   {
     this->Window->SetOffScreenRendering(1);
     this->Window->SetSize(800, 600);
+    if (spec.MultiSamples >= 0)
+    {
+      this->Window->SetMultiSamples(spec.MultiSamples);
+    }
     this->Window->AddRenderer(this->Renderer);
     const int side = static_cast<int>(std::ceil(std::cbrt(static_cast<double>(spec.Actors))));
     for (int i = 0; i < spec.Actors; ++i)
@@ -414,6 +426,95 @@ private:
   std::unique_ptr<Scene> View;
 };
 
+/**
+ * The screen outline pass's delegate with a stopwatch: it draws the scene as the pass's own
+ * delegate would, waits for that to finish and notes the time, so that the rest of the frame
+ * (the pass's stages) can be timed on its own.
+ */
+class SceneEndStopwatch : public vtkRenderPass
+{
+public:
+  static SceneEndStopwatch* New();
+  vtkTypeMacro(SceneEndStopwatch, vtkRenderPass);
+  void Render(const vtkRenderState* s) override
+  {
+    this->Steps->Render(s);
+    this->NumberOfRenderedProps = this->Steps->GetNumberOfRenderedProps();
+    s->GetRenderer()->GetRenderWindow()->WaitForCompletion();
+    this->SceneEnd = std::chrono::steady_clock::now();
+    this->SceneEndCpuMs = CpuMsOfSelf();
+  }
+  void ReleaseGraphicsResources(vtkWindow* w) override { this->Steps->ReleaseGraphicsResources(w); }
+  std::chrono::steady_clock::time_point SceneEnd;
+  double SceneEndCpuMs = 0.0;
+
+protected:
+  SceneEndStopwatch() = default;
+  ~SceneEndStopwatch() override = default;
+  vtkNew<vtkRenderStepsPass> Steps;
+};
+vtkStandardNewMacro(SceneEndStopwatch);
+
+std::string Fixed(double value, int digits);
+
+/// The screen outline's own stages per frame: the painted scene with the pass, the camera
+/// turning; the time from the scene's draw finished to the frame finished, per frame (wall;
+/// the CPU field is the process's CPU time over the same span, llvmpipe's threads included).
+class ScreenStagesTrial : public Trial
+{
+public:
+  ScreenStagesTrial(std::shared_ptr<SceneSpec> spec, int frames)
+    : Spec(std::move(spec))
+    , Frames(frames)
+  {
+  }
+  void Prepare() override
+  {
+    this->View = std::make_unique<Scene>(*this->Spec);
+    this->View->AttachPainter();
+    vtkToonScreenOutlinePass* pass = vtkToonOutline::AddScreenOutline(this->View->Renderer);
+    pass->SetDistanceReference(this->View->Painter->GetDistanceReference());
+    pass->SetDelegatePass(this->Stopwatch);
+    this->Pass = pass;
+    this->View->Draw();
+  }
+  bool Run(Sample& sample) override
+  {
+    std::vector<double> wall, cpu;
+    for (int f = 0; f < this->Frames; ++f)
+    {
+      this->View->Renderer->GetActiveCamera()->Azimuth(1.0);
+      this->View->Window->Render();
+      this->View->Window->WaitForCompletion();
+      const auto end = std::chrono::steady_clock::now();
+      wall.push_back(
+        std::chrono::duration<double, std::milli>(end - this->Stopwatch->SceneEnd).count());
+      cpu.push_back(CpuMsOfSelf() - this->Stopwatch->SceneEndCpuMs);
+    }
+    sample.WallMs = Median(wall);
+    sample.CpuMs = Median(cpu);
+    return true;
+  }
+  void After() override
+  {
+    if (!this->Reported)
+    {
+      std::cerr << "toon-bench: the screen outline searched "
+                << Fixed(100.0 * this->Pass->GetLastStageArea(), 1)
+                << "% of the picture (RestrictToPropBounds)" << std::endl;
+      this->Reported = true;
+    }
+  }
+
+private:
+  std::shared_ptr<SceneSpec> Spec;
+  int Frames;
+  vtkToonScreenOutlinePass* Pass = nullptr; // the renderer keeps it
+  bool Reported = false;
+  std::unique_ptr<Scene> View;
+  vtkNew<SceneEndStopwatch> Stopwatch;
+};
+
 std::shared_ptr<SceneSpec> MakeSpec(vtkIdType triangles, int actors)
 {
   auto spec = std::make_shared<SceneSpec>();
@@ -424,6 +525,29 @@ std::shared_ptr<SceneSpec> MakeSpec(vtkIdType triangles, int actors)
   spec->Topology = surface->GetTopologySurface();
   spec->Actors = actors;
   return spec;
+}
+
+/// The screen rows: the painter alone (the baseline), with the screen outline, and the
+/// outline's own stages.
+void CompareScreen(const std::string& name, vtkIdType triangles, int repetitions, int frames)
+{
+  std::shared_ptr<SceneSpec> spec = MakeSpec(triangles, 1);
+  // The pass draws the scene into a framebuffer of its own, without multisampling; the
+  // painter alone draws without it too, so that the ratio is the pass's cost and not the
+  // multisampling's.
+  spec->MultiSamples = 0;
+  std::vector<Kind> kinds;
+  for (const RenderKind& kind : RenderKinds())
+  {
+    if (kind.Name == "painter" || kind.Name == "painter+screen")
+    {
+      kinds.push_back({ kind.Name,
+        [=]() { return std::unique_ptr<Trial>(new FrameTrial(spec, kind, frames)); } });
+    }
+  }
+  kinds.push_back({ "screen stages",
+    [=]() { return std::unique_ptr<Trial>(new ScreenStagesTrial(spec, frames)); } });
+  Compare("screen", name, static_cast<double>(triangles), kinds, repetitions);
 }
 
 void CompareRendering(
@@ -848,6 +972,29 @@ void PrintRatios(std::ostream& os)
     {
       target = 1.3;
     }
+    else if (r.Group == "screen" && r.Kind == "painter+screen" && r.X >= 2e6)
+    {
+      target = 1.1;
+    }
+    if (r.Group == "screen" && r.Kind == "screen stages")
+    {
+      // Not a ratio: the stages' own time, and how it changes with the triangle count.
+      const double own = Median(Field(r.Samples, &Sample::WallMs));
+      os << "  screen " << r.Case << ": the outline's own stages " << Fixed(own, 2)
+         << " ms a frame (CPU " << Fixed(Median(Field(r.Samples, &Sample::CpuMs)), 2) << " ms)";
+      const auto first = std::find_if(Results.begin(), Results.end(),
+        [](const Result& o) { return o.Group == "screen" && o.Kind == "screen stages"; });
+      if (&*first != &r)
+      {
+        const double base = Median(Field(first->Samples, &Sample::WallMs));
+        const double change = base > 0.0 ? own / base - 1.0 : 0.0;
+        os << ", " << (change >= 0 ? "+" : "") << Fixed(100.0 * change, 1) << "% against "
+           << first->Case << "  target change < 20%: "
+           << (std::abs(change) < 0.2 ? "met" : "MISSED");
+      }
+      os << "\n";
+      continue;
+    }
     const double wall = Median(r.WallRatios);
     const double cpu = Median(r.CpuRatios);
     os << "  " << r.Group << " " << r.Case << ": " << r.Kind << " / " << r.Baseline << " = "
@@ -1009,6 +1156,28 @@ int main(int argc, char* argv[])
     {
       CompareViewChange(std::to_string(t / 1000) + "k triangles", static_cast<double>(t), t,
         repetitions, quick ? 5 : 10);
+    }
+  }
+
+  if (Wanted(only, "screen") && (!quick || !only.empty()))
+  {
+    if (!canRender)
+    {
+      std::cerr << "toon-bench: no screen rows: cannot render ("
+                << vtkToonRenderEnvironment::GetCannotRenderReason()
+                << "); run through build/toon-run" << std::endl;
+    }
+    else
+    {
+      for (const vtkIdType t : { 100000, 2000000, 8000000 })
+      {
+        if (maxTriangles > 0 && t > maxTriangles)
+        {
+          continue;
+        }
+        CompareScreen(std::to_string(t / 1000) + "k triangles", t, repetitions,
+          quick ? 3 : (t >= 1000000 ? 5 : 20));
+      }
     }
   }
 
