@@ -22,8 +22,8 @@
 // own stages timed on their own: from the end of the scene's draw, finished, to the end of
 // the frame, finished; not in --quick runs unless named). --kinds keeps only
 // the named rendering kinds (plain, the baseline, is always kept): --kinds=painter for the
-// painter's rows alone. --max-triangles leaves out the surface-filter rows of spheres above N
-// triangles (the 8M one), for a full run that must fit a time.
+// painter's rows alone. --max-triangles leaves out the surface-filter, screen and toon-render
+// rows of spheres above N triangles (the 8M ones), for a full run that must fit a time.
 //
 // To add a row: a rendering kind is one entry of RenderKinds() (a name and what it adds to
 // a scene of shaded actors); a surface kind is one entry of FilterKinds(); a toon-render
@@ -1004,6 +1004,24 @@ void PrintRatios(std::ostream& os)
       os << "  target <= " << Fixed(target, 2) << ": "
          << (std::min(wall, cpu) <= target ? "met" : "MISSED");
     }
+    if (r.Group == "toon-render")
+    {
+      // Peak memory against the baseline's (--plain: reader, normals, mapper, one render).
+      for (const Result& b : Results)
+      {
+        if (b.Group == r.Group && b.Case == r.Case && b.Kind == r.Baseline)
+        {
+          const double peak = Median(Field(r.Samples, &Sample::PeakMiB));
+          const double base = Median(Field(b.Samples, &Sample::PeakMiB));
+          os << "; peak " << Fixed(peak, 0) << " MiB / " << Fixed(base, 0)
+             << " MiB = " << Fixed(base > 0.0 ? peak / base : 0.0, 3);
+          if (r.Kind == "--outline silhouette" && r.X == 1e6)
+          {
+            os << "  target <= 1.00: " << (peak <= base ? "met" : "MISSED");
+          }
+        }
+      }
+    }
     os << "\n";
   }
 }
@@ -1213,10 +1231,18 @@ int main(int argc, char* argv[])
     }
     else
     {
-      const vtkIdType t = quick ? 200000 : 8000000;
-      const std::string file = MakeSphereFile(data, t);
-      CompareTool(tool, file, static_cast<double>(t), std::to_string(t / 1000) + "k tri .vtp",
-        data, quick ? std::min(repetitions, 5) : repetitions);
+      // 1M: the silhouette's memory against plain VTK's (issue 9); 8M: the large file.
+      for (const vtkIdType t : quick ? std::vector<vtkIdType>{ 200000 }
+                                     : std::vector<vtkIdType>{ 1000000, 8000000 })
+      {
+        if (maxTriangles > 0 && t > maxTriangles)
+        {
+          continue;
+        }
+        const std::string file = MakeSphereFile(data, t);
+        CompareTool(tool, file, static_cast<double>(t), std::to_string(t / 1000) + "k tri .vtp",
+          data, quick ? std::min(repetitions, 5) : repetitions);
+      }
     }
   }
 
