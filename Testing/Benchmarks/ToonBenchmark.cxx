@@ -427,39 +427,44 @@ private:
 };
 
 /**
- * The screen outline pass's delegate with a stopwatch: it draws the scene as the pass's own
- * delegate would, waits for that to finish and notes the time, so that the rest of the frame
- * (the pass's stages) can be timed on its own.
+ * A pass with a stopwatch: it renders its delegate, waits for the GL work to finish and
+ * notes the time. As the screen outline pass's delegate (a vtkRenderStepsPass inside) it
+ * marks the scene's end; as the renderer's pass, around the screen outline pass, the
+ * outline's end; the stages are timed between the two, without the window's end of frame.
  */
-class SceneEndStopwatch : public vtkRenderPass
+class StopwatchPass : public vtkRenderPass
 {
 public:
-  static SceneEndStopwatch* New();
-  vtkTypeMacro(SceneEndStopwatch, vtkRenderPass);
+  static StopwatchPass* New();
+  vtkTypeMacro(StopwatchPass, vtkRenderPass);
   void Render(const vtkRenderState* s) override
   {
-    this->Steps->Render(s);
-    this->NumberOfRenderedProps = this->Steps->GetNumberOfRenderedProps();
+    this->Delegate->Render(s);
+    this->NumberOfRenderedProps = this->Delegate->GetNumberOfRenderedProps();
     s->GetRenderer()->GetRenderWindow()->WaitForCompletion();
-    this->SceneEnd = std::chrono::steady_clock::now();
-    this->SceneEndCpuMs = CpuMsOfSelf();
+    this->End = std::chrono::steady_clock::now();
+    this->EndCpuMs = CpuMsOfSelf();
   }
-  void ReleaseGraphicsResources(vtkWindow* w) override { this->Steps->ReleaseGraphicsResources(w); }
-  std::chrono::steady_clock::time_point SceneEnd;
-  double SceneEndCpuMs = 0.0;
+  void ReleaseGraphicsResources(vtkWindow* w) override
+  {
+    this->Delegate->ReleaseGraphicsResources(w);
+  }
+  vtkSmartPointer<vtkRenderPass> Delegate = vtkSmartPointer<vtkRenderStepsPass>::New();
+  std::chrono::steady_clock::time_point End;
+  double EndCpuMs = 0.0;
 
 protected:
-  SceneEndStopwatch() = default;
-  ~SceneEndStopwatch() override = default;
-  vtkNew<vtkRenderStepsPass> Steps;
+  StopwatchPass() = default;
+  ~StopwatchPass() override = default;
 };
-vtkStandardNewMacro(SceneEndStopwatch);
+vtkStandardNewMacro(StopwatchPass);
 
 std::string Fixed(double value, int digits);
 
 /// The screen outline's own stages per frame: the painted scene with the pass, the camera
-/// turning; the time from the scene's draw finished to the frame finished, per frame (wall;
-/// the CPU field is the process's CPU time over the same span, llvmpipe's threads included).
+/// turning; the time from the scene's draw finished to the pass's work finished, per frame
+/// (wall; the CPU field is the process's CPU time over the same span, llvmpipe's threads
+/// included).
 class ScreenStagesTrial : public Trial
 {
 public:
@@ -474,7 +479,9 @@ public:
     this->View->AttachPainter();
     vtkToonScreenOutlinePass* pass = vtkToonOutline::AddScreenOutline(this->View->Renderer);
     pass->SetDistanceReference(this->View->Painter->GetDistanceReference());
-    pass->SetDelegatePass(this->Stopwatch);
+    pass->SetDelegatePass(this->SceneEnd);
+    this->PassEnd->Delegate = pass;
+    this->View->Renderer->SetPass(this->PassEnd);
     this->Pass = pass;
     this->View->Draw();
   }
@@ -484,12 +491,11 @@ public:
     for (int f = 0; f < this->Frames; ++f)
     {
       this->View->Renderer->GetActiveCamera()->Azimuth(1.0);
-      this->View->Window->Render();
-      this->View->Window->WaitForCompletion();
-      const auto end = std::chrono::steady_clock::now();
+      this->View->Draw();
       wall.push_back(
-        std::chrono::duration<double, std::milli>(end - this->Stopwatch->SceneEnd).count());
-      cpu.push_back(CpuMsOfSelf() - this->Stopwatch->SceneEndCpuMs);
+        std::chrono::duration<double, std::milli>(this->PassEnd->End - this->SceneEnd->End)
+          .count());
+      cpu.push_back(this->PassEnd->EndCpuMs - this->SceneEnd->EndCpuMs);
     }
     sample.WallMs = Median(wall);
     sample.CpuMs = Median(cpu);
@@ -512,7 +518,8 @@ private:
   vtkToonScreenOutlinePass* Pass = nullptr; // the renderer keeps it
   bool Reported = false;
   std::unique_ptr<Scene> View;
-  vtkNew<SceneEndStopwatch> Stopwatch;
+  vtkNew<StopwatchPass> SceneEnd;
+  vtkNew<StopwatchPass> PassEnd;
 };
 
 std::shared_ptr<SceneSpec> MakeSpec(vtkIdType triangles, int actors)
