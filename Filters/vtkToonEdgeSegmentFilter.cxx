@@ -180,6 +180,12 @@ int vtkToonEdgeSegmentFilter::RequestData(vtkInformation*,
     {
       for (vtkIdType e = begin; e < end; ++e)
       {
+        if (tableFlags[e] & vtkToonTopologySurfaceFilter::GhostEdge)
+        {
+          // The ghost-cell rule: only ghost polygons on it, so no line of any kind.
+          flags[e] = 0;
+          continue;
+        }
         const int count = tableFlags[e] & vtkToonTopologySurfaceFilter::FaceCountMask;
         const vtkIdType left = faceIds[2 * e];
         const vtkIdType right = faceIds[2 * e + 1];

@@ -34,9 +34,13 @@
  * where dot(NormalA, NormalB) < cos(feature angle); a border has one polygon; a non-manifold
  * edge three or more.
  *
- * Empty input, or input without polygons, gives an empty output, with no error. Ghost cells are
- * not looked at (as vtkToonCPUSilhouetteExtractor). The output holds 32 floats per edge (about
- * 200 bytes per triangle of a closed surface), which is what a GPU extraction uploads.
+ * Ghost cells follow vtkToonEdgeExtractor's ghost-cell rule: an edge whose polygons are all
+ * ghosts (the edge table's GhostEdge bit, vtkToonTopologySurfaceFilter) gives no segment; an
+ * edge between a real and a ghost polygon is an edge of two polygons like any other.
+ *
+ * Empty input, or input without polygons, gives an empty output, with no error. The output
+ * holds 32 floats per edge (about 200 bytes per triangle of a closed surface), which is what a
+ * GPU extraction uploads.
  */
 #ifndef vtkToonEdgeSegmentFilter_h
 #define vtkToonEdgeSegmentFilter_h

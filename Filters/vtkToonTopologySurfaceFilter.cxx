@@ -5,6 +5,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
@@ -50,10 +51,12 @@ struct Side
   }
 };
 
-// The edge table of polygons given as offsets and connectivity (either storage width).
+// The edge table of polygons given as offsets and connectivity (either storage width); ghosts
+// holds 1 per ghost polygon, or is null when there are none.
 template<typename S, typename Id>
 void BuildTable(const Id* offsets,
   const Id* connectivity,
+  const unsigned char* ghosts,
   vtkIdType polygons,
   vtkIdType points,
   vtkIdTypeArray* edgePoints,
@@ -162,15 +165,21 @@ void BuildTable(const Id* offsets,
           vtkIdType last = s;
           vtkIdType left = -1, right = -1, firstFace = sides[s].FaceAndWay / 2;
           vtkIdType distinct = 0, previous = -1;
+          bool allGhosts = ghosts != nullptr;
           while (last < start[p + 1] && sides[last].Other == sides[s].Other)
           {
             const vtkIdType face = sides[last].FaceAndWay / 2;
             (sides[last].FaceAndWay % 2 == 0 ? left : right) = face;
             distinct += face != previous ? 1 : 0;
+            allGhosts = allGhosts && ghosts[face];
             previous = face;
             ++last;
           }
           unsigned char flag = static_cast<unsigned char>(std::min<vtkIdType>(distinct, 3));
+          if (allGhosts)
+          {
+            flag |= vtkToonTopologySurfaceFilter::GhostEdge;
+          }
           if (distinct == 2 && (left < 0 || right < 0))
           {
             // Both run the same way: the later in the first slot, the earlier in the second.
@@ -256,6 +265,29 @@ void vtkToonTopologySurfaceFilter::AddEdgeTable(vtkPolyData* surface)
   const vtkIdType corners = polys ? polys->GetNumberOfConnectivityIds() : 0;
   if (polygons > 0 && points > 0)
   {
+    // Which polygons are ghosts; none when the surface has no ghost array or no ghost polygon.
+    std::vector<unsigned char> ghosts;
+    if (vtkUnsignedCharArray* ghostArray = surface->GetCellGhostArray())
+    {
+      // The polygons follow the vertices and lines in cell order.
+      const vtkIdType first = surface->GetNumberOfVerts() + surface->GetNumberOfLines();
+      if (first + polygons <= ghostArray->GetNumberOfValues())
+      {
+        ghosts.resize(polygons);
+        bool any = false;
+        for (vtkIdType f = 0; f < polygons; ++f)
+        {
+          ghosts[f] =
+            (ghostArray->GetValue(first + f) & vtkDataSetAttributes::DUPLICATECELL) ? 1 : 0;
+          any = any || ghosts[f];
+        }
+        if (!any)
+        {
+          ghosts.clear();
+        }
+      }
+    }
+    const unsigned char* ghostValues = ghosts.empty() ? nullptr : ghosts.data();
     const auto build = [&](auto sideType)
     {
       using S = decltype(sideType);
@@ -263,6 +295,7 @@ void vtkToonTopologySurfaceFilter::AddEdgeTable(vtkPolyData* surface)
       {
         BuildTable<S>(polys->GetOffsetsArray64()->GetPointer(0),
           polys->GetConnectivityArray64()->GetPointer(0),
+          ghostValues,
           polygons,
           points,
           edgePoints,
@@ -273,6 +306,7 @@ void vtkToonTopologySurfaceFilter::AddEdgeTable(vtkPolyData* surface)
       {
         BuildTable<S>(polys->GetOffsetsArray32()->GetPointer(0),
           polys->GetConnectivityArray32()->GetPointer(0),
+          ghostValues,
           polygons,
           points,
           edgePoints,

@@ -36,7 +36,12 @@
  *   polygon, the second the earlier, and the OneWayEdge flag is set.
  * - GetEdgeFlagsArrayName() (vtkUnsignedCharArray, 1 component): the number of distinct
  *   polygons on the edge in the bits of FaceCountMask (1, 2, or 3 for three or more), plus
- *   OneWayEdge.
+ *   OneWayEdge, plus GhostEdge when every polygon on the edge is a ghost cell (flagged
+ *   vtkDataSetAttributes::DUPLICATECELL in the surface's vtkGhostType cell array when the table
+ *   was built; ghost polygons are counted and sit in the polygon slots like the others, so an
+ *   edge between a real and a ghost polygon is an edge of two polygons). The outline stages
+ *   read this bit for vtkToonEdgeExtractor's ghost-cell rule; a ghost array set or changed
+ *   after the table was built needs AddEdgeTable() again.
  * - GetEdgeTableSourceArrayName() (vtkIdTypeArray, 3 values): the number of points, of
  *   polygons and of connectivity entries of the polygons the table describes, which
  *   HasEdgeTable() compares.
@@ -66,7 +71,8 @@ public:
   enum EdgeFlags
   {
     FaceCountMask = 3,
-    OneWayEdge = 4
+    OneWayEdge = 4,
+    GhostEdge = 8
   };
 
   ///@{

@@ -192,7 +192,7 @@ void vtkToonCPUSilhouetteExtractor::Internals::Build(vtkPolyData* input)
       this->Usable[f] = vtkToonEdgeSegmentFilter::ComputeUsableArea(points, n, pts, area) ? 1 : 0;
     });
 
-  // The candidates: two polygons of opposite windings, both with a normal.
+  // The candidates: two polygons of opposite windings, both with a normal, not both ghosts.
   const vtkIdType edges = this->EdgePoints->GetNumberOfTuples();
   const vtkIdType* pointIds = this->EdgePoints->GetPointer(0);
   const vtkIdType* faceIds = this->EdgeFaces->GetPointer(0);
@@ -206,12 +206,14 @@ void vtkToonCPUSilhouetteExtractor::Internals::Build(vtkPolyData* input)
     const glm::dvec3& n = this->Normals[f];
     return std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z) > 0.5;
   };
+  const unsigned char notCandidate =
+    vtkToonTopologySurfaceFilter::OneWayEdge | vtkToonTopologySurfaceFilter::GhostEdge;
   for (vtkIdType e = 0; e < edges; ++e)
   {
     const vtkIdType left = faceIds[2 * e];
     const vtkIdType right = faceIds[2 * e + 1];
-    if (left < 0 || right < 0 || (flags[e] & vtkToonTopologySurfaceFilter::OneWayEdge) ||
-      !hasNormal(left) || !hasNormal(right))
+    if (left < 0 || right < 0 || (flags[e] & notCandidate) || !hasNormal(left) ||
+      !hasNormal(right))
     {
       continue;
     }
@@ -245,6 +247,11 @@ void vtkToonCPUSilhouetteExtractor::Internals::BuildStatic(double featureAngle)
   const unsigned char* flags = this->EdgeFlags->GetPointer(0);
   for (vtkIdType e = 0; e < edges; ++e)
   {
+    if (flags[e] & vtkToonTopologySurfaceFilter::GhostEdge)
+    {
+      // The ghost-cell rule: an edge of ghost polygons only is the neighbour's to draw.
+      continue;
+    }
     const int count = flags[e] & vtkToonTopologySurfaceFilter::FaceCountMask;
     unsigned char kind = 255;
     if (count == 1)

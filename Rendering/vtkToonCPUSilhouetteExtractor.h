@@ -26,7 +26,10 @@
  * normal (vtkPolygon::ComputeNormal not zero), on opposite sides of the viewer as seen from
  * the edge's midpoint (perspective) or along the view direction (parallel projection). A
  * crease has exactly two distinct polygons, neither degenerate (area below 1e-10 of its
- * longest side squared), whose normals differ by more than FeatureAngle.
+ * longest side squared), whose normals differ by more than FeatureAngle. The ghost-cell rule
+ * is vtkToonEdgeExtractor's, read from the edge table (vtkToonTopologySurfaceFilter's
+ * GhostEdge bit): an edge whose polygons are all ghosts gives no line of any kind, and an edge
+ * between a real and a ghost polygon is classified as any other edge of two polygons.
  *
  * Besides the kind array the output carries the cell array GetEdgeIdArrayName()
  * (vtkIdTypeArray): each line's edge in the input's edge table, which

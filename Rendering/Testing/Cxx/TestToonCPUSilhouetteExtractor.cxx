@@ -4,6 +4,9 @@
 // vtkToonPolyDataSilhouetteExtractor's lines (the same set of edges, each of the same kind)
 // on closed, open, non-manifold, creased and noisy meshes, for perspective and parallel
 // cameras and a moved prop; and it builds its per-surface arrays once, not per camera.
+// On pieces with a layer of ghost cells (vtkGhostType) both follow vtkToonEdgeExtractor's
+// ghost-cell rule: no line on an edge whose polygons are all ghosts (there the meshes without
+// their ghost array have lines), and vtkPolyDataSilhouette's silhouettes less those edges.
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
@@ -24,11 +27,13 @@
 #include "vtkTeapotSource.h"
 #include "vtkToonCPUSilhouetteExtractor.h"
 #include "vtkToonEdgeExtractor.h"
+#include "vtkToonGhostTestMeshes.h"
 #include "vtkToonPolyDataSilhouetteExtractor.h"
 #include "vtkToonSurfaceFilter.h"
 #include "vtkToonTopologySurfaceFilter.h"
 
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <set>
 #include <string>
@@ -131,6 +136,23 @@ vtkSmartPointer<vtkPolyData> NonManifold()
   return Topology(surface);
 }
 
+// A piece of a surface with a layer of ghost cells, as the outlines get it under MPI.
+vtkSmartPointer<vtkPolyData> Piece(vtkPolyData* surface,
+  const std::function<bool(const toontest::Centre&)>& keep,
+  const std::function<bool(const toontest::Centre&)>& ghost)
+{
+  return Topology(toontest::WithGhosts(surface, keep, ghost));
+}
+
+// The same points and polygons without the ghost array.
+vtkSmartPointer<vtkPolyData> WithoutGhosts(vtkPolyData* surface)
+{
+  auto bare = vtkSmartPointer<vtkPolyData>::New();
+  bare->SetPoints(surface->GetPoints());
+  bare->SetPolys(surface->GetPolys());
+  return bare;
+}
+
 struct View
 {
   const char* Name;
@@ -166,6 +188,26 @@ int TestToonCPUSilhouetteExtractor(int, char*[])
     meshes.emplace_back("plane", Make(plane.Get()));
     meshes.emplace_back("non-manifold squares", NonManifold());
     meshes.emplace_back("noisy sphere", NoisySphere());
+
+    // Pieces with a ghost layer: the cut (the ghost layer's outer edge) must get no line.
+    using toontest::Centre;
+    meshes.emplace_back("sphere piece with a ghost layer",
+      Piece(meshes[0].second, [](const Centre& c) { return c[0] <= 0.45; },
+        [](const Centre& c) { return c[0] > 0.2; }));
+    meshes.emplace_back("plane, ghost strip",
+      Piece(meshes[5].second, [](const Centre&) { return true; },
+        [](const Centre& c) { return c[0] > 0.2; }));
+    meshes.emplace_back("teapot, ghost half (creases, borders)",
+      Piece(meshes[4].second, [](const Centre& c) { return c[1] < 0.6; },
+        [](const Centre& c) { return c[0] > 0.0; }));
+    meshes.emplace_back("non-manifold squares, ghosts on the fin and the one-way pair",
+      Piece(meshes[6].second, [](const Centre&) { return true; },
+        [](const Centre& c) { return c[0] < -0.25 || (c[0] > 2.0 && c[2] > 0.1); }));
+    vtkNew<vtkMinimalStandardRandomSequence> random;
+    random->SetSeed(5);
+    meshes.emplace_back("noisy sphere, random ghosts",
+      Piece(meshes[7].second, [](const Centre&) { return true; },
+        [&random](const Centre&) { return random->GetNextValue() < 0.4; }));
   }
   const View views[] = {
     { "perspective, +z", { 0.3, 0.2, 5.0 }, false, false },
@@ -180,7 +222,27 @@ int TestToonCPUSilhouetteExtractor(int, char*[])
   for (const auto& mesh : meshes)
   {
     vtkPolyData* surface = mesh.second;
-    std::cout << mesh.first << ": " << surface->GetNumberOfPolys() << " polygons\n";
+    const vtkIdType ghosts = toontest::CountGhosts(surface);
+    std::cout << mesh.first << ": " << surface->GetNumberOfPolys() << " polygons, " << ghosts
+              << " ghosts\n";
+    // The rule's edges, and the reference's lines without the ghost array, which must lie on
+    // some of them: otherwise the mesh does not test the rule.
+    const std::set<std::pair<vtkIdType, vtkIdType>> ghostEdges = toontest::GhostOnlyEdges(surface);
+    vtkNew<vtkToonPolyDataSilhouetteExtractor> unghosted;
+    if (ghosts > 0)
+    {
+      unghosted->SetInputData(WithoutGhosts(surface));
+    }
+    auto onGhostEdges = [&ghostEdges](const std::set<Line>& lines)
+    {
+      int count = 0;
+      for (const Line& line : lines)
+      {
+        count += ghostEdges.count(std::make_pair(std::get<0>(line), std::get<1>(line))) ? 1 : 0;
+      }
+      return count;
+    };
+    int ghostLines = 0, unghostedGhostLines = 0;
     vtkNew<vtkToonCPUSilhouetteExtractor> fast;
     fast->SetInputData(surface);
     vtkNew<vtkToonPolyDataSilhouetteExtractor> reference;
@@ -209,9 +271,14 @@ int TestToonCPUSilhouetteExtractor(int, char*[])
         prop->RotateWXYZ(35.0, 0.3, 1.0, 0.2);
         prop->SetScale(1.3, 0.8, 1.1);
       }
-      for (vtkToonEdgeExtractor* extractor :
-        { static_cast<vtkToonEdgeExtractor*>(fast), static_cast<vtkToonEdgeExtractor*>(reference) })
+      for (vtkToonEdgeExtractor* extractor : { static_cast<vtkToonEdgeExtractor*>(fast),
+             static_cast<vtkToonEdgeExtractor*>(reference),
+             static_cast<vtkToonEdgeExtractor*>(unghosted) })
       {
+        if (extractor == unghosted.Get() && ghosts == 0)
+        {
+          continue;
+        }
         extractor->SetCamera(camera);
         extractor->SetProp3D(prop);
         extractor->Update();
@@ -224,7 +291,20 @@ int TestToonCPUSilhouetteExtractor(int, char*[])
 
       const std::set<Line> fastLines = LinesOf(fast->GetOutput(), true);
       const std::set<Line> referenceLines = LinesOf(reference->GetOutput(), true);
-      std::set<Line> fastSilhouettes, vtkSilhouettes = LinesOf(vtk->GetOutput(), false);
+      std::set<Line> fastSilhouettes, vtkSilhouettes;
+      for (const Line& line : LinesOf(vtk->GetOutput(), false))
+      {
+        // vtkPolyDataSilhouette knows no ghost cells: its lines less the rule's edges.
+        if (!ghostEdges.count(std::make_pair(std::get<0>(line), std::get<1>(line))))
+        {
+          vtkSilhouettes.insert(line);
+        }
+      }
+      ghostLines += onGhostEdges(fastLines) + onGhostEdges(referenceLines);
+      if (ghosts > 0)
+      {
+        unghostedGhostLines += onGhostEdges(LinesOf(unghosted->GetOutput(), true));
+      }
       for (const Line& line : fastLines)
       {
         if (std::get<2>(line) == vtkToonEdgeExtractor::SilhouetteEdge)
@@ -243,14 +323,24 @@ int TestToonCPUSilhouetteExtractor(int, char*[])
       ++compared;
       vtk->SetCamera(nullptr);
       vtk->SetProp3D(nullptr);
-      for (vtkToonEdgeExtractor* extractor :
-        { static_cast<vtkToonEdgeExtractor*>(fast), static_cast<vtkToonEdgeExtractor*>(reference) })
+      for (vtkToonEdgeExtractor* extractor : { static_cast<vtkToonEdgeExtractor*>(fast),
+             static_cast<vtkToonEdgeExtractor*>(reference),
+             static_cast<vtkToonEdgeExtractor*>(unghosted) })
       {
         extractor->SetCamera(nullptr);
         extractor->SetProp3D(nullptr);
       }
     }
-    if (mesh.first == "plane")
+    if (ghosts > 0)
+    {
+      std::cout << "  " << ghostEdges.size() << " edges of ghost polygons only; lines on them: "
+                << ghostLines << " (" << unghostedGhostLines << " without the ghost array)\n";
+      ok &= Check(ghostLines == 0 && unghostedGhostLines > 0,
+        mesh.first +
+          ": no line of either extractor on an edge of ghost polygons only, where the mesh "
+          "without its ghost array has lines");
+    }
+    if (mesh.first.rfind("plane", 0) == 0)
     {
       ok &= Check(silhouetteTotal == 0, "a flat plane has no silhouette edge in any view");
     }

@@ -9,7 +9,10 @@
 // - the GPU rule read from its arrays (one polygon faces the camera, the other does not, seen
 //   from the midpoint or along the projection) gives the CPU extractor's silhouette edges for
 //   perspective and parallel cameras, but for at most 0.5% (single-precision normals);
-// - it is made once per surface: a second update runs nothing.
+// - it is made once per surface: a second update runs nothing;
+// - on pieces with a layer of ghost cells (vtkGhostType) it follows vtkToonEdgeExtractor's
+//   ghost-cell rule: no segment on an edge whose polygons are all ghosts (the same polygons
+//   without their ghost array give segments there), and the CPU extractor's lines as above.
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -26,11 +29,13 @@
 #include "vtkToonCPUSilhouetteExtractor.h"
 #include "vtkToonEdgeExtractor.h"
 #include "vtkToonEdgeSegmentFilter.h"
+#include "vtkToonGhostTestMeshes.h"
 #include "vtkToonTopologySurfaceFilter.h"
 
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <set>
 #include <string>
@@ -220,6 +225,24 @@ int TestToonEdgeSegments(int, char*[])
   vtkNew<vtkTeapotSource> teapot;
   meshes.emplace_back("teapot", Topology(teapot));
   meshes.emplace_back("fin", Fin());
+  // Pieces with a ghost layer.
+  using toontest::Centre;
+  auto piece = [](vtkPolyData* surface, const std::function<bool(const Centre&)>& keep,
+                 const std::function<bool(const Centre&)>& ghost)
+  {
+    auto ghosted = toontest::WithGhosts(surface, keep, ghost);
+    vtkToonTopologySurfaceFilter::AddEdgeTable(ghosted);
+    return ghosted;
+  };
+  meshes.emplace_back("sphere piece with a ghost layer",
+    piece(meshes[0].second, [](const Centre& c) { return c[0] <= 0.45; },
+      [](const Centre& c) { return c[0] > 0.2; }));
+  meshes.emplace_back("teapot, ghost half",
+    piece(meshes[3].second, [](const Centre&) { return true; },
+      [](const Centre& c) { return c[0] > 0.0; }));
+  meshes.emplace_back("fin, one ghost wing",
+    piece(meshes[4].second, [](const Centre&) { return true; },
+      [](const Centre& c) { return c[1] > 0.1; }));
 
   const double positions[][3] = { { 0.3, 0.2, 5.0 }, { 1.3, -1.1, 0.9 }, { 2.0, 1.0, -3.0 } };
   bool ok = true;
@@ -235,6 +258,45 @@ int TestToonEdgeSegments(int, char*[])
       mesh.first +
         ": each segment is one edge on points of its own, unit normals, outward "
         "square to the edge");
+    if (toontest::CountGhosts(mesh.second) > 0)
+    {
+      // The rule's edges by their end points, and the segments on them with and without the
+      // ghost array.
+      std::set<Edge> ghostEdges;
+      for (const auto& edge : toontest::GhostOnlyEdges(mesh.second))
+      {
+        double a[3], b[3];
+        mesh.second->GetPoint(edge.first, a);
+        mesh.second->GetPoint(edge.second, b);
+        ghostEdges.insert(MakeEdge(a, b, 0));
+      }
+      auto onGhostEdges = [&ghostEdges](vtkPolyData* lines)
+      {
+        int count = 0;
+        for (vtkIdType s = 0; s < lines->GetNumberOfCells(); ++s)
+        {
+          double a[3], b[3];
+          lines->GetPoint(2 * s, a);
+          lines->GetPoint(2 * s + 1, b);
+          count += ghostEdges.count(MakeEdge(a, b, 0)) ? 1 : 0;
+        }
+        return count;
+      };
+      vtkNew<vtkPolyData> bare;
+      bare->SetPoints(mesh.second->GetPoints());
+      bare->SetPolys(mesh.second->GetPolys());
+      vtkNew<vtkToonEdgeSegmentFilter> unghosted;
+      unghosted->SetInputData(bare);
+      unghosted->Update();
+      const int on = onGhostEdges(segments);
+      const int onWithout = onGhostEdges(unghosted->GetOutput());
+      std::cout << "  " << ghostEdges.size() << " edges of ghost polygons only, " << on
+                << " segments on them (" << onWithout << " without the ghost array)\n";
+      ok &= Check(on == 0 && onWithout > 0,
+        mesh.first +
+          ": no segment on an edge of ghost polygons only, where the same polygons without "
+          "their ghost array have segments");
+    }
     vtkNew<vtkToonCPUSilhouetteExtractor> cpu;
     cpu->SetInputData(mesh.second);
     for (double angle : { 30.0, 60.0 })
