@@ -26,7 +26,6 @@
 #include "vtkToonOutlineActor.h"
 #include "vtkToonPropertyChecks.h"
 #include "vtkToonRenderView.h"
-#include "vtkToonPolyDataSilhouetteExtractor.h"
 #include "vtkToonSilhouetteActor.h"
 #include "vtkToonSurfaceFilter.h"
 
@@ -494,13 +493,6 @@ void vtkToonSurfaceRepresentation::UpdateOutline()
     return;
   }
   this->Outline->SetShadedActor(this->Actor);
-  // The silhouette's extractor must follow the ghost-cell rule of vtkToonEdgeExtractor.h (no
-  // line along a piece boundary under MPI); vtkToonCPUSilhouetteExtractor, the library's
-  // default, does not implement it yet, vtkToonPolyDataSilhouetteExtractor does.
-  if (auto* silhouette = vtkToonSilhouetteActor::SafeDownCast(this->Outline))
-  {
-    silhouette->SetEdgeExtractor(vtkSmartPointer<vtkToonPolyDataSilhouetteExtractor>::New());
-  }
   this->Outline->SetTopologyInputConnection(
     this->TopologyFilter->GetOutputPort(vtkToonSurfaceFilter::TopologySurfacePort));
   this->Outline->SetWidthMapping(this->WidthMapping);
