@@ -3,10 +3,12 @@
 set(classes
   vtkDistanceBinnedToonPainter
   vtkToonCPUSilhouetteExtractor
+  vtkToonCPUSilhouetteStrategy
   vtkToonDistanceMapping
   vtkToonDistanceReference
   vtkToonEdgeExtractor
   vtkToonGPUSilhouetteMapper
+  vtkToonGPUSilhouetteStrategy
   vtkToonHullActor
   vtkToonOutline
   vtkToonOutlineActor
@@ -14,6 +16,7 @@ set(classes
   vtkToonRenderEnvironment
   vtkToonScreenOutlinePass
   vtkToonSilhouetteActor
+  vtkToonSilhouetteStrategy
   vtkToonStrokeFilter)
 
 set(private_classes

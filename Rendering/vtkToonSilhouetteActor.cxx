@@ -4,228 +4,40 @@
 
 #include "vtkAlgorithmOutput.h"
 #include "vtkCamera.h"
-#include "vtkDataObject.h"
-#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
-#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
-#include "vtkToonCPUSilhouetteExtractor.h"
-#include "vtkToonEdgeSegmentFilter.h"
+#include "vtkToonCPUSilhouetteStrategy.h"
+#include "vtkToonEdgeExtractor.h"
 #include "vtkToonGPUSilhouetteMapper.h"
-#include "vtkToonSilhouetteLineSplitter.h"
-#include "vtkToonSilhouettePass.h"
+#include "vtkToonGPUSilhouetteStrategy.h"
 #include "vtkToonStrokeFilter.h"
-#include "vtkTrivialProducer.h"
-#include "vtkWeakPointer.h"
 
 #include <algorithm>
 #include <cctype>
 #include <initializer_list>
-#include <utility>
-#include <vector>
+#include <string>
 
 vtkStandardNewMacro(vtkToonSilhouetteActor);
 
-namespace
-{
-void ConfigureMappers(vtkPolyDataMapper* silhouetteMapper, vtkPolyDataMapper* edgeMapper)
-{
-  // What the shift reads, as vertex attributes of the silhouette lines.
-  const std::pair<const char*, const char*> attributes[] = {
-    { vtkToonSilhouettePass::GetOtherEndAttributeName(),
-      vtkToonSilhouetteLineSplitter::GetOtherEndArrayName() },
-    { vtkToonSilhouettePass::GetBeyondAttributeName(),
-      vtkToonSilhouetteLineSplitter::GetBeyondArrayName() },
-    { vtkToonSilhouettePass::GetOutwardAttributeName(),
-      vtkToonSilhouetteLineSplitter::GetOutwardArrayName() },
-  };
-  for (const auto& attribute : attributes)
-  {
-    silhouetteMapper->MapDataArrayToVertexAttribute(
-      attribute.first, attribute.second, vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
-  }
-  for (vtkPolyDataMapper* mapper : { silhouetteMapper, edgeMapper })
-  {
-    mapper->ScalarVisibilityOff();
-  }
-}
-
-bool SameMatrix(vtkMatrix4x4* a, vtkMatrix4x4* b)
-{
-  return std::equal(a->GetData(), a->GetData() + 16, b->GetData());
-}
-
-// What both kinds' line mappers get before each draw: the depth offset, and the property's
-// own width held at 1. The width reaches the lines' geometry shader as a uniform
-// (vtkToonSilhouettePass, vtkToonGPUSilhouetteMapper), so the mappers add no wide-line code of
-// their own; a width set on the property is put back once, at the cost of one rebuild.
-void SetLineDrawing(
-  vtkProperty* property, double lineOffset, std::initializer_list<vtkPolyDataMapper*> mappers)
-{
-  // Net offset: none from the slope, lineOffset units towards the camera, whatever the
-  // process-wide line offset is.
-  double globalFactor, globalUnits;
-  vtkMapper::GetResolveCoincidentTopologyLineOffsetParameters(globalFactor, globalUnits);
-  const double wantFactor = -globalFactor;
-  const double wantUnits = -globalUnits - lineOffset;
-  for (vtkPolyDataMapper* mapper : mappers)
-  {
-    double factor, units;
-    mapper->GetRelativeCoincidentTopologyLineOffsetParameters(factor, units);
-    if (factor != wantFactor || units != wantUnits)
-    {
-      mapper->SetRelativeCoincidentTopologyLineOffsetParameters(wantFactor, wantUnits);
-    }
-  }
-  if (property->GetLineWidth() != 1.0f)
-  {
-    property->SetLineWidth(1.0f);
-  }
-}
-}
-
 struct vtkToonSilhouetteActor::Internals
 {
-  // The view-dependent chain of one renderer: its extraction (a shallow copy of the
-  // extractor's output, taken when it ran for this renderer), its split and its two
-  // mappers with their buffers, and what the extraction was made from. Another renderer
-  // drawing in between touches none of it, so a renderer whose camera did not move runs
-  // nothing again.
-  struct View
-  {
-    vtkWeakPointer<vtkRenderer> Renderer;
-    vtkNew<vtkPolyData> Lines;
-    vtkNew<vtkTrivialProducer> LinesProducer;
-    vtkNew<vtkToonSilhouetteLineSplitter> Splitter;
-    // The silhouette lines, moved off the object by the pass.
-    vtkSmartPointer<vtkPolyDataMapper> SilhouetteMapper;
-    // Every other line, where the extractor put it.
-    vtkSmartPointer<vtkPolyDataMapper> EdgeMapper;
-
-    bool Extracted = false;
-    vtkToonEdgeExtractor* Extractor = nullptr; // compared only, never dereferenced
-    vtkMTimeType SettingsTime = 0;
-    vtkDataObject* Surface = nullptr; // compared only
-    vtkMTimeType SurfaceTime = 0;
-    vtkCamera* Camera = nullptr; // compared only
-    vtkMTimeType CameraTime = 0;
-    vtkActor* Shaded = nullptr; // compared only
-    vtkNew<vtkMatrix4x4> Matrix;
-    double MinimumStrokeLength = 0.0;
-    int Size[2] = { 0, 0 };
-  };
-
-  vtkSmartPointer<vtkToonEdgeExtractor> Extractor;
-  // The actor's own mapper and its partner, used by the first renderer's view.
-  vtkNew<vtkPolyDataMapper> SilhouetteMapper;
-  vtkNew<vtkPolyDataMapper> EdgeMapper;
-  vtkNew<vtkToonSilhouettePass> Pass;
-  // Drops the short strokes of the extractor's lines (MinimumStrokeLength above 0).
-  vtkNew<vtkToonStrokeFilter> Strokes;
-  std::vector<std::unique_ptr<View>> Views;
-  // The view of the last draw, for GetLines() and Render().
-  View* Current = nullptr;
-  // What GetLines() and GetSilhouetteLines() give before the first draw.
+  // The built-in strategies, attached for the actor's whole life; the CPU kind's first
+  // silhouette mapper is the actor's own mapper.
+  vtkNew<vtkToonCPUSilhouetteStrategy> CPU;
+  vtkNew<vtkToonGPUSilhouetteStrategy> GPU;
+  // The strategy that draws: one of the built-in ones, or one set from outside.
+  vtkSmartPointer<vtkToonSilhouetteStrategy> Current;
+  // What GetLines() and GetSilhouetteLines() give when the strategy keeps no lines.
   vtkNew<vtkPolyData> Empty;
-  // The GPU kind: every edge of the topology surface once, chosen in the vertex shader, one
-  // mapper (with its buffers) for every renderer of a window: the first window's is the
-  // actor's own, other windows (other OpenGL contexts) get one each.
-  vtkNew<vtkToonEdgeSegmentFilter> Segments;
-  vtkNew<vtkToonGPUSilhouetteMapper> GPUMapper;
-  struct GPUView
-  {
-    vtkWeakPointer<vtkRenderWindow> Window;
-    vtkSmartPointer<vtkToonGPUSilhouetteMapper> Mapper;
-  };
-  std::vector<GPUView> GPUViews;
-  // The GPU mapper of the last draw, for Render().
-  vtkToonGPUSilhouetteMapper* CurrentGPUMapper = nullptr;
 
-  vtkToonGPUSilhouetteMapper* GPUMapperFor(vtkRenderWindow* window)
+  bool IsBuiltIn(vtkToonSilhouetteStrategy* strategy) const
   {
-    // Windows that were deleted: VTK released their graphics resources already.
-    this->GPUViews.erase(std::remove_if(this->GPUViews.begin(),
-                           this->GPUViews.end(),
-                           [](const GPUView& view) { return !view.Window; }),
-      this->GPUViews.end());
-    for (const GPUView& view : this->GPUViews)
-    {
-      if (view.Window == window)
-      {
-        return view.Mapper;
-      }
-    }
-    const bool ownInUse = std::any_of(this->GPUViews.begin(),
-      this->GPUViews.end(),
-      [this](const GPUView& view) { return view.Mapper == this->GPUMapper.Get(); });
-    GPUView view;
-    view.Window = window;
-    view.Mapper = this->GPUMapper.Get();
-    if (ownInUse)
-    {
-      view.Mapper = vtkSmartPointer<vtkToonGPUSilhouetteMapper>::New();
-      view.Mapper->SetInputConnection(this->Segments->GetOutputPort());
-    }
-    this->GPUViews.push_back(view);
-    return view.Mapper;
-  }
-
-  View& ViewFor(vtkRenderer* renderer)
-  {
-    // Renderers that were deleted: VTK released their graphics resources already.
-    this->Views.erase(std::remove_if(this->Views.begin(),
-                        this->Views.end(),
-                        [this](const std::unique_ptr<View>& view)
-                        {
-                          if (view->Renderer)
-                          {
-                            return false;
-                          }
-                          if (this->Current == view.get())
-                          {
-                            this->Current = nullptr;
-                          }
-                          return true;
-                        }),
-      this->Views.end());
-    for (auto& view : this->Views)
-    {
-      if (view->Renderer == renderer)
-      {
-        return *view;
-      }
-    }
-    const bool ownInUse = std::any_of(this->Views.begin(),
-      this->Views.end(),
-      [this](const std::unique_ptr<View>& view)
-      { return view->SilhouetteMapper == this->SilhouetteMapper.Get(); });
-    this->Views.emplace_back(new View);
-    View& view = *this->Views.back();
-    view.Renderer = renderer;
-    if (ownInUse)
-    {
-      view.SilhouetteMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-      view.EdgeMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-      ConfigureMappers(view.SilhouetteMapper, view.EdgeMapper);
-    }
-    else
-    {
-      view.SilhouetteMapper = this->SilhouetteMapper.Get();
-      view.EdgeMapper = this->EdgeMapper.Get();
-    }
-    view.LinesProducer->SetOutput(view.Lines);
-    view.Splitter->SetInputConnection(
-      vtkToonSilhouetteLineSplitter::LinesPort, view.LinesProducer->GetOutputPort());
-    view.SilhouetteMapper->SetInputConnection(
-      view.Splitter->GetOutputPort(vtkToonSilhouetteLineSplitter::SilhouettePort));
-    view.EdgeMapper->SetInputConnection(
-      view.Splitter->GetOutputPort(vtkToonSilhouetteLineSplitter::OtherPort));
-    return view;
+    return strategy == this->CPU.Get() || strategy == this->GPU.Get();
   }
 };
 
@@ -234,12 +46,10 @@ vtkToonSilhouetteActor::vtkToonSilhouetteActor()
   : Internal(new Internals)
 {
   Internals& internal = *this->Internal;
-  internal.Extractor = vtkSmartPointer<vtkToonCPUSilhouetteExtractor>::New();
-  ConfigureMappers(internal.SilhouetteMapper, internal.EdgeMapper);
-  this->SetMapper(internal.SilhouetteMapper);
-  internal.Pass->Mapper = internal.SilhouetteMapper;
-  internal.Pass->InstallOn(this);
-  internal.GPUMapper->SetInputConnection(internal.Segments->GetOutputPort());
+  this->SetMapper(internal.CPU->GetSilhouetteMapper());
+  internal.CPU->AttachTo(this);
+  internal.GPU->AttachTo(this);
+  internal.Current = internal.CPU.Get();
 
   this->InitializeOutlineProperty();
   // Makes VTK apply the line mappers' coincident-topology offset (see the class notes).
@@ -250,13 +60,19 @@ vtkToonSilhouetteActor::vtkToonSilhouetteActor()
 //------------------------------------------------------------------------------
 vtkToonSilhouetteActor::~vtkToonSilhouetteActor()
 {
-  this->Internal->Pass->RemoveFrom(this);
+  Internals& internal = *this->Internal;
+  if (!internal.IsBuiltIn(internal.Current))
+  {
+    internal.Current->DetachFrom(this);
+  }
+  internal.GPU->DetachFrom(this);
+  internal.CPU->DetachFrom(this);
 }
 
 //------------------------------------------------------------------------------
 vtkToonEdgeExtractor* vtkToonSilhouetteActor::GetEdgeExtractor()
 {
-  return this->Internal->Extractor;
+  return this->Internal->CPU->GetEdgeExtractor();
 }
 
 //------------------------------------------------------------------------------
@@ -267,11 +83,66 @@ void vtkToonSilhouetteActor::SetEdgeExtractor(vtkToonEdgeExtractor* extractor)
     vtkErrorMacro("SetEdgeExtractor: a silhouette actor needs an extractor; nullptr refused.");
     return;
   }
-  if (extractor != this->Internal->Extractor)
+  if (extractor != this->GetEdgeExtractor())
   {
-    this->Internal->Extractor = extractor;
+    this->Internal->CPU->SetEdgeExtractor(extractor);
     this->Modified();
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSilhouetteActor::SetSilhouetteExtractor(int extractor)
+{
+  extractor = std::min(std::max(extractor, static_cast<int>(CPUExtractor)),
+    static_cast<int>(GPUExtractor));
+  Internals& internal = *this->Internal;
+  vtkToonSilhouetteStrategy* strategy = extractor == GPUExtractor
+    ? static_cast<vtkToonSilhouetteStrategy*>(internal.GPU.Get())
+    : static_cast<vtkToonSilhouetteStrategy*>(internal.CPU.Get());
+  if (this->SilhouetteExtractor != extractor || internal.Current != strategy)
+  {
+    this->SilhouetteExtractor = extractor;
+    this->SetSilhouetteStrategy(strategy);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSilhouetteActor::SetSilhouetteStrategy(vtkToonSilhouetteStrategy* strategy)
+{
+  if (!strategy)
+  {
+    vtkErrorMacro("SetSilhouetteStrategy: a silhouette actor needs a strategy; nullptr refused.");
+    return;
+  }
+  Internals& internal = *this->Internal;
+  if (strategy == internal.Current)
+  {
+    return;
+  }
+  // Built-in strategies stay attached; one from outside is attached while it is current.
+  if (!internal.IsBuiltIn(internal.Current))
+  {
+    internal.Current->DetachFrom(this);
+  }
+  if (!internal.IsBuiltIn(strategy))
+  {
+    strategy->AttachTo(this);
+  }
+  internal.Current = strategy;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+vtkToonSilhouetteStrategy* vtkToonSilhouetteActor::GetSilhouetteStrategy()
+{
+  return this->Internal->Current;
+}
+
+//------------------------------------------------------------------------------
+void vtkToonSilhouetteActor::RenderMapper(vtkRenderer* renderer, vtkMapper* mapper)
+{
+  this->Superclass::Render(renderer, mapper);
 }
 
 //------------------------------------------------------------------------------
@@ -321,32 +192,31 @@ int vtkToonSilhouetteActor::GetSilhouetteExtractorFromString(const char* name)
 //------------------------------------------------------------------------------
 vtkToonGPUSilhouetteMapper* vtkToonSilhouetteActor::GetGPUSilhouetteMapper()
 {
-  return this->Internal->GPUMapper;
+  return this->Internal->GPU->GetMapper();
 }
 
 //------------------------------------------------------------------------------
 vtkPolyData* vtkToonSilhouetteActor::GetLines()
 {
-  Internals& internal = *this->Internal;
-  return internal.Current ? internal.Current->Lines.Get() : internal.Empty.Get();
+  vtkPolyData* lines = this->Internal->Current->GetLines();
+  return lines ? lines : this->Internal->Empty.Get();
 }
 
 //------------------------------------------------------------------------------
 vtkPolyData* vtkToonSilhouetteActor::GetSilhouetteLines()
 {
-  Internals& internal = *this->Internal;
-  return internal.Current
-    ? internal.Current->Splitter->GetOutput(vtkToonSilhouetteLineSplitter::SilhouettePort)
-    : internal.Empty.Get();
+  vtkPolyData* lines = this->Internal->Current->GetSilhouetteLines();
+  return lines ? lines : this->Internal->Empty.Get();
 }
 
 //------------------------------------------------------------------------------
 int vtkToonSilhouetteActor::GetShaderBuildCount() const
 {
-  int builds = this->Internal->Pass->GetShaderBuildCount();
-  for (const auto& view : this->Internal->GPUViews)
+  const Internals& internal = *this->Internal;
+  int builds = internal.CPU->GetShaderBuildCount() + internal.GPU->GetShaderBuildCount();
+  if (!internal.IsBuiltIn(internal.Current))
   {
-    builds += view.Mapper->GetShaderBuildCount();
+    builds += internal.Current->GetShaderBuildCount();
   }
   return builds;
 }
@@ -354,30 +224,12 @@ int vtkToonSilhouetteActor::GetShaderBuildCount() const
 //------------------------------------------------------------------------------
 void vtkToonSilhouetteActor::Render(vtkRenderer* renderer, vtkMapper* mapper)
 {
-  if (this->SilhouetteExtractor == GPUExtractor && mapper == this->GetMapper() &&
-    this->Internal->CurrentGPUMapper)
-  {
-    // This window's buffers exist in its own context only. VTK's OSMesa window (9.1, without
-    // scripts/patches/vtk-9.1-osmesa-push-context.patch) leaves another window's context
-    // current after releasing that window's resources in the middle of this frame; drawing
-    // these buffers there crashes inside Mesa.
-    vtkRenderWindow* window = renderer->GetRenderWindow();
-    if (window && !window->IsCurrent())
-    {
-      window->MakeCurrent();
-    }
-    this->Superclass::Render(renderer, this->Internal->CurrentGPUMapper);
-    return;
-  }
-  Internals::View* view = this->Internal->Current;
-  if (mapper != this->GetMapper() || !view || view->Renderer != renderer)
+  if (mapper != this->GetMapper())
   {
     this->Superclass::Render(renderer, mapper);
     return;
   }
-  // This renderer's own mappers, in place of the actor's.
-  this->Superclass::Render(renderer, view->SilhouetteMapper);
-  this->Superclass::Render(renderer, view->EdgeMapper);
+  this->Internal->Current->Render(this, renderer);
 }
 
 //------------------------------------------------------------------------------
@@ -385,141 +237,33 @@ void vtkToonSilhouetteActor::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Superclass::ReleaseGraphicsResources(window);
   Internals& internal = *this->Internal;
-  internal.EdgeMapper->ReleaseGraphicsResources(window);
-  for (const auto& view : internal.GPUViews)
+  internal.CPU->ReleaseGraphicsResources(window);
+  internal.GPU->ReleaseGraphicsResources(window);
+  if (!internal.IsBuiltIn(internal.Current))
   {
-    if (!view.Window || !window || view.Window == window)
-    {
-      view.Mapper->ReleaseGraphicsResources(window);
-    }
-  }
-  // Only the views drawn in that window (or whose renderer is gone): removing one renderer
-  // must not make the others upload and build everything again.
-  for (auto& view : internal.Views)
-  {
-    vtkRenderer* renderer = view->Renderer;
-    if (!renderer || !window || renderer->GetRenderWindow() == window)
-    {
-      view->SilhouetteMapper->ReleaseGraphicsResources(window);
-      view->EdgeMapper->ReleaseGraphicsResources(window);
-    }
+    internal.Current->ReleaseGraphicsResources(window);
   }
 }
 
 //------------------------------------------------------------------------------
 bool vtkToonSilhouetteActor::PrepareDraw(vtkRenderer* renderer, vtkCamera* camera, double width)
 {
-  Internals& internal = *this->Internal;
   int size[2], origin[2];
   renderer->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
   if (size[0] <= 0 || size[1] <= 0)
   {
     return false;
   }
-  if (this->SilhouetteExtractor == GPUExtractor)
-  {
-    return this->PrepareGPUDraw(renderer, width, size);
-  }
-  // The topology surface, brought up to date: part of what this view's lines depend on.
-  vtkAlgorithmOutput* topology = this->GetTopologyPort();
-  vtkAlgorithm* topologyProducer = topology->GetProducer();
-  topologyProducer->Update(topology->GetIndex());
-  vtkDataObject* surface = topologyProducer->GetOutputDataObject(topology->GetIndex());
-  if (!surface)
-  {
-    return false;
-  }
-  vtkActor* shaded = this->GetShadedActor();
-  vtkToonEdgeExtractor* extractor = internal.Extractor;
-  extractor->SetInputConnection(topology);
-
-  // Extract again for this renderer only when something its lines depend on changed since
-  // its last extraction; other renderers' draws in between do not count.
-  Internals::View& view = internal.ViewFor(renderer);
-  const bool strokes = this->MinimumStrokeLength > 0.0;
-  bool stale = !view.Extracted || view.Extractor != extractor ||
-    view.SettingsTime != extractor->GetSettingsMTime() || view.Surface != surface ||
-    view.SurfaceTime != surface->GetMTime() ||
-    view.MinimumStrokeLength != this->MinimumStrokeLength;
-  if (strokes)
-  {
-    stale = stale || view.Size[0] != size[0] || view.Size[1] != size[1];
-  }
-  if (extractor->GetSilhouettes() || strokes)
-  {
-    stale = stale || view.Camera != camera || view.CameraTime != camera->GetMTime() ||
-      view.Shaded != shaded || !SameMatrix(shaded->GetMatrix(), view.Matrix);
-  }
-  if (stale)
-  {
-    extractor->SetCamera(camera);
-    extractor->SetProp3D(shaded);
-    extractor->Update();
-    vtkPolyData* lines = extractor->GetOutput();
-    if (strokes)
-    {
-      vtkToonStrokeFilter* filter = internal.Strokes;
-      filter->SetInputData(lines);
-      filter->SetCamera(camera);
-      filter->SetProp3D(shaded);
-      filter->SetViewportSize(size);
-      filter->SetMinimumLength(this->MinimumStrokeLength);
-      filter->Modified();
-      filter->Update();
-      lines = filter->GetOutput();
-    }
-    view.Lines->ShallowCopy(lines);
-    view.Lines->Modified();
-    view.Extracted = true;
-    view.Extractor = extractor;
-    view.SettingsTime = extractor->GetSettingsMTime();
-    view.Surface = surface;
-    view.SurfaceTime = surface->GetMTime();
-    view.Camera = camera;
-    view.CameraTime = camera->GetMTime();
-    view.Shaded = shaded;
-    view.Matrix->DeepCopy(shaded->GetMatrix());
-    view.MinimumStrokeLength = this->MinimumStrokeLength;
-    view.Size[0] = size[0];
-    view.Size[1] = size[1];
-  }
-  view.Splitter->SetInputConnection(vtkToonSilhouetteLineSplitter::SurfacePort, topology);
-  internal.Current = &view;
-  internal.Pass->Mapper = view.SilhouetteMapper;
-  internal.Pass->Width = static_cast<float>(width);
-  internal.Pass->Viewport[0] = static_cast<float>(size[0]);
-  internal.Pass->Viewport[1] = static_cast<float>(size[1]);
-
-  SetLineDrawing(this->GetProperty(),
-    this->CoincidentLineOffset,
-    { view.SilhouetteMapper.Get(), view.EdgeMapper.Get() });
-  return true;
-}
-
-//------------------------------------------------------------------------------
-bool vtkToonSilhouetteActor::PrepareGPUDraw(vtkRenderer* renderer, double width, const int size[2])
-{
-  Internals& internal = *this->Internal;
-  // Nothing here runs a pipeline or touches the edges: the mapper's own update finds the
-  // segments current unless the topology surface changed.
-  internal.Current = nullptr;
-  internal.Segments->SetInputConnection(this->GetTopologyPort());
-  vtkToonEdgeExtractor* extractor = internal.Extractor;
-  vtkToonGPUSilhouetteMapper* mapper = internal.GPUMapperFor(renderer->GetRenderWindow());
-  internal.CurrentGPUMapper = mapper;
-  mapper->SetEdgeKinds(
-    extractor->GetSilhouettes(), extractor->GetCreases(), extractor->GetBorders());
-  mapper->SetFeatureAngle(extractor->GetFeatureAngle());
-  mapper->SetLineWidthAndViewport(static_cast<float>(width), size);
-  SetLineDrawing(this->GetProperty(), this->CoincidentLineOffset, { mapper });
-  return true;
+  return this->Internal->Current->Prepare(
+    this, renderer, camera, this->GetTopologyPort(), width, size);
 }
 
 //------------------------------------------------------------------------------
 void vtkToonSilhouetteActor::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "EdgeExtractor: " << this->Internal->Extractor->GetClassName() << "\n";
+  os << indent << "EdgeExtractor: " << this->GetEdgeExtractor()->GetClassName() << "\n";
+  os << indent << "SilhouetteStrategy: " << this->Internal->Current->GetClassName() << "\n";
   os << indent
      << "SilhouetteExtractor: " << GetSilhouetteExtractorAsString(this->SilhouetteExtractor)
      << "\n";

@@ -5,7 +5,13 @@
  * @brief   Outline actor that draws the silhouette, crease and border edges of its shaded actor
  *          as lines, as wide as its camera distance asks.
  *
- * Before each draw it hands its edge extractor (GetEdgeExtractor(), by default a
+ * How the lines are found and drawn is the actor's strategy (vtkToonSilhouetteStrategy): before
+ * each draw the actor hands it the topology surface, the renderer, its active camera and the
+ * line width, and the strategy draws. Two are built in, chosen with SetSilhouetteExtractor():
+ * the CPU kind (vtkToonCPUSilhouetteStrategy, the default, described here) and the GPU kind
+ * (vtkToonGPUSilhouetteStrategy); SetSilhouetteStrategy() plugs in any other.
+ *
+ * The CPU kind hands its edge extractor (GetEdgeExtractor(), by default a
  * vtkToonCPUSilhouetteExtractor) the topology surface, the active camera of the
  * renderer it is drawn in and the shaded actor, and draws the lines the extractor returns.
  * Only the extraction runs again when the camera moves; the topology stages do not. Each
@@ -74,6 +80,7 @@
 class vtkPolyData;
 class vtkToonEdgeExtractor;
 class vtkToonGPUSilhouetteMapper;
+class vtkToonSilhouetteStrategy;
 
 class TOONVTKRENDERINGTOON_EXPORT vtkToonSilhouetteActor : public vtkToonOutlineActor
 {
@@ -88,8 +95,9 @@ public:
 
   ///@{
   /**
-   * The stage that extracts the edges. Default: a vtkToonCPUSilhouetteExtractor.
-   * nullptr is refused with an error.
+   * The stage that extracts the edges: the CPU kind's (vtkToonCPUSilhouetteStrategy), whose
+   * Silhouettes, Creases, Borders and FeatureAngle the GPU kind reads too. Default: a
+   * vtkToonCPUSilhouetteExtractor. nullptr is refused with an error.
    */
   vtkToonEdgeExtractor* GetEdgeExtractor();
   void SetEdgeExtractor(vtkToonEdgeExtractor* extractor);
@@ -114,9 +122,10 @@ public:
    * upload of its own). The GPU kind draws the same lines, with the
    * same width, shift, depth offset and colour, but GetLines() and GetSilhouetteLines() stay
    * empty, since the host never knows which edges were drawn. Clamped to [CPUExtractor,
-   * GPUExtractor].
+   * GPUExtractor]. Setting it makes that kind's built-in strategy the current one, in place
+   * of one set with SetSilhouetteStrategy().
    */
-  vtkSetClampMacro(SilhouetteExtractor, int, CPUExtractor, GPUExtractor);
+  void SetSilhouetteExtractor(int extractor);
   vtkGetMacro(SilhouetteExtractor, int);
   void SetSilhouetteExtractorToCPU() { this->SetSilhouetteExtractor(CPUExtractor); }
   void SetSilhouetteExtractorToGPU() { this->SetSilhouetteExtractor(GPUExtractor); }
@@ -132,6 +141,24 @@ public:
   /// The GPU kind's mapper of the first window it is drawn in, for its counters (uploads,
   /// shader builds); it is the actor's own, do not reconnect it.
   vtkToonGPUSilhouetteMapper* GetGPUSilhouetteMapper();
+
+  ///@{
+  /**
+   * The strategy that draws the lines (see vtkToonSilhouetteStrategy for what it is asked).
+   * Default: the CPU kind's built-in vtkToonCPUSilhouetteStrategy; SetSilhouetteExtractor()
+   * picks a built-in one. Setting another plugs it in: it gets AttachTo() now and DetachFrom()
+   * when it is replaced or the actor is deleted; the extractor, GetSilhouetteExtractor() and
+   * the built-in strategies are kept. nullptr is refused with an error.
+   */
+  void SetSilhouetteStrategy(vtkToonSilhouetteStrategy* strategy);
+  vtkToonSilhouetteStrategy* GetSilhouetteStrategy();
+  ///@}
+
+  /**
+   * For strategies: draws this actor (its property and matrix) with `mapper` in `renderer`, as
+   * vtkActor::Render() does.
+   */
+  void RenderMapper(vtkRenderer* renderer, vtkMapper* mapper);
 
   ///@{
   /**
@@ -159,7 +186,8 @@ public:
   /**
    * The lines of the last draw (in the renderer drawn last), as the extractor made them, less
    * the strokes shorter than MinimumStrokeLength (see vtkToonEdgeExtractor for the cell array
-   * that tells each line's kind). Empty before the first draw, and with the GPU extractor.
+   * that tells each line's kind): the current strategy's GetLines(). Empty before the first
+   * draw, and with the GPU extractor or a strategy that keeps none.
    */
   vtkPolyData* GetLines();
 
@@ -174,14 +202,15 @@ public:
    * How many times the silhouette lines' mappers (one per renderer) built shader source with
    * the shift, and the other lines' mappers with the quads: at the first draw of each in each
    * renderer and when the property changes (the colour), never for a camera move or a new
-   * width. With the GPU extractor, its mapper's builds are counted too.
+   * width. The GPU kind's mappers' builds are counted too, and those of a strategy set with
+   * SetSilhouetteStrategy() while it is the current one.
    */
   int GetShaderBuildCount() const;
 
   ///@{
   /**
-   * Draws the two line mappers of the renderer's chain (the first renderer's silhouette
-   * mapper is the actor's mapper), and releases those of every renderer.
+   * Render() with the actor's own mapper (the CPU kind's first silhouette mapper) hands the
+   * draw to the current strategy; ReleaseGraphicsResources() releases every strategy's.
    */
   void Render(vtkRenderer* renderer, vtkMapper* mapper) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
@@ -200,9 +229,6 @@ protected:
 private:
   vtkToonSilhouetteActor(const vtkToonSilhouetteActor&) = delete;
   void operator=(const vtkToonSilhouetteActor&) = delete;
-
-  // PrepareDraw() of the GPU kind.
-  bool PrepareGPUDraw(vtkRenderer* renderer, double width, const int size[2]);
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

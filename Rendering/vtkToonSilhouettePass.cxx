@@ -91,7 +91,7 @@ bool vtkToonSilhouettePass::PreReplaceShaderValues(std::string& vertexShader,
   vtkProp*)
 {
   const bool silhouette = mapper == this->Mapper;
-  if (!mapper ||
+  if (!mapper || !this->LineMappers.count(mapper) ||
     !ReplaceLineShaders(vertexShader, geometryShader, fragmentShader, !silhouette, silhouette))
   {
     return true;
@@ -107,11 +107,11 @@ bool vtkToonSilhouettePass::PreReplaceShaderValues(std::string& vertexShader,
 
 //------------------------------------------------------------------------------
 bool vtkToonSilhouettePass::SetShaderParameters(vtkShaderProgram* program,
-  vtkAbstractMapper*,
+  vtkAbstractMapper* mapper,
   vtkProp*,
   vtkOpenGLVertexArrayObject*)
 {
-  if (program && program->IsUniformUsed(WidthUniform))
+  if (program && this->LineMappers.count(mapper) && program->IsUniformUsed(WidthUniform))
   {
     program->SetUniformf(WidthUniform, this->Width);
     program->SetUniform2f(ViewportUniform, this->Viewport);

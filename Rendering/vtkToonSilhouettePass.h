@@ -7,7 +7,10 @@
  *          object by half that width.
  *
  * Like vtkToonHullPass, a vtkToonPropShaderPass that sits on its actor's
- * vtkOpenGLRenderPass::RenderPasses() key. The actor draws two mappers, and both get:
+ * vtkOpenGLRenderPass::RenderPasses() key. It edits only the mappers in LineMappers (the CPU
+ * kind's, vtkToonCPUSilhouetteStrategy), leaving any other mapper drawn through the actor (the
+ * GPU kind's, another strategy's) as it is. The CPU kind draws two mappers per renderer, and
+ * both get:
  * - a geometry shader of ToonVTK's own (glsl/vtkToonLineGS.glsl, in place of any VTK would
  *   use) that makes each segment a quad of exactly the width on screen, whatever its
  *   direction, with square caps of half the width at both ends for lines that are not
@@ -26,6 +29,8 @@
 #define vtkToonSilhouettePass_h
 
 #include "vtkToonPropShaderPass.h"
+
+#include <set> // For std::set
 
 class vtkToonSilhouettePass : public vtkToonPropShaderPass
 {
@@ -68,8 +73,11 @@ public:
     vtkProp* prop,
     vtkOpenGLVertexArrayObject* vao = nullptr) override;
 
-  /// The mapper whose lines are moved; not owned (the actor owns both).
+  /// The mapper whose lines are moved; not owned (the strategy owns it).
   vtkAbstractMapper* Mapper = nullptr;
+
+  /// The mappers whose shaders the pass edits and whose uniforms it sets; not owned.
+  std::set<vtkAbstractMapper*> LineMappers;
 
   /// The values of the next draw's uniforms, set by the actor before each draw.
   float Width = 0.0f;
