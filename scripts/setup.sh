@@ -15,6 +15,7 @@ packages="
   libcli11-dev
   ffmpeg
   python3-matplotlib
+  valgrind
   xvfb
   xauth
   libgl1-mesa-dri

@@ -33,3 +33,17 @@ target_link_libraries(BenchmarkToonSilhouette
     VTK::RenderingOpenGL2)
 vtk_module_autoinit(TARGETS BenchmarkToonSilhouette
   MODULES ToonVTK::RenderingToon VTK::RenderingOpenGL2)
+
+# toon-actor-frames: frames of many small actors for instruction counts (callgrind), the
+# per-actor host cost of each rendering kind; scripts/count-actor-frames.sh runs it.
+add_executable(toon-actor-frames ToonActorFrames.cxx)
+target_link_libraries(toon-actor-frames
+  PRIVATE
+    ToonVTK::FiltersToon
+    ToonVTK::RenderingToon
+    VTK::CommonCore
+    VTK::FiltersSources
+    VTK::RenderingCore
+    VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS toon-actor-frames
+  MODULES ToonVTK::RenderingToon VTK::RenderingOpenGL2)
