@@ -84,6 +84,12 @@ struct Scene
     const double* b = this->Actor->GetBounds();
     toontest::LookDownZ(this->Renderer, 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]),
       0.5 * (b[4] + b[5]) + distance);
+    return this->Levels();
+  }
+
+  /// Renders from the camera as it is, counts levels.
+  int Levels()
+  {
     const toontest::Image image = toontest::Capture(this->Window);
     const toontest::RGB white = { 255, 255, 255 };
     return static_cast<int>(
@@ -136,6 +142,22 @@ int TestToonShaderDistance(int, char*[])
   ok &= Agree(scene, painter, 4.3, 6, "log 2..20"); // 6.01
   ok &= Agree(scene, painter, 9.0, 4, "log 2..20"); // 4.08
   ok &= Agree(scene, painter, 13.0, 3, "log 2..20"); // 3.12
+
+  // The draws keep the reference point from frame to frame while nothing it is computed from
+  // changes; moved data is measured to its new centre in the next frame.
+  mapping->SetModeToInverseDistance();
+  mapping->SetK(30.0);
+  ok &= Agree(scene, painter, 4.3, 7, "K/d, K = 30, before the sphere moves");
+  auto* source = vtkSphereSource::SafeDownCast(scene.Actor->GetMapper()->GetInputAlgorithm());
+  source->SetCenter(0.0, 0.0, -5.0); // 9.3 from the camera, which stays: 3.2 bands
+  scene.Renderer->ResetCameraClippingRange();
+  const int movedLevels = scene.Levels();
+  const double movedBands = painter->GetBandCount(scene.Actor, scene.Renderer);
+  std::cout << "sphere moved 5 away: " << movedLevels << " levels, band count " << movedBands
+            << ", expected 3\n";
+  ok &= toontest::Check(movedLevels == 3 && movedBands == 3,
+    "the shader measures to the moved sphere's centre, as GetBandCount() does");
+  source->SetCenter(0.0, 0.0, 0.0);
 
   // Scene-size units: K = 15 scene sizes of 2 world units is K = 30 world units.
   mapping->SetModeToInverseDistance();
