@@ -59,6 +59,25 @@ struct SmoothLines
   std::vector<glm::dvec3> Outwards;
 };
 
+// Loops over fewer items than this run in the calling thread. On small surfaces (toon-bench's
+// actors of 1,000 triangles, drawn by the thousand) handing a loop to vtkSMPTools's threads
+// cost more than the loop: counted with scripts/count-actor-frames.sh (callgrind).
+constexpr vtkIdType SerialBelow = 16384;
+
+template <typename Body>
+void ParallelFor(vtkIdType first, vtkIdType last, Body&& body)
+{
+  if (last - first < SerialBelow)
+  {
+    if (last > first)
+    {
+      body(first, last);
+    }
+    return;
+  }
+  vtkSMPTools::For(first, last, body);
+}
+
 struct Candidate
 {
   glm::dvec3 Middle;
@@ -73,7 +92,7 @@ void ForEachPolygon(vtkCellArray* polys, Visit&& visit)
   const vtkIdType count = polys->GetNumberOfCells();
   auto run = [&](auto* offsets, auto* connectivity)
   {
-    vtkSMPTools::For(0, count,
+    ParallelFor(0, count,
       [&](vtkIdType begin, vtkIdType end)
       {
         std::vector<vtkIdType> ids;
@@ -300,7 +319,7 @@ void vtkToonCPUSilhouetteExtractor::Internals::BuildSmooth(vtkPolyData* input)
   vtkDataArray* normals = input->GetPointData()->GetNormals();
   const bool given = normals && normals->GetNumberOfComponents() == 3 &&
     normals->GetNumberOfTuples() == pointCount;
-  vtkSMPTools::For(0, pointCount,
+  ParallelFor(0, pointCount,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType p = begin; p < end; ++p)
@@ -323,7 +342,7 @@ void vtkToonCPUSilhouetteExtractor::Internals::BuildSmooth(vtkPolyData* input)
   this->CornerEdges.resize(corners);
   auto copy = [this, faces, corners](auto* offsets, auto* connectivity)
   {
-    vtkSMPTools::For(0, corners,
+    ParallelFor(0, corners,
       [&](vtkIdType begin, vtkIdType end)
       {
         std::copy(connectivity + begin, connectivity + end, this->PolygonPoints.begin() + begin);
@@ -349,7 +368,7 @@ void vtkToonCPUSilhouetteExtractor::Internals::BuildSmooth(vtkPolyData* input)
       }
     }
   }
-  vtkSMPTools::For(0, pointCount,
+  ParallelFor(0, pointCount,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType p = begin; p < end; ++p)
@@ -372,7 +391,7 @@ void vtkToonCPUSilhouetteExtractor::Internals::BuildSmooth(vtkPolyData* input)
   {
     runs[p + 1] += runs[p];
   }
-  vtkSMPTools::For(0, faces,
+  ParallelFor(0, faces,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType f = begin; f < end; ++f)
@@ -438,7 +457,7 @@ void vtkToonCPUSilhouetteExtractor::Internals::ExtractSmooth(const glm::dvec3& o
   }
   // n . v at every point, v from the point to the eye (or against the view direction).
   this->PointFacing.resize(pointCount);
-  vtkSMPTools::For(0, pointCount,
+  ParallelFor(0, pointCount,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType p = begin; p < end; ++p)
@@ -452,7 +471,7 @@ void vtkToonCPUSilhouetteExtractor::Internals::ExtractSmooth(const glm::dvec3& o
   {
     found.clear();
   }
-  vtkSMPTools::For(0, faces,
+  ParallelFor(0, faces,
     [&](vtkIdType begin, vtkIdType end)
     {
       std::vector<vtkIdType>& found = this->FoundPolygons.Local();
@@ -779,7 +798,7 @@ void vtkToonCPUSilhouetteExtractor::Internals::ExtractEdges(const glm::dvec3& or
   {
     this->Facing.resize(this->Normals.size());
     double* facing = this->Facing.data();
-    vtkSMPTools::For(0, static_cast<vtkIdType>(this->Normals.size()),
+    ParallelFor(0, static_cast<vtkIdType>(this->Normals.size()),
       [&](vtkIdType begin, vtkIdType end)
       {
         for (vtkIdType f = begin; f < end; ++f)
@@ -793,7 +812,7 @@ void vtkToonCPUSilhouetteExtractor::Internals::ExtractEdges(const glm::dvec3& or
   {
     found.clear();
   }
-  vtkSMPTools::For(0, static_cast<vtkIdType>(this->Candidates.size()),
+  ParallelFor(0, static_cast<vtkIdType>(this->Candidates.size()),
     [&](vtkIdType begin, vtkIdType end)
     {
       std::vector<vtkIdType>& found = this->Found.Local();
