@@ -24,7 +24,7 @@
 
 #include <algorithm>
 #include <array>
-#include <unordered_map>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -52,32 +52,22 @@ EdgeUse MakeUse(vtkIdType a, vtkIdType b, vtkIdType polygon)
   return a < b ? EdgeUse{ a, b, polygon } : EdgeUse{ b, a, polygon };
 }
 
-// A silhouette point: up to two silhouette lines meet there.
-struct Joint
+// The silhouette lines meeting at each point: every segment end as (point, the segment's
+// other end), sorted. The point beyond `here` seen from `from` is the other neighbour where
+// exactly two lines meet, -1 otherwise.
+using Ends = std::vector<std::pair<vtkIdType, vtkIdType>>;
+
+vtkIdType Beyond(const Ends& ends, vtkIdType here, vtkIdType from)
 {
-  vtkIdType Neighbours[2] = { -1, -1 };
-  int Count = 0;
-
-  void Add(vtkIdType neighbour)
+  const auto first = std::lower_bound(
+    ends.begin(), ends.end(), std::make_pair(here, std::numeric_limits<vtkIdType>::lowest()));
+  if (ends.end() - first < 2 || first[0].first != here || first[1].first != here ||
+    (ends.end() - first > 2 && first[2].first == here))
   {
-    if (this->Count < 2)
-    {
-      this->Neighbours[this->Count] = neighbour;
-    }
-    ++this->Count;
+    return -1;
   }
-
-  // The point beyond this one seen from `from`: the other neighbour where exactly two
-  // lines meet, -1 otherwise.
-  vtkIdType Beyond(vtkIdType from) const
-  {
-    if (this->Count != 2)
-    {
-      return -1;
-    }
-    return this->Neighbours[0] == from ? this->Neighbours[1] : this->Neighbours[0];
-  }
-};
+  return first[0].second == from ? first[1].second : first[0].second;
+}
 }
 
 struct vtkToonSilhouetteLineSplitter::Internals
@@ -89,6 +79,20 @@ struct vtkToonSilhouetteLineSplitter::Internals
   vtkSmartPointer<vtkStaticPointLocator> Locator;
   vtkPolyData* TableInput = nullptr;
   vtkTimeStamp TableTime;
+  // Per run, kept to reuse their memory: a split runs every frame the camera moves.
+  std::vector<std::pair<vtkIdType, vtkIdType>> Segments;
+  std::vector<vtkIdType> SegmentEdges; // the table edge of each segment (useTable)
+  std::vector<vtkIdType> SegmentCells; // the line of each segment
+  Ends Joints;
+  // The silhouette output's points and point arrays, refilled by every run. Kept from frame
+  // to frame, they keep their vertex buffers: VTK's buffer cache (9.1) is keyed by data
+  // array and finds a released buffer by a search through all of them, so new arrays every
+  // frame cost a search of every actor's buffers for every actor (counted with
+  // scripts/count-actor-frames.sh).
+  vtkNew<vtkPoints> Points;
+  vtkNew<vtkFloatArray> OtherEnds;
+  vtkNew<vtkFloatArray> Beyonds;
+  vtkNew<vtkFloatArray> Outwards;
 };
 
 //------------------------------------------------------------------------------
@@ -223,10 +227,14 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
   vtkDataArray* kinds =
     lines->GetCellData()->GetArray(vtkToonEdgeExtractor::GetEdgeKindArrayName());
   vtkNew<vtkCellArray> otherCells;
-  std::vector<std::pair<vtkIdType, vtkIdType>> segments;
-  std::vector<vtkIdType> segmentEdges; // the table edge of each segment (useTable)
-  std::vector<vtkIdType> segmentCells; // the line of each segment
-  std::unordered_map<vtkIdType, Joint> joints;
+  std::vector<std::pair<vtkIdType, vtkIdType>>& segments = internal.Segments;
+  std::vector<vtkIdType>& segmentEdges = internal.SegmentEdges;
+  std::vector<vtkIdType>& segmentCells = internal.SegmentCells;
+  Ends& joints = internal.Joints;
+  segments.clear();
+  segmentEdges.clear();
+  segmentCells.clear();
+  joints.clear();
   auto iterator = vtk::TakeSmartPointer(cells->NewIterator());
   vtkIdType cell = 0;
   for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal();
@@ -249,8 +257,8 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
         segments.emplace_back(pts[i - 1], pts[i]);
         segmentEdges.push_back(useTable && npts == 2 ? lineEdgeIds->GetValue(cell) : -1);
         segmentCells.push_back(cell);
-        joints[pts[i - 1]].Add(pts[i]);
-        joints[pts[i]].Add(pts[i - 1]);
+        joints.emplace_back(pts[i - 1], pts[i]);
+        joints.emplace_back(pts[i], pts[i - 1]);
       }
     }
   }
@@ -263,6 +271,7 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
   {
     return 1;
   }
+  std::sort(joints.begin(), joints.end());
 
   // The surface point of a line point: the same id, or the nearest point.
   vtkPoints* surfacePoints = surface->GetPoints();
@@ -364,16 +373,16 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
   };
 
   const vtkIdType n = 2 * static_cast<vtkIdType>(segments.size());
-  vtkNew<vtkPoints> own;
+  vtkPoints* own = internal.Points;
   own->SetDataType(points->GetDataType());
   own->SetNumberOfPoints(n);
-  vtkNew<vtkFloatArray> otherEnds;
+  vtkFloatArray* otherEnds = internal.OtherEnds;
   otherEnds->SetName(GetOtherEndArrayName());
-  vtkNew<vtkFloatArray> beyonds;
+  vtkFloatArray* beyonds = internal.Beyonds;
   beyonds->SetName(GetBeyondArrayName());
-  vtkNew<vtkFloatArray> outwards;
+  vtkFloatArray* outwards = internal.Outwards;
   outwards->SetName(GetOutwardArrayName());
-  for (vtkFloatArray* array : { otherEnds.Get(), beyonds.Get(), outwards.Get() })
+  for (vtkFloatArray* array : { otherEnds, beyonds, outwards })
   {
     array->SetNumberOfComponents(3);
     array->SetNumberOfTuples(n);
@@ -399,7 +408,7 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
     {
       const vtkIdType here = ends[e];
       const vtkIdType other = ends[1 - e];
-      const vtkIdType beyond = joints[here].Beyond(other);
+      const vtkIdType beyond = Beyond(joints, here, other);
       double p[3], q[3], r[3];
       points->GetPoint(here, p);
       points->GetPoint(other, q);
@@ -415,10 +424,13 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
     silhouetteCells->InsertNextCell(2, ids);
     next += 2;
   }
+  own->GetData()->Modified();
+  own->Modified();
   silhouettes->SetPoints(own);
   silhouettes->SetLines(silhouetteCells);
-  for (vtkFloatArray* array : { otherEnds.Get(), beyonds.Get(), outwards.Get() })
+  for (vtkFloatArray* array : { otherEnds, beyonds, outwards })
   {
+    array->Modified();
     silhouettes->GetPointData()->AddArray(array);
   }
   return 1;
