@@ -375,9 +375,14 @@ void vtkToonSilhouetteActor::Render(vtkRenderer* renderer, vtkMapper* mapper)
     this->Superclass::Render(renderer, mapper);
     return;
   }
-  // This renderer's own mappers, in place of the actor's.
+  // This renderer's own mappers, in place of the actor's. Drawing the silhouettes brought the
+  // split up to date: the other lines are drawn only when there are some (a closed smooth
+  // surface has none), which saves the empty draw's pipeline update and state changes.
   this->Superclass::Render(renderer, view->SilhouetteMapper);
-  this->Superclass::Render(renderer, view->EdgeMapper);
+  if (view->Splitter->GetOutput(vtkToonSilhouetteLineSplitter::OtherPort)->GetNumberOfCells() > 0)
+  {
+    this->Superclass::Render(renderer, view->EdgeMapper);
+  }
 }
 
 //------------------------------------------------------------------------------
