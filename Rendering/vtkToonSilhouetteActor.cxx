@@ -425,6 +425,7 @@ bool vtkToonSilhouetteActor::PrepareDraw(vtkRenderer* renderer, vtkCamera* camer
   {
     return this->PrepareGPUDraw(renderer, width, size);
   }
+  internal.Pass->InstallOn(this); // does nothing when the keys hold it
   // The topology surface, brought up to date: part of what this view's lines depend on.
   vtkAlgorithmOutput* topology = this->GetTopologyPort();
   vtkAlgorithm* topologyProducer = topology->GetProducer();
@@ -508,6 +509,10 @@ bool vtkToonSilhouetteActor::PrepareGPUDraw(vtkRenderer* renderer, double width,
   // Nothing here runs a pipeline or touches the edges: the mapper's own update finds the
   // segments current unless the topology surface changed.
   internal.Current = nullptr;
+  // The GPU mapper makes its line shaders and sets their uniforms itself: the CPU kind's
+  // pass would only set two of them again and have VTK copy the actor's pass list at every
+  // draw. It goes back on for a CPU draw (PrepareDraw).
+  internal.Pass->RemoveFrom(this);
   internal.Segments->SetInputConnection(this->GetTopologyPort());
   vtkToonEdgeExtractor* extractor = internal.Extractor;
   vtkToonGPUSilhouetteMapper* mapper = internal.GPUMapperFor(renderer->GetRenderWindow());
