@@ -247,9 +247,14 @@ void vtkToonCPUSilhouetteStrategy::Render(vtkToonSilhouetteActor* actor, vtkRend
     actor->RenderMapper(renderer, this->Internal->SilhouetteMapper);
     return;
   }
-  // This renderer's own mappers.
+  // This renderer's own mappers. Drawing the silhouettes brought the split up to date: the
+  // other lines are drawn only when there are some (a closed smooth surface has none), which
+  // saves the empty draw's pipeline update and state changes.
   actor->RenderMapper(renderer, view->SilhouetteMapper);
-  actor->RenderMapper(renderer, view->EdgeMapper);
+  if (view->Splitter->GetOutput(vtkToonSilhouetteLineSplitter::OtherPort)->GetNumberOfCells() > 0)
+  {
+    actor->RenderMapper(renderer, view->EdgeMapper);
+  }
 }
 
 //------------------------------------------------------------------------------

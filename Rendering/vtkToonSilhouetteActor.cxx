@@ -48,7 +48,6 @@ vtkToonSilhouetteActor::vtkToonSilhouetteActor()
   Internals& internal = *this->Internal;
   this->SetMapper(internal.CPU->GetSilhouetteMapper());
   internal.CPU->AttachTo(this);
-  internal.GPU->AttachTo(this);
   internal.Current = internal.CPU.Get();
 
   this->InitializeOutlineProperty();
@@ -60,13 +59,7 @@ vtkToonSilhouetteActor::vtkToonSilhouetteActor()
 //------------------------------------------------------------------------------
 vtkToonSilhouetteActor::~vtkToonSilhouetteActor()
 {
-  Internals& internal = *this->Internal;
-  if (!internal.IsBuiltIn(internal.Current))
-  {
-    internal.Current->DetachFrom(this);
-  }
-  internal.GPU->DetachFrom(this);
-  internal.CPU->DetachFrom(this);
+  this->Internal->Current->DetachFrom(this);
 }
 
 //------------------------------------------------------------------------------
@@ -120,15 +113,11 @@ void vtkToonSilhouetteActor::SetSilhouetteStrategy(vtkToonSilhouetteStrategy* st
   {
     return;
   }
-  // Built-in strategies stay attached; one from outside is attached while it is current.
-  if (!internal.IsBuiltIn(internal.Current))
-  {
-    internal.Current->DetachFrom(this);
-  }
-  if (!internal.IsBuiltIn(strategy))
-  {
-    strategy->AttachTo(this);
-  }
+  // A strategy is attached while it is current: the CPU kind's line shader pass then leaves
+  // the actor's keys while another kind draws (VTK copies an actor's pass list at every
+  // draw).
+  internal.Current->DetachFrom(this);
+  strategy->AttachTo(this);
   internal.Current = strategy;
   this->Modified();
 }

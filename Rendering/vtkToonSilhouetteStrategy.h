@@ -17,17 +17,18 @@
  * vtkToonSilhouetteActor::SetSilhouetteStrategy() plugs in any other subclass.
  *
  * The calls, in the order the actor makes them:
- * - AttachTo(actor): once, when the actor starts using the strategy. DetachFrom(actor): when
- *   it stops (another strategy set with SetSilhouetteStrategy(), or the actor deleted). The
- *   built-in strategies stay attached for the actor's whole life. A strategy serves one actor.
+ * - AttachTo(actor): when the actor starts (or starts again) using the strategy. DetachFrom(actor): when
+ *   it stops (another strategy set with SetSilhouetteStrategy() or SetSilhouetteExtractor(),
+ *   or the actor deleted): every strategy, the built-in ones too, is attached while it is
+ *   the current one. A strategy serves one actor.
  * - Prepare(): before each draw of the actor in a renderer, with that renderer's active camera,
  *   the actor's topology port (its producer not necessarily up to date), the line width in
  *   pixels and the renderer's tiled size (both sides above 0). Brings up to date whatever that
  *   draw needs and returns whether there is anything to draw; false skips the draw.
  * - Render(): the draw itself, in that renderer, after a Prepare() that returned true. Draw
  *   mappers with vtkToonSilhouetteActor::RenderMapper(), which draws them with the actor's
- *   property (the outline colour and opacity) and matrix; the CPU kind's line shader hook,
- *   which stays on the actor, leaves other strategies' mappers alone.
+ *   property (the outline colour and opacity) and matrix; the CPU kind's line shader hook is
+ *   on the actor only while that kind is current, and edits only its own mappers.
  * - ReleaseGraphicsResources(window): the window's OpenGL objects (nullptr: every window's).
  *
  * Counters and results: GetShaderBuildCount() (the shader sources the strategy's mappers built
