@@ -63,6 +63,7 @@
 #include <string>
 #include <ctime>
 #include <unistd.h>
+#include <utility>
 #include <vector>
 
 namespace
@@ -122,18 +123,26 @@ double Median(std::vector<double>& values)
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
-/// Growth of the middle: the median of the last three samples against the median of the
-/// first three (of the first and the last when there are fewer than six), in percent.
-double MedianGrowth(const std::vector<double>& samples)
+/// The medians of the first three and of the last three samples (of the first and the last
+/// when there are fewer than six); {0, 0} for none.
+std::pair<double, double> EndMedians(const std::vector<double>& samples)
 {
   if (samples.empty())
   {
-    return 0.0;
+    return { 0.0, 0.0 };
   }
   const size_t k = std::max<size_t>(1, std::min<size_t>(3, samples.size() / 2));
   std::vector<double> first(samples.begin(), samples.begin() + k);
   std::vector<double> last(samples.end() - k, samples.end());
-  return Growth(Median(first), Median(last));
+  return { Median(first), Median(last) };
+}
+
+/// Growth of the middle: the median of the last three samples against the median of the
+/// first three (EndMedians()), in percent.
+double MedianGrowth(const std::vector<double>& samples)
+{
+  const std::pair<double, double> ends = EndMedians(samples);
+  return Growth(ends.first, ends.second);
 }
 }
 
@@ -359,12 +368,10 @@ int main(int argc, char* argv[])
   const double plainStartMs = plainCycleMs[1];
   const double plainEndMs = plainCycleMs.back();
   const std::vector<double> laterRatios(cycleRatios.begin() + 1, cycleRatios.end());
-  const size_t k = std::max<size_t>(1, std::min<size_t>(3, laterRatios.size() / 2));
-  std::vector<double> firstRatios(laterRatios.begin(), laterRatios.begin() + k);
-  std::vector<double> lastRatios(laterRatios.end() - k, laterRatios.end());
-  const double startRatio = Median(firstRatios);
-  const double endRatio = Median(lastRatios);
-  const double ratioGrowth = MedianGrowth(laterRatios);
+  const std::pair<double, double> ratios = EndMedians(laterRatios);
+  const double startRatio = ratios.first;
+  const double endRatio = ratios.second;
+  const double ratioGrowth = Growth(startRatio, endRatio);
   const bool timeOk = timeLimit <= 0.0 || ratioGrowth <= timeLimit;
   std::printf("  plain VTK control: %.2f ms over frames 1001-1100, %.2f ms over frames %d-%d "
               "(ratio %.2f); ours / plain (per-frame pairs), median of the first three cycles "
