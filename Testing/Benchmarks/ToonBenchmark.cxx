@@ -468,17 +468,18 @@ std::string Fixed(double value, int digits);
 class ScreenStagesTrial : public Trial
 {
 public:
-  ScreenStagesTrial(std::shared_ptr<SceneSpec> spec, int frames)
+  /// `kind`: the painter+screen kind, whose scene this times.
+  ScreenStagesTrial(std::shared_ptr<SceneSpec> spec, RenderKind kind, int frames)
     : Spec(std::move(spec))
+    , Dress(std::move(kind))
     , Frames(frames)
   {
   }
   void Prepare() override
   {
     this->View = std::make_unique<Scene>(*this->Spec);
-    this->View->AttachPainter();
-    vtkToonScreenOutlinePass* pass = vtkToonOutline::AddScreenOutline(this->View->Renderer);
-    pass->SetDistanceReference(this->View->Painter->GetDistanceReference());
+    this->Dress.Dress(*this->View, *this->Spec);
+    auto* pass = vtkToonScreenOutlinePass::SafeDownCast(this->View->Renderer->GetPass());
     pass->SetDelegatePass(this->SceneEnd);
     this->PassEnd->Delegate = pass;
     this->View->Renderer->SetPass(this->PassEnd);
@@ -514,6 +515,7 @@ public:
 
 private:
   std::shared_ptr<SceneSpec> Spec;
+  RenderKind Dress;
   int Frames;
   vtkToonScreenOutlinePass* Pass = nullptr; // the renderer keeps it
   bool Reported = false;
@@ -551,9 +553,12 @@ void CompareScreen(const std::string& name, vtkIdType triangles, int repetitions
       kinds.push_back({ kind.Name,
         [=]() { return std::unique_ptr<Trial>(new FrameTrial(spec, kind, frames)); } });
     }
+    if (kind.Name == "painter+screen")
+    {
+      kinds.push_back({ "screen stages",
+        [=]() { return std::unique_ptr<Trial>(new ScreenStagesTrial(spec, kind, frames)); } });
+    }
   }
-  kinds.push_back({ "screen stages",
-    [=]() { return std::unique_ptr<Trial>(new ScreenStagesTrial(spec, frames)); } });
   Compare("screen", name, static_cast<double>(triangles), kinds, repetitions);
 }
 
