@@ -54,9 +54,9 @@
 //   outlines use (up to 16 pixels by default, 64 at most) the dilation is cheaper or even.
 //
 // - Every draw into the pass's own textures sets the viewport to the whole texture, and
-//   its scissor box to the part searched (below). vtkOpenGLFramebufferObject::StartNonOrtho() (VTK
-//   9.1 and 9.2) binds and checks the framebuffer but leaves the viewport alone (Start()
-//   would set it), and vtkCameraPass puts the viewport back as it found it after the
+//   its scissor box to the part searched (below). vtkOpenGLFramebufferObject::
+//   StartNonOrtho() (VTK 9.1 and 9.2) binds and checks the framebuffer but leaves the
+//   viewport alone (Start() would set it), and vtkCameraPass puts the viewport back as it found it after the
 //   delegate. A window's first frame can find the viewport at 1 x 1 (read back from GL in
 //   an offscreen window on llvmpipe: cache and GL agree), so the stages drew one pixel each
 //   and the ink stage, which sets its viewport, read normals, seeds and row budgets never
@@ -185,7 +185,8 @@ int WidestOutlineActor(vtkRenderer* renderer)
       widest = std::max(widest, outline->GetWidthMapping()->GetMaximum());
     }
   }
-  return static_cast<int>(std::ceil(std::min(widest, static_cast<double>(vtkToonOutlineActor::HighestWidth))));
+  const double highest = vtkToonOutlineActor::HighestWidth;
+  return static_cast<int>(std::ceil(std::min(widest, highest)));
 }
 
 const char* StageName(int stage)
@@ -281,10 +282,15 @@ struct vtkToonScreenOutlinePass::Internals
 
   /// Draws the stage into `target` (a texture of the renderer's size), all of it: the
   /// viewport is set here (StartNonOrtho() leaves it as it is; see Render()).
-  /// Draws a stage into a texture, on the pixels of `rect` only (x0, y0, x1, y1).
+  /// Draws a stage into a texture, on the pixels of `rect` only (x0, y0, x1, y1); nothing
+  /// for an empty one (no prop visible).
   void DrawInto(vtkOpenGLState* state, vtkTextureObject* target, int stage, int w, int h,
     const std::array<int, 4>& rect)
   {
+    if (rect[0] >= rect[2] || rect[1] >= rect[3])
+    {
+      return;
+    }
     this->Framebuffer->SaveCurrentBindingsAndBuffers();
     this->Framebuffer->Bind();
     this->Framebuffer->AddColorAttachment(0, target);
@@ -528,16 +534,13 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
   state->vtkglDisable(GL_DEPTH_TEST);
   // Every stage sets its scissor box: the rectangle, or for a copying ink stage all of it.
   state->vtkglEnable(GL_SCISSOR_TEST);
-  // With no prop visible nothing is searched, and the ink stage only copies (or, after a
-  // blit, has nothing to do).
+  // With no prop visible nothing is searched (DrawInto() draws nothing), and the ink stage
+  // only copies (or, after a blit, has nothing to do).
   const bool search = rect[2] > rect[0] && rect[3] > rect[1];
 
   // 2. Normals.
   common(internal.Ready(window, NormalsStage));
-  if (search)
-  {
-    internal.DrawInto(state, internal.Normals, NormalsStage, w, h, rect);
-  }
+  internal.DrawInto(state, internal.Normals, NormalsStage, w, h, rect);
 
   // 3. Seeds, with their widths.
   {
@@ -567,10 +570,7 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
       static_cast<float>(mapping->GetMaximum()) };
     program->SetUniform2f("toonMappingRange", range);
     program->SetUniformf("toonMaximumWidth", static_cast<float>(this->MaximumWidth));
-    if (search)
-    {
-      internal.DrawInto(state, internal.Seeds, EdgesStage, w, h, rect);
-    }
+    internal.DrawInto(state, internal.Seeds, EdgesStage, w, h, rect);
     internal.Normals->Deactivate();
   }
 
@@ -581,10 +581,7 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
     internal.Seeds->Activate();
     program->SetUniformi("toonSeedTexture", internal.Seeds->GetTextureUnit());
     program->SetUniformi("toonRadius", radius);
-    if (search)
-    {
-      internal.DrawInto(state, internal.Budgets, SpreadStage, w, h, rect);
-    }
+    internal.DrawInto(state, internal.Budgets, SpreadStage, w, h, rect);
     internal.Seeds->Deactivate();
   }
 
