@@ -716,12 +716,14 @@ vtkSmartPointer<vtkPolyData> MixedDimensionSurface(vtkUnstructuredGrid* grid)
  */
 void OrientAndAverage(vtkPolyData* merged,
   vtkPolyData* topology,
-  const vtkToonSurfaceKernels::PointPolygons& links)
+  const vtkToonSurfaceKernels::PointPolygons& links,
+  std::vector<float>& polygonNormals)
 {
   vtkSmartPointer<vtkCellArray> polys =
     vtkToonSurfaceKernels::OrientConsistently(merged->GetPolys(), links);
+  polygonNormals = vtkToonSurfaceKernels::PolygonNormals(merged->GetPoints(), polys);
   vtkSmartPointer<vtkFloatArray> normals =
-    vtkToonSurfaceKernels::AveragedNormals(merged->GetPoints(), polys, links);
+    vtkToonSurfaceKernels::AveragedNormals(merged->GetPoints(), polys, links, &polygonNormals);
   topology->Initialize();
   topology->SetPoints(merged->GetPoints());
   topology->GetPointData()->CopyNormalsOff();
@@ -943,6 +945,7 @@ void vtkToonSurfaceFilter::ProcessLeaf(vtkDataSet* input,
   // Merged's links serve the duplicate search, the winding, and the normals (turning polygons
   // does not change them).
   vtkToonSurfaceKernels::PointPolygons links;
+  std::vector<float> polygonNormals; // of the topology's polygons, when the fast path has them
   const bool haveLinks = this->UseFastPaths && !this->AutoOrientNormals;
   const auto buildLinks = [&]()
   {
@@ -962,7 +965,7 @@ void vtkToonSurfaceFilter::ProcessLeaf(vtkDataSet* input,
   // triangle to its neighbours even when the input gives each triangle points of its own.
   if (haveLinks)
   {
-    OrientAndAverage(merged, topology, links);
+    OrientAndAverage(merged, topology, links, polygonNormals);
   }
   else
   {
@@ -994,12 +997,14 @@ void vtkToonSurfaceFilter::ProcessLeaf(vtkDataSet* input,
   vtkSmartPointer<vtkPolyData> split;
   if (this->ComputeNormals && this->UseFastPaths)
   {
-    // When nothing merged, the shading triangles are the topology's, and so are their links.
+    // When nothing merged, the shading triangles are the topology's, and so are their links
+    // and polygon normals.
     split = vtkToonSurfaceKernels::SplitNormals(oriented,
       this->Splitting,
       this->FeatureAngle,
       this->AngleWeightedNormals,
-      cleanAlready && haveLinks ? &links : nullptr);
+      cleanAlready && haveLinks ? &links : nullptr,
+      cleanAlready && haveLinks ? &polygonNormals : nullptr);
   }
   if (split)
   {

@@ -12,6 +12,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkMath.h"
@@ -20,8 +21,10 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolygon.h"
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
+#include "vtkTriangle.h"
 
 #include <algorithm>
 #include <atomic>
@@ -67,6 +70,51 @@ std::vector<double> Coordinates(vtkPoints* points)
     });
   return xyz;
 }
+
+/// Point coordinates as doubles: read in place from float or double storage, else copied.
+class PointCoordinates
+{
+public:
+  explicit PointCoordinates(vtkPoints* points)
+  {
+    vtkDataArray* data = points->GetData();
+    if (auto floats = vtkFloatArray::SafeDownCast(data))
+    {
+      this->Floats = floats->GetPointer(0);
+    }
+    else if (auto doubles = vtkDoubleArray::SafeDownCast(data))
+    {
+      this->Doubles = doubles->GetPointer(0);
+    }
+    else
+    {
+      this->Copy = Coordinates(points);
+      this->Doubles = this->Copy.data();
+    }
+  }
+  void Get(vtkIdType p, double x[3]) const
+  {
+    if (this->Floats)
+    {
+      const float* f = this->Floats + 3 * p;
+      x[0] = f[0];
+      x[1] = f[1];
+      x[2] = f[2];
+    }
+    else
+    {
+      const double* d = this->Doubles + 3 * p;
+      x[0] = d[0];
+      x[1] = d[1];
+      x[2] = d[2];
+    }
+  }
+
+private:
+  const float* Floats = nullptr;
+  const double* Doubles = nullptr;
+  std::vector<double> Copy;
+};
 }
 
 //------------------------------------------------------------------------------
@@ -86,23 +134,25 @@ vtkSmartPointer<vtkCellArray> With64BitStorage(vtkCellArray* polys)
 void PointPolygons::Build(vtkCellArray* polys, vtkIdType numberOfPoints)
 {
   const Cells cells(polys);
+  // Offsets[p] counts p's polygons, then (summed) ends p's list; the polygons are placed from
+  // the last one down, each list filled from its end, so Offsets[p] ends at its start and
+  // the lists run in increasing polygon id without a second array of positions.
   this->Offsets.assign(numberOfPoints + 1, 0);
   const vtkIdType total = cells.Offsets[cells.Count];
   for (vtkIdType k = 0; k < total; ++k)
   {
-    ++this->Offsets[cells.Ids[k] + 1];
+    ++this->Offsets[cells.Ids[k]];
   }
-  for (vtkIdType p = 0; p < numberOfPoints; ++p)
+  for (vtkIdType p = 1; p <= numberOfPoints; ++p)
   {
-    this->Offsets[p + 1] += this->Offsets[p];
+    this->Offsets[p] += this->Offsets[p - 1];
   }
   this->Polygons.resize(total);
-  std::vector<vtkIdType> next(this->Offsets.begin(), this->Offsets.end() - 1);
-  for (vtkIdType c = 0; c < cells.Count; ++c)
+  for (vtkIdType c = cells.Count - 1; c >= 0; --c)
   {
     for (vtkIdType k = cells.Offsets[c]; k < cells.Offsets[c + 1]; ++k)
     {
-      this->Polygons[next[cells.Ids[k]]++] = c;
+      this->Polygons[--this->Offsets[cells.Ids[k]]] = c;
     }
   }
 }
@@ -238,13 +288,15 @@ bool IsCleanAlready(vtkPolyData* triangles)
   {
     return false;
   }
-  const std::vector<double> xyz = Coordinates(points);
+  const PointCoordinates xyz(points);
   std::vector<vtkIdType> order(count);
   std::iota(order.begin(), order.end(), 0);
   const auto less = [&xyz](vtkIdType a, vtkIdType b)
   {
-    const double* p = xyz.data() + 3 * a;
-    const double* q = xyz.data() + 3 * b;
+    double p[3];
+    double q[3];
+    xyz.Get(a, p);
+    xyz.Get(b, q);
     return std::lexicographical_compare(p, p + 3, q, q + 3);
   };
   vtkSMPTools::Sort(order.begin(), order.end(), less);
@@ -255,8 +307,10 @@ bool IsCleanAlready(vtkPolyData* triangles)
     {
       for (vtkIdType i = begin; i < end && !coincident; ++i)
       {
-        const double* p = xyz.data() + 3 * order[i - 1];
-        const double* q = xyz.data() + 3 * order[i];
+        double p[3];
+        double q[3];
+        xyz.Get(order[i - 1], p);
+        xyz.Get(order[i], q);
         if (p[0] == q[0] && p[1] == q[1] && p[2] == q[2])
         {
           coincident = true;
@@ -283,6 +337,46 @@ vtkSmartPointer<vtkCellArray> OrientConsistently(vtkCellArray* input, const Poin
     const vtkIdType* b = cells.Begin(c);
     return std::find(b, b + cells.Size(c), p) != b + cells.Size(c);
   };
+  // Most meshes are wound consistently already. The waves below turn a polygon only where
+  // it runs along an edge the same way as a polygon that holds both its points; when no
+  // pair of polygons does that anywhere (checked in parallel, reading only), they turn none.
+  std::atomic<bool> consistent(true);
+  vtkSMPTools::For(0,
+    cells.Count,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType cell = begin; cell < end && consistent; ++cell)
+      {
+        const vtkTypeInt64* pts = cells.Begin(cell);
+        const vtkIdType n = cells.Size(cell);
+        for (vtkIdType j = 0; j < n; ++j)
+        {
+          const vtkIdType p1 = pts[j];
+          const vtkIdType p2 = pts[(j + 1) % n];
+          for (vtkIdType l = links.Offsets[p1]; l < links.Offsets[p1 + 1]; ++l)
+          {
+            const vtkIdType neighbor = links.Polygons[l];
+            if (neighbor == cell)
+            {
+              continue;
+            }
+            const vtkTypeInt64* nei = cells.Begin(neighbor);
+            const vtkIdType m = cells.Size(neighbor);
+            const vtkIdType at = std::find(nei, nei + m, p2) - nei;
+            if (at < m && nei[(at + 1) % m] != p1)
+            {
+              consistent = false;
+              return;
+            }
+          }
+        }
+      }
+    });
+  if (consistent)
+  {
+    return polys;
+  }
+
   std::vector<unsigned char> visited(cells.Count, 0);
   std::vector<vtkIdType> queue;
   queue.reserve(cells.Count);
@@ -354,12 +448,12 @@ vtkSmartPointer<vtkCellArray> OrientConsistently(vtkCellArray* input, const Poin
   return oriented;
 }
 
-namespace
+//------------------------------------------------------------------------------
+std::vector<float> PolygonNormals(vtkPoints* points, vtkCellArray* input)
 {
-/// vtkPolyDataNormals' polygon normals: vtkPolygon::ComputeNormal(), stored as float.
-std::vector<float> PolygonNormals(vtkPoints* points, vtkCellArray* polys)
-{
+  vtkSmartPointer<vtkCellArray> polys = With64BitStorage(input);
   const Cells cells(polys);
+  const PointCoordinates xyz(points);
   std::vector<float> cellNormals(3 * cells.Count);
   vtkSMPTools::For(0,
     cells.Count,
@@ -368,7 +462,20 @@ std::vector<float> PolygonNormals(vtkPoints* points, vtkCellArray* polys)
       double n[3];
       for (vtkIdType c = begin; c < end; ++c)
       {
-        vtkPolygon::ComputeNormal(points, static_cast<int>(cells.Size(c)), cells.Begin(c), n);
+        if (cells.Size(c) == 3)
+        {
+          // vtkPolygon::ComputeNormal()'s triangle case, without its virtual point reads.
+          const vtkTypeInt64* t = cells.Begin(c);
+          double v[3][3];
+          xyz.Get(t[0], v[0]);
+          xyz.Get(t[1], v[1]);
+          xyz.Get(t[2], v[2]);
+          vtkTriangle::ComputeNormal(v[0], v[1], v[2], n);
+        }
+        else
+        {
+          vtkPolygon::ComputeNormal(points, static_cast<int>(cells.Size(c)), cells.Begin(c), n);
+        }
         for (int k = 0; k < 3; ++k)
         {
           cellNormals[3 * c + k] = static_cast<float>(n[k]);
@@ -378,13 +485,43 @@ std::vector<float> PolygonNormals(vtkPoints* points, vtkCellArray* polys)
   return cellNormals;
 }
 
-vtkSmartPointer<vtkFloatArray> SumNormals(
-  vtkIdType count, const PointPolygons& links, const std::vector<float>& cellNormals)
+namespace
+{
+/// A new "Normals" array of count float triples.
+vtkSmartPointer<vtkFloatArray> NewNormals(vtkIdType count)
 {
   auto normals = vtkSmartPointer<vtkFloatArray>::New();
   normals->SetName("Normals");
   normals->SetNumberOfComponents(3);
   normals->SetNumberOfTuples(count);
+  return normals;
+}
+
+/// vtkPolyDataNormals' point normal at p: its polygons' normals summed in polygon order, in
+/// float, as vtkPolyDataNormals accumulates them, then normalised.
+void SumAt(vtkIdType p, const PointPolygons& links, const std::vector<float>& cellNormals,
+  float out[3])
+{
+  float sum[3] = { 0.0f, 0.0f, 0.0f };
+  for (vtkIdType l = links.Offsets[p]; l < links.Offsets[p + 1]; ++l)
+  {
+    const float* n = cellNormals.data() + 3 * links.Polygons[l];
+    sum[0] += n[0];
+    sum[1] += n[1];
+    sum[2] += n[2];
+  }
+  const double length = std::sqrt(static_cast<double>(sum[0]) * sum[0] +
+    static_cast<double>(sum[1]) * sum[1] + static_cast<double>(sum[2]) * sum[2]);
+  for (int k = 0; k < 3; ++k)
+  {
+    out[k] = length != 0.0 ? static_cast<float>(sum[k] / length) : sum[k];
+  }
+}
+
+vtkSmartPointer<vtkFloatArray> SumNormals(
+  vtkIdType count, const PointPolygons& links, const std::vector<float>& cellNormals)
+{
+  vtkSmartPointer<vtkFloatArray> normals = NewNormals(count);
   float* out = normals->GetPointer(0);
   vtkSMPTools::For(0,
     count,
@@ -392,20 +529,103 @@ vtkSmartPointer<vtkFloatArray> SumNormals(
     {
       for (vtkIdType p = begin; p < end; ++p)
       {
-        // Summed in polygon order, in float, as vtkPolyDataNormals accumulates them.
-        float sum[3] = { 0.0f, 0.0f, 0.0f };
-        for (vtkIdType l = links.Offsets[p]; l < links.Offsets[p + 1]; ++l)
+        SumAt(p, links, cellNormals, out + 3 * p);
+      }
+    });
+  return normals;
+}
+
+/**
+ * WeightNormalsByAngle()'s normal at point, into sum: its triangles' unit normals, each
+ * weighted by the triangle's angle there, summed in triangle order (so the sum is the one a
+ * serial pass over the triangles makes, whatever the threads) and normalised. False when only
+ * triangles without area use the point.
+ */
+bool AngleWeightedAt(vtkIdType point,
+  const Cells& cells,
+  const PointPolygons& links,
+  const PointCoordinates& xyz,
+  double sum[3])
+{
+  sum[0] = sum[1] = sum[2] = 0.0;
+  for (vtkIdType l = links.Offsets[point]; l < links.Offsets[point + 1]; ++l)
+  {
+    const vtkIdType c = links.Polygons[l];
+    // A triangle that uses the point twice is listed twice; its corners count once.
+    if (cells.Size(c) != 3 || (l > links.Offsets[point] && links.Polygons[l - 1] == c))
+    {
+      continue;
+    }
+    const vtkTypeInt64* pts = cells.Begin(c);
+    double p[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      xyz.Get(pts[k], p[k]);
+    }
+    double e[3][3]; // e[k]: from corner k to corner k + 1
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        e[k][i] = p[(k + 1) % 3][i] - p[k][i];
+      }
+    }
+    double n[3];
+    vtkMath::Cross(e[0], e[1], n);
+    // Twice the triangle's area: the length of the cross product of any two of its edges.
+    const double doubleArea = vtkMath::Normalize(n);
+    if (doubleArea <= 0.0)
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      if (pts[k] != point)
+      {
+        continue;
+      }
+      // The angle at corner k, between the edges to corners k + 1 and k - 1.
+      const double angle = std::atan2(doubleArea, -vtkMath::Dot(e[k], e[(k + 2) % 3]));
+      for (int i = 0; i < 3; ++i)
+      {
+        sum[i] += angle * n[i];
+      }
+    }
+  }
+  return vtkMath::Normalize(sum) > 0.0;
+}
+
+/**
+ * The point normals of polys (64-bit storage) on points, weighted by angle (AngleWeightedAt()),
+ * and vtkPolyDataNormals' (SumAt()) at the points that only triangles without area use.
+ */
+vtkSmartPointer<vtkFloatArray> AngleWeightedNormals(vtkPoints* points,
+  vtkCellArray* polys,
+  const PointPolygons& links,
+  const std::vector<float>& cellNormals)
+{
+  const Cells cells(polys);
+  const PointCoordinates xyz(points);
+  const vtkIdType count = points->GetNumberOfPoints();
+  vtkSmartPointer<vtkFloatArray> normals = NewNormals(count);
+  float* out = normals->GetPointer(0);
+  vtkSMPTools::For(0,
+    count,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType point = begin; point < end; ++point)
+      {
+        double sum[3];
+        if (AngleWeightedAt(point, cells, links, xyz, sum))
         {
-          const float* n = cellNormals.data() + 3 * links.Polygons[l];
-          sum[0] += n[0];
-          sum[1] += n[1];
-          sum[2] += n[2];
+          for (int i = 0; i < 3; ++i)
+          {
+            out[3 * point + i] = static_cast<float>(sum[i]);
+          }
         }
-        const double length = std::sqrt(static_cast<double>(sum[0]) * sum[0] +
-          static_cast<double>(sum[1]) * sum[1] + static_cast<double>(sum[2]) * sum[2]);
-        for (int k = 0; k < 3; ++k)
+        else
         {
-          out[3 * p + k] = length != 0.0 ? static_cast<float>(sum[k] / length) : sum[k];
+          SumAt(point, links, cellNormals, out + 3 * point);
         }
       }
     });
@@ -414,9 +634,15 @@ vtkSmartPointer<vtkFloatArray> SumNormals(
 }
 
 //------------------------------------------------------------------------------
-vtkSmartPointer<vtkFloatArray> AveragedNormals(
-  vtkPoints* points, vtkCellArray* polys, const PointPolygons& links)
+vtkSmartPointer<vtkFloatArray> AveragedNormals(vtkPoints* points,
+  vtkCellArray* polys,
+  const PointPolygons& links,
+  const std::vector<float>* polygonNormals)
 {
+  if (polygonNormals)
+  {
+    return SumNormals(points->GetNumberOfPoints(), links, *polygonNormals);
+  }
   return SumNormals(points->GetNumberOfPoints(), links, PolygonNormals(points, polys));
 }
 
@@ -475,10 +701,152 @@ vtkIdType MarkDuplicateTriangles(vtkCellArray* input,
 
 namespace
 {
-void WeightByAngle(vtkPoints* points,
-  vtkCellArray* polys,
-  const PointPolygons& links,
-  vtkDataArray* weighted);
+/// A polygon of a point's fan that gets a new point: the region it is in, after the first.
+struct Replacement
+{
+  vtkIdType Point;
+  vtkIdType Cell;
+  int Region;
+};
+
+/**
+ * Whether the count polygons around point are triangles that hold it once and two other
+ * points; if so, sides[2 j] and sides[2 j + 1] are the points after and before point in
+ * polygon around[j].
+ */
+bool TriangleFan(const Cells& cells,
+  vtkIdType point,
+  const vtkIdType* around,
+  vtkIdType count,
+  std::vector<vtkIdType>& sides)
+{
+  sides.resize(2 * count);
+  for (vtkIdType j = 0; j < count; ++j)
+  {
+    const vtkIdType c = around[j];
+    if (cells.Size(c) != 3)
+    {
+      return false;
+    }
+    const vtkTypeInt64* t = cells.Begin(c);
+    const int at = t[0] == point ? 0 : (t[1] == point ? 1 : 2);
+    const vtkIdType after = t[(at + 1) % 3];
+    const vtkIdType before = t[(at + 2) % 3];
+    if (after == point || before == point || after == before)
+    {
+      return false;
+    }
+    sides[2 * j] = after;
+    sides[2 * j + 1] = before;
+  }
+  return true;
+}
+
+/**
+ * vtkPolyDataNormals::MarkAndSplit's regions around point for any polygons: region[j] (all
+ * -1 on entry) gets the region of the point's j-th polygon; smooth(a, b) says whether
+ * polygons a and b meet below the feature angle. Returns the number of regions.
+ */
+template <typename Smooth>
+int GeneralRegions(const Cells& cells,
+  vtkIdType point,
+  const vtkIdType* around,
+  vtkIdType count,
+  const Smooth& smooth,
+  std::vector<int>& region)
+{
+  const auto indexOf = [&](vtkIdType cell)
+  { return std::find(around, around + count, cell) - around; };
+  // The one other polygon at point that holds other, or -1 when none or several.
+  const auto edgeNeighbor = [&](vtkIdType cell, vtkIdType other)
+  {
+    vtkIdType found = -1;
+    int number = 0;
+    for (vtkIdType j = 0; j < count; ++j)
+    {
+      const vtkIdType c = around[j];
+      if (c == cell)
+      {
+        continue;
+      }
+      const vtkIdType* b = cells.Begin(c);
+      if (std::find(b, b + cells.Size(c), other) != b + cells.Size(c))
+      {
+        found = c;
+        ++number;
+      }
+    }
+    return number == 1 ? found : -1;
+  };
+  // Where point is in cell (the first place when it is there twice).
+  const auto spotOf = [&](vtkIdType cell)
+  {
+    const vtkIdType* b = cells.Begin(cell);
+    return std::find(b, b + cells.Size(cell), point) - b;
+  };
+  int regions = 0;
+  for (vtkIdType j = 0; j < count; ++j)
+  {
+    if (region[j] >= 0)
+    {
+      continue;
+    }
+    region[j] = regions;
+    const vtkIdType seed = around[j];
+    const vtkIdType* pts = cells.Begin(seed);
+    const vtkIdType n = cells.Size(seed);
+    const vtkIdType spot = spotOf(seed);
+    vtkIdType neighbors[2];
+    if (spot == 0)
+    {
+      neighbors[0] = pts[1];
+      neighbors[1] = pts[n - 1];
+    }
+    else if (spot == n - 1)
+    {
+      neighbors[0] = pts[spot - 1];
+      neighbors[1] = pts[0];
+    }
+    else
+    {
+      neighbors[0] = pts[spot + 1];
+      neighbors[1] = pts[spot - 1];
+    }
+    for (const vtkIdType start : neighbors)
+    {
+      vtkIdType cell = seed;
+      vtkIdType nei = start;
+      while (cell >= 0)
+      {
+        const vtkIdType next = edgeNeighbor(cell, nei);
+        const vtkIdType at = next >= 0 ? indexOf(next) : -1;
+        if (next < 0 || region[at] >= 0 || !smooth(cell, next))
+        {
+          break; // a border, a non-manifold edge, visited already, or a feature edge
+        }
+        region[at] = regions;
+        cell = next;
+        const vtkIdType* q = cells.Begin(cell);
+        const vtkIdType m = cells.Size(cell);
+        const vtkIdType s = spotOf(cell);
+        if (s == 0)
+        {
+          nei = q[1] != nei ? q[1] : q[m - 1];
+        }
+        else if (s == m - 1)
+        {
+          nei = q[s - 1] != nei ? q[s - 1] : q[0];
+        }
+        else
+        {
+          nei = q[s + 1] != nei ? q[s + 1] : q[s - 1];
+        }
+      }
+    }
+    ++regions;
+  }
+  return regions;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -486,7 +854,8 @@ vtkSmartPointer<vtkPolyData> SplitNormals(vtkPolyData* surface,
   bool splitting,
   double featureAngle,
   bool angleWeighted,
-  const PointPolygons* surfaceLinks)
+  const PointPolygons* surfaceLinks,
+  const std::vector<float>* polygonNormals)
 {
   vtkPoints* inPoints = surface->GetPoints();
   if (!inPoints || surface->GetNumberOfCells() != surface->GetNumberOfPolys())
@@ -510,18 +879,20 @@ vtkSmartPointer<vtkPolyData> SplitNormals(vtkPolyData* surface,
   vtkPointData* outPD = output->GetPointData();
   outPD->CopyNormalsOff();
   // Splitting moves no point, so the polygons keep these normals on the split points.
-  const std::vector<float> cellNormals = PolygonNormals(inPoints, polys);
+  std::vector<float> ownNormals;
+  if (!polygonNormals)
+  {
+    ownNormals = PolygonNormals(inPoints, polys);
+  }
+  const std::vector<float>& cellNormals = polygonNormals ? *polygonNormals : ownNormals;
   const auto finish =
     [&](vtkPoints* points, vtkCellArray* finalPolys, const PointPolygons& finalLinks)
   {
     output->SetPoints(points);
     output->SetPolys(finalPolys);
-    vtkSmartPointer<vtkFloatArray> normals =
-      SumNormals(points->GetNumberOfPoints(), finalLinks, cellNormals);
-    if (angleWeighted)
-    {
-      WeightByAngle(points, finalPolys, finalLinks, normals);
-    }
+    vtkSmartPointer<vtkFloatArray> normals = angleWeighted
+      ? AngleWeightedNormals(points, finalPolys, finalLinks, cellNormals)
+      : SumNormals(points->GetNumberOfPoints(), finalLinks, cellNormals);
     outPD->SetNormals(normals);
     return output;
   };
@@ -537,12 +908,23 @@ vtkSmartPointer<vtkPolyData> SplitNormals(vtkPolyData* surface,
   // regions that meet across manifold edges whose normals differ by less than the feature
   // angle; region[j] is the region of the point's j-th polygon. Regions after the first get
   // new points.
-  std::vector<std::vector<std::pair<vtkIdType, int>>> replace(numPoints);
+  // Each thread lists, in point order, every polygon of a region after the first.
+  vtkSMPThreadLocal<std::vector<Replacement>> replacements;
+  const auto smooth = [&](vtkIdType cell, vtkIdType next)
+  {
+    const float* a = cellNormals.data() + 3 * cell;
+    const float* b = cellNormals.data() + 3 * next;
+    return static_cast<double>(a[0]) * b[0] + static_cast<double>(a[1]) * b[1] +
+      static_cast<double>(a[2]) * b[2] >
+      cosAngle;
+  };
   vtkSMPTools::For(0,
     numPoints,
     [&](vtkIdType begin, vtkIdType end)
     {
+      std::vector<Replacement>& found = replacements.Local();
       std::vector<int> region;
+      std::vector<vtkIdType> sides;
       for (vtkIdType point = begin; point < end; ++point)
       {
         const vtkIdType* around = links.Polygons.data() + links.Offsets[point];
@@ -552,103 +934,54 @@ vtkSmartPointer<vtkPolyData> SplitNormals(vtkPolyData* surface,
           continue;
         }
         region.assign(count, -1);
-        const auto indexOf = [&](vtkIdType cell)
-        { return std::find(around, around + count, cell) - around; };
-        // The one other polygon at point that holds other, or -1 when none or several.
-        const auto edgeNeighbor = [&](vtkIdType cell, vtkIdType other)
+        int regions = 0;
+        if (TriangleFan(cells, point, around, count, sides))
         {
-          vtkIdType found = -1;
-          int number = 0;
+          // The walk below, on the fan's sides: the polygons that hold a point are the
+          // ones whose sides hold it, and the fan's polygons are distinct.
+          const auto sideNeighbor = [&](vtkIdType j, vtkIdType other)
+          {
+            vtkIdType at = -1;
+            int number = 0;
+            for (vtkIdType k = 0; k < count; ++k)
+            {
+              if (k != j && (sides[2 * k] == other || sides[2 * k + 1] == other))
+              {
+                at = k;
+                ++number;
+              }
+            }
+            return number == 1 ? at : -1;
+          };
           for (vtkIdType j = 0; j < count; ++j)
           {
-            const vtkIdType c = around[j];
-            if (c == cell)
+            if (region[j] >= 0)
             {
               continue;
             }
-            const vtkIdType* b = cells.Begin(c);
-            if (std::find(b, b + cells.Size(c), other) != b + cells.Size(c))
+            region[j] = regions;
+            for (int side = 0; side < 2; ++side)
             {
-              found = c;
-              ++number;
-            }
-          }
-          return number == 1 ? found : -1;
-        };
-        // The point of cell next to point other than not (the first found when both are).
-        const auto spotOf = [&](vtkIdType cell)
-        {
-          const vtkIdType* b = cells.Begin(cell);
-          return std::find(b, b + cells.Size(cell), point) - b;
-        };
-        int regions = 0;
-        for (vtkIdType j = 0; j < count; ++j)
-        {
-          if (region[j] >= 0)
-          {
-            continue;
-          }
-          region[j] = regions;
-          const vtkIdType seed = around[j];
-          const vtkIdType* pts = cells.Begin(seed);
-          const vtkIdType n = cells.Size(seed);
-          const vtkIdType spot = spotOf(seed);
-          vtkIdType neighbors[2];
-          if (spot == 0)
-          {
-            neighbors[0] = pts[1];
-            neighbors[1] = pts[n - 1];
-          }
-          else if (spot == n - 1)
-          {
-            neighbors[0] = pts[spot - 1];
-            neighbors[1] = pts[0];
-          }
-          else
-          {
-            neighbors[0] = pts[spot + 1];
-            neighbors[1] = pts[spot - 1];
-          }
-          for (const vtkIdType start : neighbors)
-          {
-            vtkIdType cell = seed;
-            vtkIdType nei = start;
-            while (cell >= 0)
-            {
-              const vtkIdType next = edgeNeighbor(cell, nei);
-              const vtkIdType at = next >= 0 ? indexOf(next) : -1;
-              if (next < 0 || region[at] >= 0)
+              vtkIdType at = j;
+              vtkIdType nei = sides[2 * j + side];
+              for (;;)
               {
-                break; // a border, a non-manifold edge, or visited already
-              }
-              const float* a = cellNormals.data() + 3 * cell;
-              const float* b = cellNormals.data() + 3 * next;
-              if (!(static_cast<double>(a[0]) * b[0] + static_cast<double>(a[1]) * b[1] +
-                      static_cast<double>(a[2]) * b[2] >
-                    cosAngle))
-              {
-                break; // a feature edge
-              }
-              region[at] = regions;
-              cell = next;
-              const vtkIdType* q = cells.Begin(cell);
-              const vtkIdType m = cells.Size(cell);
-              const vtkIdType s = spotOf(cell);
-              if (s == 0)
-              {
-                nei = q[1] != nei ? q[1] : q[m - 1];
-              }
-              else if (s == m - 1)
-              {
-                nei = q[s - 1] != nei ? q[s - 1] : q[0];
-              }
-              else
-              {
-                nei = q[s + 1] != nei ? q[s + 1] : q[s - 1];
+                const vtkIdType next = sideNeighbor(at, nei);
+                if (next < 0 || region[next] >= 0 || !smooth(around[at], around[next]))
+                {
+                  break;
+                }
+                region[next] = regions;
+                at = next;
+                nei = sides[2 * at] != nei ? sides[2 * at] : sides[2 * at + 1];
               }
             }
+            ++regions;
           }
-          ++regions;
+        }
+        else
+        {
+          regions = GeneralRegions(cells, point, around, count, smooth, region);
         }
         if (regions <= 1)
         {
@@ -658,17 +991,26 @@ vtkSmartPointer<vtkPolyData> SplitNormals(vtkPolyData* surface,
         {
           if (region[j] > 0)
           {
-            replace[point].emplace_back(around[j], region[j]);
+            found.push_back({ point, around[j], region[j] });
           }
         }
       }
     });
 
-  if (std::all_of(replace.begin(), replace.end(), [](const auto& r) { return r.empty(); }))
+  std::vector<Replacement> replace;
+  for (const std::vector<Replacement>& found : replacements)
+  {
+    replace.insert(replace.end(), found.begin(), found.end());
+  }
+  if (replace.empty())
   {
     outPD->PassData(surface->GetPointData());
     return finish(inPoints, polys, links);
   }
+  // Point order; a point's polygons stay in the order the thread listed them.
+  std::stable_sort(replace.begin(),
+    replace.end(),
+    [](const Replacement& a, const Replacement& b) { return a.Point < b.Point; });
   vtkNew<vtkCellArray> splitPolys;
   splitPolys->DeepCopy(polys);
   const Cells split(splitPolys);
@@ -676,19 +1018,21 @@ vtkSmartPointer<vtkPolyData> SplitNormals(vtkPolyData* surface,
   // New points in point order, as vtkPolyDataNormals numbers them.
   std::vector<vtkIdType> from(numPoints);
   std::iota(from.begin(), from.end(), 0);
-  for (vtkIdType point = 0; point < numPoints; ++point)
+  vtkIdType last = numPoints;
+  for (size_t r = 0; r < replace.size(); ++r)
   {
-    const vtkIdType last = static_cast<vtkIdType>(from.size());
-    for (const auto& entry : replace[point])
+    const Replacement& entry = replace[r];
+    if (r == 0 || replace[r - 1].Point != entry.Point)
     {
-      const vtkIdType id = last + entry.second - 1;
-      if (id >= static_cast<vtkIdType>(from.size()))
-      {
-        from.resize(id + 1, point);
-      }
-      vtkTypeInt64* b = split.Begin(entry.first);
-      *std::find(b, b + split.Size(entry.first), point) = id;
+      last = static_cast<vtkIdType>(from.size());
     }
+    const vtkIdType id = last + entry.Region - 1;
+    if (id >= static_cast<vtkIdType>(from.size()))
+    {
+      from.resize(id + 1, entry.Point);
+    }
+    vtkTypeInt64* b = split.Begin(entry.Cell);
+    *std::find(b, b + split.Size(entry.Cell), entry.Point) = id;
   }
   const vtkIdType numNew = static_cast<vtkIdType>(from.size());
   vtkNew<vtkPoints> newPoints;
@@ -722,7 +1066,7 @@ vtkSmartPointer<vtkPolyData> SplitNormals(vtkPolyData* surface,
 namespace
 {
 /**
- * WeightNormalsByAngle() on polys (64-bit storage) with their links, writing into normals,
+ * WeightNormalsByAngle() on polys (64-bit storage) with their links, writing into weighted,
  * where the points that only triangles without area use keep what they hold.
  */
 void WeightByAngle(vtkPoints* points,
@@ -731,62 +1075,15 @@ void WeightByAngle(vtkPoints* points,
   vtkDataArray* weighted)
 {
   const Cells cells(polys);
-  const vtkIdType count = points->GetNumberOfPoints();
-  const std::vector<double> xyz = Coordinates(points);
-
-  // Each point gathers from its triangles in triangle order, so the sum is the one a serial
-  // pass over the triangles makes, whatever the threads.
+  const PointCoordinates xyz(points);
   vtkSMPTools::For(0,
-    count,
+    points->GetNumberOfPoints(),
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType point = begin; point < end; ++point)
       {
-        double sum[3] = { 0.0, 0.0, 0.0 };
-        for (vtkIdType l = links.Offsets[point]; l < links.Offsets[point + 1]; ++l)
-        {
-          const vtkIdType c = links.Polygons[l];
-          // A triangle that uses the point twice is listed twice; its corners count once.
-          if (cells.Size(c) != 3 || (l > links.Offsets[point] && links.Polygons[l - 1] == c))
-          {
-            continue;
-          }
-          const vtkIdType* pts = cells.Begin(c);
-          const double* p[3] = { xyz.data() + 3 * pts[0], xyz.data() + 3 * pts[1],
-            xyz.data() + 3 * pts[2] };
-          double e[3][3]; // e[k]: from corner k to corner k + 1
-          for (int k = 0; k < 3; ++k)
-          {
-            for (int i = 0; i < 3; ++i)
-            {
-              e[k][i] = p[(k + 1) % 3][i] - p[k][i];
-            }
-          }
-          double n[3];
-          vtkMath::Cross(e[0], e[1], n);
-          if (vtkMath::Normalize(n) <= 0.0)
-          {
-            continue;
-          }
-          for (int k = 0; k < 3; ++k)
-          {
-            if (pts[k] != point)
-            {
-              continue;
-            }
-            // The angle at corner k, between the edges to corners k + 1 and k - 1.
-            const double* out = e[k];
-            const double* in = e[(k + 2) % 3];
-            double cross[3];
-            vtkMath::Cross(out, in, cross);
-            const double angle = std::atan2(vtkMath::Norm(cross), -vtkMath::Dot(out, in));
-            for (int i = 0; i < 3; ++i)
-            {
-              sum[i] += angle * n[i];
-            }
-          }
-        }
-        if (vtkMath::Normalize(sum) > 0.0)
+        double sum[3];
+        if (AngleWeightedAt(point, cells, links, xyz, sum))
         {
           weighted->SetTuple(point, sum);
         }

@@ -19,6 +19,7 @@
  *   AutoOrientNormals, FlipNormals off, NonManifoldTraversal on): the same polygons turn,
  *   copied only when some do.
  * - MarkDuplicateTriangles(): vtkToonRemoveDuplicateFaces::MarkDuplicates() on triangles.
+ * - PolygonNormals(): vtkPolyDataNormals' polygon normals.
  * - AveragedNormals(): vtkPolyDataNormals' point normals without splitting.
  * - WeightNormalsByAngle(): the angle-weighted point normals of vtkToonSurfaceFilter.
  */
@@ -87,11 +88,20 @@ vtkIdType MarkDuplicateTriangles(vtkCellArray* polys,
   std::vector<unsigned char>& duplicate);
 
 /**
- * The point normals that vtkPolyDataNormals with SplittingOff gives polys on points: the sum
- * of the incident polygons' unit normals, normalised ("Normals", float).
+ * vtkPolyDataNormals' polygon normals of polys on points (vtkPolygon::ComputeNormal(), as
+ * float): three per polygon.
  */
-vtkSmartPointer<vtkFloatArray> AveragedNormals(
-  vtkPoints* points, vtkCellArray* polys, const PointPolygons& links);
+std::vector<float> PolygonNormals(vtkPoints* points, vtkCellArray* polys);
+
+/**
+ * The point normals that vtkPolyDataNormals with SplittingOff gives polys on points: the sum
+ * of the incident polygons' unit normals, normalised ("Normals", float). polygonNormals, when
+ * given, are PolygonNormals(points, polys).
+ */
+vtkSmartPointer<vtkFloatArray> AveragedNormals(vtkPoints* points,
+  vtkCellArray* polys,
+  const PointPolygons& links,
+  const std::vector<float>* polygonNormals = nullptr);
 
 /**
  * What vtkPolyDataNormals with ConsistencyOff, AutoOrientNormalsOff, ComputeCellNormalsOff
@@ -99,14 +109,16 @@ vtkSmartPointer<vtkFloatArray> AveragedNormals(
  * split points appended in the same order, the same polygons, point data copied to the split
  * points, cell data passed, and the averaged point normals ("Normals", float), weighted by
  * angle as WeightNormalsByAngle() weighs them when angleWeighted is set. nullptr when surface
- * holds other cells. links, when given, are surface's polygons' links (built otherwise).
- * Where no point splits, the output shares surface's points and polygons.
+ * holds other cells. links, when given, are surface's polygons' links (built otherwise), and
+ * polygonNormals, when given, are PolygonNormals() of surface (computed otherwise). Where no
+ * point splits, the output shares surface's points and polygons.
  */
 vtkSmartPointer<vtkPolyData> SplitNormals(vtkPolyData* surface,
   bool splitting,
   double featureAngle,
   bool angleWeighted,
-  const PointPolygons* links = nullptr);
+  const PointPolygons* links = nullptr,
+  const std::vector<float>* polygonNormals = nullptr);
 
 /**
  * Replaces the point normals of triangles by the sum of the incident triangles' unit normals,
