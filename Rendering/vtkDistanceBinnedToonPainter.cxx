@@ -7,6 +7,7 @@
 #include "vtkCommand.h"
 #include "vtkDataObject.h"
 #include "vtkMapper.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -41,6 +42,7 @@ constexpr const char* BandLimitsUniform = "toonBandLimits";
 constexpr const char* SmoothTransitionsUniform = "toonSmoothTransitions";
 constexpr const char* SpecularBandsUniform = "toonSpecularBands";
 constexpr const char* QuantizeSpecularUniform = "toonQuantizeSpecular";
+constexpr const char* DrawBandCountUniform = "toonDrawBandCount";
 // How many assembly levels above an actor are searched for its renderers.
 constexpr int MaximumAssemblyDepth = 16;
 
@@ -70,7 +72,7 @@ void VisitHolders(vtkProp* prop, Visit&& visit, int depth = 0)
 /**
  * The renderer `wanted` (nullptr: the first one) holding `prop`, directly or through
  * assemblies, and the matrix a draw there gives the prop (the assemblies' matrices times its
- * own). nullptr when no such renderer holds it.
+ * own; not computed when matrix is nullptr). nullptr when no such renderer holds it.
  */
 vtkRenderer* FindHolder(vtkProp3D* prop, vtkRenderer* wanted, vtkMatrix4x4* matrix, int depth = 0)
 {
@@ -85,14 +87,20 @@ vtkRenderer* FindHolder(vtkProp3D* prop, vtkRenderer* wanted, vtkMatrix4x4* matr
     {
       if (!wanted || renderer == wanted)
       {
-        matrix->DeepCopy(prop->GetMatrix());
+        if (matrix)
+        {
+          matrix->DeepCopy(prop->GetMatrix());
+        }
         return renderer;
       }
     }
     else if (vtkRenderer* renderer =
                FindHolder(vtkProp3D::SafeDownCast(consumer), wanted, matrix, depth + 1))
     {
-      vtkMatrix4x4::Multiply4x4(matrix, prop->GetMatrix(), matrix);
+      if (matrix)
+      {
+        vtkMatrix4x4::Multiply4x4(matrix, prop->GetMatrix(), matrix);
+      }
       return renderer;
     }
   }
@@ -351,9 +359,27 @@ int vtkDistanceBinnedToonPainter::GetShaderBuildCount()
 }
 
 //------------------------------------------------------------------------------
+bool vtkDistanceBinnedToonPainter::HasOneRenderer(vtkActor* actor) const
+{
+  vtkRenderer* found = nullptr;
+  bool several = false;
+  VisitHolders(actor,
+    [&](vtkObject* holder)
+    {
+      if (vtkRenderer* renderer = vtkRenderer::SafeDownCast(holder))
+      {
+        several = several || (found && found != renderer);
+        found = renderer;
+      }
+    });
+  return found && !several;
+}
+
+//------------------------------------------------------------------------------
 bool vtkDistanceBinnedToonPainter::InjectShaderCode(std::string& vertexShader,
   const std::string& geometryShader,
-  std::string& fragmentShader)
+  std::string& fragmentShader,
+  bool drawBandCount)
 {
   // Only VTK's Blinn-Phong style light code leaves `diffuse` and `specular`
   // behind; unlit fragments (complexity 0, value passes) and PBR stay as VTK
@@ -405,7 +431,11 @@ bool vtkDistanceBinnedToonPainter::InjectShaderCode(std::string& vertexShader,
       : code;
   };
   std::string declarations;
-  if (perVertex)
+  if (drawBandCount)
+  {
+    declarations = "#define TOON_BAND_COUNT_FROM_PAINTER\n" + bands;
+  }
+  else if (perVertex)
   {
     vertexShader.insert(vertexBodyAt + 1, "\n  toonBandCountVSOutput = toonBandCount();\n");
     vertexShader.insert(vertexMainAt,
@@ -429,7 +459,8 @@ bool vtkDistanceBinnedToonPainter::InjectShaderCode(std::string& vertexShader,
 void vtkDistanceBinnedToonPainter::SetDrawUniforms(
   vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkActor* actor)
 {
-  if (!program->IsUniformUsed(ReferenceUniform))
+  const bool drawBandCount = program->IsUniformUsed(DrawBandCountUniform);
+  if (!drawBandCount && !program->IsUniformUsed(ReferenceUniform))
   {
     return;
   }
@@ -460,6 +491,33 @@ void vtkDistanceBinnedToonPainter::SetDrawUniforms(
     attached.DrawReferenceTime = distanceReference->GetMTime();
     attached.DrawMatrixTime = matrixTime;
   }
+  program->SetUniformf(SpecularBandsUniform, static_cast<float>(this->SpecularBands));
+  program->SetUniformi(QuantizeSpecularUniform, this->QuantizeSpecular ? 1 : 0);
+  if (drawBandCount)
+  {
+    // The one renderer holding the actor draws it now, with its active camera; the actor's
+    // matrix is the one this draw uses (an assembly sets its parts' before drawing them).
+    vtkRenderer* renderer = FindHolder(actor, nullptr, nullptr);
+    vtkCamera* camera =
+      renderer && renderer->IsActiveCameraCreated() ? renderer->GetActiveCamera() : nullptr;
+    double bands = MaximumBandCount;
+    if (camera)
+    {
+      double world[4] = { attached.DrawPoint[0], attached.DrawPoint[1], attached.DrawPoint[2],
+        1.0 };
+      actor->GetMatrix()->MultiplyPoint(world, world);
+      for (int i = 0; i < 3; ++i)
+      {
+        world[i] /= world[3];
+      }
+      const double distance = std::sqrt(vtkMath::Distance2BetweenPoints(world,
+                                camera->GetPosition())) /
+        attached.DrawUnitLength;
+      bands = std::isfinite(distance) ? this->ComputeBandCount(distance) : MaximumBandCount;
+    }
+    program->SetUniformf(DrawBandCountUniform, static_cast<float>(bands));
+    return;
+  }
   double reference[3] = { attached.DrawPoint[0], attached.DrawPoint[1], attached.DrawPoint[2] };
   ToVertexBufferCoordinates(mapper, reference);
   const float referenceMC[3] = { static_cast<float>(reference[0]),
@@ -478,8 +536,6 @@ void vtkDistanceBinnedToonPainter::SetDrawUniforms(
   program->SetUniform2f(MappingRangeUniform, range);
   program->SetUniform2f(BandLimitsUniform, limits);
   program->SetUniformi(SmoothTransitionsUniform, this->SmoothTransitions ? 1 : 0);
-  program->SetUniformf(SpecularBandsUniform, static_cast<float>(this->SpecularBands));
-  program->SetUniformi(QuantizeSpecularUniform, this->QuantizeSpecular ? 1 : 0);
 }
 
 //------------------------------------------------------------------------------

@@ -18,13 +18,17 @@
  * bounds set from outside, in world units or scene sizes), through GetBandMapping()
  * (vtkToonDistanceMapping: K / d by default, or a linear or logarithmic ramp between a near
  * and a far distance), clamped to [MinimumBandCount, MaximumBandCount]. The distance is
- * computed where the draw happens: the shader measures it with the model-view matrix of the
- * draw, from the reference point in model coordinates and the mapping's parameters, which
- * the painter passes as uniforms before every draw (the vertex shader does, once per vertex,
- * and hands the band count to the fragments unchanged; with a geometry shader in between,
- * the fragment shader does). So the band count is right for whatever
- * renderer, camera or render pass draws the actor (two renderers with different cameras,
- * ParaView's compositing and offscreen passes), with no guess about who draws.
+ * computed for each draw. When one renderer holds the actor (directly or through
+ * assemblies), the painter computes the band count before every draw from that renderer's
+ * active camera at that moment (which a render pass may have set: a shadow map's light
+ * camera, an eye of a stereo pair), and passes it as one uniform; the shaders do no work for
+ * it. When several renderers hold it (or none, and a pass draws it), the shader measures the
+ * distance with the model-view matrix of the draw, from the reference point in model
+ * coordinates and the mapping's parameters, which the painter passes as uniforms (the vertex
+ * shader does, once per vertex, and hands the band count to the fragments unchanged; with a
+ * geometry shader in between, the fragment shader does), so each renderer's draw gets its
+ * own camera's band count with no guess about who draws. Adding the actor to a second
+ * renderer, or taking it out of one, rebuilds its shaders once in the other form.
  * GetBandCount() and GetDistance() compute the same numbers on request, for a renderer's
  * active camera. With SmoothTransitions on, N is fractional and the shader blends the two
  * neighbouring band counts, so a moving camera does not pop from 5 bands to 4 in one frame.
@@ -211,7 +215,11 @@ private:
   // returns whether it changed the shader.
   bool InjectShaderCode(std::string& vertexShader,
     const std::string& geometryShader,
-    std::string& fragmentShader);
+    std::string& fragmentShader,
+    bool drawBandCount);
+  // Whether exactly one renderer holds the actor (directly or through assemblies): its draws
+  // then get the band count the painter computes (see InjectShaderCode's drawBandCount).
+  bool HasOneRenderer(vtkActor* actor) const;
   void SetDrawUniforms(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkActor* actor);
   void CoverHolders(vtkActor* actor);
   void OnActorDeleted(vtkObject* caller, unsigned long event, void* data);

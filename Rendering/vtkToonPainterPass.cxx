@@ -15,12 +15,32 @@ bool vtkToonPainterPass::PostReplaceShaderValues(std::string& vertexShader,
   vtkAbstractMapper*,
   vtkProp* prop)
 {
-  if (this->Painter && prop == this->Actor &&
-    this->Painter->InjectShaderCode(vertexShader, geometryShader, fragmentShader))
+  if (!this->Painter || prop != this->Actor)
+  {
+    return true;
+  }
+  const bool drawBandCount = this->Painter->HasOneRenderer(this->Actor);
+  if (this->Painter->InjectShaderCode(vertexShader, geometryShader, fragmentShader, drawBandCount))
   {
     this->CountShaderBuild();
   }
+  this->BuiltWithDrawBandCount = drawBandCount;
+  this->Built = true;
   return true;
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkToonPainterPass::GetShaderStageMTime()
+{
+  // Asked by the mapper before each draw, which rebuilds its shaders when this time is
+  // newer than their source.
+  if (this->Painter && this->Actor && this->Built &&
+    this->Painter->HasOneRenderer(this->Actor) != this->BuiltWithDrawBandCount)
+  {
+    this->Built = false; // one rebuild
+    this->FormTime.Modified();
+  }
+  return this->FormTime.GetMTime();
 }
 
 //------------------------------------------------------------------------------

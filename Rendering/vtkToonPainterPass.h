@@ -8,11 +8,17 @@
  * vtkOpenGLRenderPass::RenderPasses() key. When a mapper builds shader source for
  * the actor, the pass has the painter add its banding code (to lit fragments only) and
  * counts the builds it changed (GetShaderBuildCount()); before every draw it has the
- * painter set the band uniforms: distance reference, mapping and band settings. It does nothing once Painter is nullptr.
+ * painter set the band uniforms. The banding code takes one of two forms (see
+ * vtkDistanceBinnedToonPainter): the band count as a uniform the painter computes per draw,
+ * for an actor that one renderer holds, or computed in the shader from the draw's matrices
+ * otherwise; its shader-stage time changes when the actor goes from one form to the other
+ * (added to a second renderer, say), so that the mapper builds the other form before the
+ * next draw. It does nothing once Painter is nullptr.
  */
 #ifndef vtkToonPainterPass_h
 #define vtkToonPainterPass_h
 
+#include "vtkTimeStamp.h" // For vtkTimeStamp
 #include "vtkToonPropShaderPass.h"
 
 class vtkActor;
@@ -34,6 +40,7 @@ public:
     vtkAbstractMapper* mapper,
     vtkProp* prop,
     vtkOpenGLVertexArrayObject* vao = nullptr) override;
+  vtkMTimeType GetShaderStageMTime() override;
 
   /// The painter it serves; not owned. The painter clears it when it goes away.
   vtkDistanceBinnedToonPainter* Painter = nullptr;
@@ -46,6 +53,12 @@ public:
 protected:
   vtkToonPainterPass() = default;
   ~vtkToonPainterPass() override = default;
+
+  // The form of the last build (band count from the painter or not), whether there was one,
+  // and when the actor last went from one form to the other.
+  bool BuiltWithDrawBandCount = false;
+  bool Built = false;
+  vtkTimeStamp FormTime;
 
 private:
   vtkToonPainterPass(const vtkToonPainterPass&) = delete;

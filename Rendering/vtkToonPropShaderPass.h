@@ -10,7 +10,8 @@
  * set uniforms before each draw (SetShaderParameters); RemoveFrom() takes it off again.
  * Subclasses make those edits and set those uniforms, and call CountShaderBuild() for each
  * build they count (GetShaderBuildCount()). Its shader-stage time never changes, so it
- * never makes a mapper rebuild a shader.
+ * never makes a mapper rebuild a shader (vtkToonPainterPass's changes when the form of its
+ * code must).
  *
  * Subclasses: vtkToonPainterPass (vtkDistanceBinnedToonPainter), vtkToonHullPass
  * (vtkToonHullActor) and vtkToonSilhouettePass (vtkToonSilhouetteActor).

@@ -35,7 +35,17 @@ uniform int toonQuantizeSpecular;
 // (with TOON_BAND_COUNT_FROM_VERTEX_SHADER defined) only reads it, since fragments outnumber
 // vertices on all but the densest meshes. With a geometry shader in between, the fragment
 // shader computes it.
-#if defined(TOON_BAND_COUNT_FROM_VERTEX_SHADER)
+//
+// When one renderer holds the actor, the painter knows the camera of every draw and computes
+// the band count itself, the same number as below (TOON_BAND_COUNT_FROM_PAINTER): the shaders
+// then do no work for it, which on a CPU rasteriser is a few percent of a frame.
+#if defined(TOON_BAND_COUNT_FROM_PAINTER)
+uniform float toonDrawBandCount;
+float toonBandCount()
+{
+  return toonDrawBandCount;
+}
+#elif defined(TOON_BAND_COUNT_FROM_VERTEX_SHADER)
 flat in float toonBandCountVSOutput;
 float toonBandCount()
 {

@@ -80,5 +80,43 @@ int TestToonTwoRenderers(int argc, char* argv[])
   ok &= toontest::Check(fresh->GetBandCount(other, nearRenderer) == 7 &&
       fresh->GetBandCount(other, farRenderer) == 2,
     "on the first frame each renderer already uses its own camera (7 and 2 bands)");
+
+  // One renderer, then two, then one again: while one renderer holds the actor the painter
+  // computes its band count per draw, while two do the shader does; each change rebuilds the
+  // actor's shaders once, in the other form, before its next draw, and the picture keeps
+  // each camera's band count.
+  nearRenderer->RemoveActor(other);
+  farRenderer->RemoveActor(other);
+  auto third = toontest::MakeSphereActor(0.0, 0.0, 0.0);
+  vtkNew<vtkDistanceBinnedToonPainter> switching;
+  switching->GetBandMapping()->SetK(36.0);
+  ok &= switching->Attach(third);
+  const auto levelsIn = [&](const toontest::Image& picture, vtkRenderer* renderer)
+  {
+    return toontest::Levels(picture,
+      toontest::ScreenRegion(renderer, third->GetBounds()),
+      toontest::NotBackground(white),
+      4)
+      .size();
+  };
+  nearRenderer->AddActor(third);
+  const toontest::Image one = toontest::Capture(window);
+  const int oneBuilds = switching->GetShaderBuildCount();
+  farRenderer->AddActor(third);
+  const toontest::Image two = toontest::Capture(window);
+  const int twoBuilds = switching->GetShaderBuildCount();
+  farRenderer->RemoveActor(third);
+  const toontest::Image back = toontest::Capture(window);
+  const int backBuilds = switching->GetShaderBuildCount();
+  std::cout << "one renderer: " << levelsIn(one, nearRenderer) << " levels, " << oneBuilds
+            << " builds; two: " << levelsIn(two, nearRenderer) << " and "
+            << levelsIn(two, farRenderer) << " levels, " << twoBuilds
+            << " builds; one again: " << levelsIn(back, nearRenderer) << " levels, "
+            << backBuilds << " builds\n";
+  ok &= toontest::Check(levelsIn(one, nearRenderer) == 7 && levelsIn(two, nearRenderer) == 7 &&
+      levelsIn(two, farRenderer) == 2 && levelsIn(back, nearRenderer) == 7,
+    "7 levels near and 2 far, in one renderer, in two and in one again");
+  ok &= toontest::Check(oneBuilds == 1 && twoBuilds == 2 && backBuilds == 3,
+    "one shader build, then one more at each change of the renderers holding the actor");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
