@@ -16,6 +16,7 @@ packages="
   ffmpeg
   python3-matplotlib
   valgrind
+  time
   xvfb
   xauth
   libgl1-mesa-dri

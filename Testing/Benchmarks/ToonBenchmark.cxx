@@ -92,7 +92,7 @@ struct Sample
 {
   double WallMs = 0.0;
   double CpuMs = 0.0;
-  double PeakMiB = 0.0; // the child's ru_maxrss; 0 when nothing was spawned
+  double PeakMiB = 0.0; // the child's peak resident memory (GNU time); 0 when none was measured
 };
 
 double CpuMsOfSelf()
@@ -848,6 +848,9 @@ std::vector<std::pair<std::string, std::vector<std::string>>> ToolKinds()
   };
 }
 
+/// GNU time (Debian's `time` package), which measures each toon-render run's peak memory.
+constexpr const char* TimeCommand = "/usr/bin/time";
+
 class ToolTrial : public Trial
 {
 public:
@@ -857,8 +860,19 @@ public:
   }
   bool Run(Sample& sample) override
   {
+    // The peak comes from GNU time's %M (the tool's own ru_maxrss as its small parent reaps
+    // it): the ru_maxrss of a child forked from this process counts what this process held
+    // when it forked (Linux keeps the larger of the peaks before and after exec), which in a
+    // full run is gigabytes of earlier rows.
+    std::vector<std::string> command = this->Command;
+    const std::string peakFile = "/tmp/toon-bench-peak-" + std::to_string(getpid()) + ".txt";
+    const bool timed = access(TimeCommand, X_OK) == 0;
+    if (timed)
+    {
+      command.insert(command.begin(), { TimeCommand, "-f", "%M", "-o", peakFile });
+    }
     std::vector<char*> argv;
-    for (auto& arg : this->Command)
+    for (auto& arg : command)
     {
       argv.push_back(&arg[0]);
     }
@@ -877,7 +891,17 @@ public:
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     sample.CpuMs = 1e3 * (usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
       1e-3 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-    sample.PeakMiB = usage.ru_maxrss / 1024.0;
+    sample.PeakMiB = 0.0;
+    if (timed)
+    {
+      std::ifstream peak(peakFile);
+      double kib = 0.0;
+      if (peak >> kib)
+      {
+        sample.PeakMiB = kib / 1024.0;
+      }
+      std::remove(peakFile.c_str());
+    }
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
     {
       std::cerr << "toon-bench: " << this->Command[0] << " failed (status " << status << ")"
