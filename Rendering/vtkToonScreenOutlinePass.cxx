@@ -48,10 +48,13 @@
 //   the camera distance: a surface seen at a grazing angle has large depth steps between
 //   pixels but none off its plane, and the raw depth buffer's non-linear scale never enters.
 // - The widening is a separable disc dilation (stages 3 and 4): exact for any mix of
-//   widths, with a cost of 2 (2R + 1) texel reads per pixel for the widest radius R. Jump
-//   flooding would cost log2(R) passes of 9 reads whatever the width, but keeps only the
-//   nearest seed, which is wrong where a thin line passes near a thick one; for the widths
-//   outlines use (up to 16 pixels by default, 64 at most) the dilation is cheaper or even.
+//   widths, with a cost of 2 (2R + 1) texel reads per pixel for the widest radius R
+//   (floor(widest / 2): a line reaches no farther). Jump flooding would cost log2(R) passes
+//   of 9 reads whatever the width, but keeps only the nearest seed, which is wrong where a
+//   thin line passes near a thick one; for the widths outlines use (up to 16 pixels by
+//   default, 64 at most) the dilation is cheaper or even. Narrow lines (below about 4.5
+//   pixels, the default mapping's) skip stage 3: the ink stage reads the disc of seeds
+//   itself, 13 texels at most, the same lines for a stage less.
 //
 // - Every draw into the pass's own textures sets the viewport to the whole texture, and
 //   its scissor box to the part searched (below). vtkOpenGLFramebufferObject::
@@ -73,7 +76,8 @@
 // Five textures at the renderer's size: the delegate's colour (RGBA8) and depth (32-bit
 // fixed point, the format of the render window's own framebuffer, so that one
 // glBlitFramebuffer copies both into it; its texels read as floats of 24 bits, as a 32-bit
-// float depth would be near the far plane), normals (RGBA16F), seeds and row budgets (R32F).
+// float depth would be near the far plane), normals with the depth beside them (RGBA32F:
+// the edges stage reads one texel per pixel), seeds and row budgets (R32F).
 //
 // Where the time goes (llvmpipe, 800x600, 2 cores shared with other work; each fragment
 // costs CPU there): the ink stage used to copy the delegate's colour and depth through a
@@ -83,6 +87,15 @@
 // the blit is refused (the destination's depth or sample count differs from the pass's,
 // glBlitFramebuffer's GL_INVALID_OPERATION), the pass notes it and goes back to the copying
 // ink stage for good: the same picture, at the former cost.
+//
+// Measured per stage (glFinish after each, getrusage; 100k-triangle sphere, 34% of the
+// picture searched): a stage costs about 2.9 ms of CPU time whatever it reads, and each
+// texel read per pixel about 0.55 ms more (an RGBA32F texel about 0.9 ms); between stages
+// the rasterizer threads wait for the main thread. Hence: the edges stage reads normals and
+// depth as one texel (5 reads, not 10: 8.4 -> 7.4 ms CPU); the ink stage over the blitted
+// picture is a program of its own that neither reads the delegate's colour and depth nor
+// writes gl_FragDepth (6.4 -> 5.5 ms); narrow lines skip the spread stage (spread and ink
+// 10.5 ms -> the disc ink 7.1 ms). The four stages took 27 ms of CPU time, the three 22.
 
 vtkStandardNewMacro(vtkToonScreenOutlinePass);
 
@@ -96,13 +109,21 @@ constexpr double DefaultMaximumWidth = 4.0;
 // the distance mapping (vtkToonMappingDec.glsl, shared with the painter).
 constexpr const char* CommonTag = "//TOON::ScreenCommon::Dec";
 constexpr const char* MappingTag = "//TOON::Mapping::Dec";
+// The ink stage's tag for its variant that also copies the delegate's picture.
+constexpr const char* InkTag = "//TOON::ScreenInk::Dec";
+// Lines whose squared half-width is at most DiscReach (widths below sqrt(20), about 4.47:
+// the default mapping's 4 included) are inked from the disc of seeds around each pixel,
+// DiscReads[reach] texels (vtkToonScreenInkFS.glsl's table), without the spread stage.
+constexpr int DiscReach = 4;
+constexpr int DiscReads[DiscReach + 1] = { 1, 5, 9, 9, 13 };
 
 enum Stage
 {
   NormalsStage = 0,
   EdgesStage,
   SpreadStage,
-  InkStage,
+  InkStage,     // over the blitted picture
+  CopyInkStage, // writes the picture too (the blit refused)
   NumberOfStages
 };
 
@@ -116,7 +137,7 @@ const char* StageSource(int stage)
       return vtkToonScreenEdgesFS;
     case SpreadStage:
       return vtkToonScreenSpreadFS;
-    default:
+    default: // InkStage, CopyInkStage
       return vtkToonScreenInkFS;
   }
 }
@@ -191,7 +212,7 @@ int WidestOutlineActor(vtkRenderer* renderer)
 
 const char* StageName(int stage)
 {
-  static const char* const names[] = { "normals", "edges", "spread", "ink" };
+  static const char* const names[] = { "normals", "edges", "spread", "ink", "copying ink" };
   return names[stage];
 }
 
@@ -244,7 +265,7 @@ struct vtkToonScreenOutlinePass::Internals
       this->Depth->SetMinificationFilter(vtkTextureObject::Nearest);
       this->Depth->SetMagnificationFilter(vtkTextureObject::Nearest);
       this->Depth->AllocateDepth(w, h, vtkTextureObject::Fixed32);
-      this->Normals = MakeTexture(window, GL_RGBA16F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, w, h);
+      this->Normals = MakeTexture(window, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, w, h);
       this->Seeds = MakeTexture(window, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, w, h);
       this->Budgets = MakeTexture(window, GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, w, h);
     }
@@ -268,6 +289,8 @@ struct vtkToonScreenOutlinePass::Internals
       std::string fragment = StageSource(stage);
       vtkShaderProgram::Substitute(fragment, CommonTag, vtkToonScreenCommon);
       vtkShaderProgram::Substitute(fragment, MappingTag, vtkToonMappingDec);
+      vtkShaderProgram::Substitute(
+        fragment, InkTag, stage == CopyInkStage ? "#define TOON_COPY_PICTURE" : "");
       quad.reset(new vtkOpenGLQuadHelper(window,
         vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(),
         fragment.c_str(),
@@ -493,11 +516,20 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
   // The stages read the depth texture: it must not stay attached while they draw.
   internal.Framebuffer->RemoveDepthAttachment();
 
-  std::array<vtkShaderProgram*, NumberOfStages> programs;
-  for (int stage = 0; stage < NumberOfStages; ++stage)
+  const double widest = std::min(this->MaximumWidth,
+    std::max(static_cast<double>(LowestWidth), this->WidthMapping->GetMaximum()));
+  // A seed of width w <= widest inks the pixels (dx, dy) with dx^2 + dy^2 <= (w / 2)^2: none
+  // beyond dx^2 + dy^2 = reach, no row or column beyond the radius.
+  const int radius = static_cast<int>(std::floor(0.5 * widest));
+  const int reach = static_cast<int>(std::floor(0.25 * widest * widest));
+  const bool disc = reach <= DiscReach;
+  const int inkStage = blitted ? InkStage : CopyInkStage;
+  for (int stage : { static_cast<int>(NormalsStage),
+         static_cast<int>(EdgesStage),
+         disc ? -1 : static_cast<int>(SpreadStage),
+         inkStage })
   {
-    programs[stage] = internal.Ready(window, stage);
-    if (!programs[stage])
+    if (stage >= 0 && !internal.Ready(window, stage))
     {
       vtkErrorMacro(
         "Render: the " << StageName(stage) << " stage's shader does not build; no outline drawn.");
@@ -512,9 +544,6 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
   internal.DCVC->Invert();
   internal.DCVC->Transpose();
   const int size[2] = { w, h };
-  const double widest = std::min(this->MaximumWidth,
-    std::max(static_cast<double>(LowestWidth), this->WidthMapping->GetMaximum()));
-  const int radius = static_cast<int>(std::ceil(0.5 * widest));
   // Where the stages run (the header says why this margin).
   const std::array<int, 4> rect = this->RestrictToPropBounds
     ? PropRectangle(renderer, w, h, radius + 2 + WidestOutlineActor(renderer))
@@ -574,7 +603,9 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
     internal.Normals->Deactivate();
   }
 
-  // 4. The dilation's rows.
+  // 4. The dilation's rows, for wide lines; narrow ones are inked from a disc of seeds.
+  vtkTextureObject* budgets = internal.Seeds;
+  if (!disc)
   {
     vtkShaderProgram* program = internal.Ready(window, SpreadStage);
     common(program);
@@ -583,23 +614,25 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
     program->SetUniformi("toonRadius", radius);
     internal.DrawInto(state, internal.Budgets, SpreadStage, w, h, rect);
     internal.Seeds->Deactivate();
+    budgets = internal.Budgets;
   }
 
-  // 5. The dilation's columns: the lines over the blitted picture, or the picture with its
-  // lines and depth where the blit was refused.
+  // 5. The dilation's columns, or its discs: the lines over the blitted picture, or the
+  // picture with its lines and depth where the blit was refused.
   {
-    vtkShaderProgram* program = internal.Ready(window, InkStage);
+    vtkShaderProgram* program = internal.Ready(window, inkStage);
     common(program);
     internal.Color->Activate();
-    internal.Budgets->Activate();
+    budgets->Activate();
     program->SetUniformi("toonColorTexture", internal.Color->GetTextureUnit());
-    program->SetUniformi("toonBudgetTexture", internal.Budgets->GetTextureUnit());
+    program->SetUniformi("toonBudgetTexture", budgets->GetTextureUnit());
     program->SetUniformi("toonRadius", radius);
+    program->SetUniformi("toonDisc", disc ? 1 : 0);
+    program->SetUniformi("toonReads", disc ? DiscReads[reach] : 2 * radius + 1);
     const float color[3] = { static_cast<float>(this->OutlineColor[0]),
       static_cast<float>(this->OutlineColor[1]),
       static_cast<float>(this->OutlineColor[2]) };
     program->SetUniform3f("toonOutlineColor", color);
-    program->SetUniformi("toonCopyPicture", blitted ? 0 : 1);
     state->vtkglViewport(x, y, w, h);
     if (blitted)
     {
@@ -614,9 +647,9 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
     }
     if (search || !blitted)
     {
-      internal.Stages[InkStage]->Render();
+      internal.Stages[inkStage]->Render();
     }
-    internal.Budgets->Deactivate();
+    budgets->Deactivate();
     internal.Color->Deactivate();
   }
   internal.Depth->Deactivate();

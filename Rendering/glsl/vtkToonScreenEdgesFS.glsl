@@ -11,15 +11,16 @@
 //   distance changes nothing in the picture, the distance is toonParallelDistance (the
 //   distance at which a perspective camera of the same view angle shows the same picture);
 // - a crease: the two normals differ by more than the feature angle.
-// Output (r): the line width in pixels from the seed's camera distance, through the width
-// mapping (vtkToonDistanceMapping::Evaluate()), clamped to [1, toonMaximumWidth]; 0 for
-// no seed.
+// Output (r): (w / 2)^2, the squared radius of the seed's disc, for the line width w in
+// pixels from the seed's camera distance, through the width mapping
+// (vtkToonDistanceMapping::Evaluate()), clamped to [1, toonMaximumWidth]; -1 for no seed.
 //VTK::System::Dec
 in vec2 texCoord;
 //VTK::Output::Dec
 //TOON::ScreenCommon::Dec
 
-// Stage 1's normals (xyz, w 1 on a surface).
+// Stage 1's normals (xyz) with the window depth (w, 1 on background): written over the
+// whole rectangle, so that this stage reads no depth texel of its own.
 uniform sampler2D toonNormalTexture;
 // Relative depth jump that makes an edge, and cos(feature angle).
 uniform float toonDepthThreshold;
@@ -48,14 +49,14 @@ float toonWidthAt(float viewDistance)
 void main()
 {
   ivec2 p = toonPixel();
-  float d0 = toonDepthAt(p);
-  if (toonIsBackground(d0))
+  vec4 s0 = texelFetch(toonNormalTexture, p, 0);
+  if (toonIsBackground(s0.w))
   {
-    gl_FragData[0] = vec4(0.0);
+    gl_FragData[0] = vec4(-1.0);
     return;
   }
-  vec3 p0 = toonViewPosition(p, d0);
-  vec3 n0 = texelFetch(toonNormalTexture, p, 0).xyz;
+  vec3 p0 = toonViewPosition(p, s0.w);
+  vec3 n0 = s0.xyz;
   float r0 = length(p0);
   float tolerance = toonDepthThreshold * (toonParallelDistance > 0.0 ? toonParallelDistance : r0);
   bool seed = false;
@@ -67,20 +68,21 @@ void main()
     {
       continue;
     }
-    float dq = toonDepthAt(q);
-    if (toonIsBackground(dq))
+    vec4 sq = texelFetch(toonNormalTexture, q, 0);
+    if (toonIsBackground(sq.w))
     {
       seed = true;
       continue;
     }
-    vec3 pq = toonViewPosition(q, dq);
+    vec3 pq = toonViewPosition(q, sq.w);
     if (length(pq) < r0)
     {
       continue; // the neighbour is the nearer side: the seed is there
     }
-    vec3 nq = texelFetch(toonNormalTexture, q, 0).xyz;
+    vec3 nq = sq.xyz;
     float gap = max(abs(dot(n0, pq - p0)), abs(dot(nq, p0 - pq)));
     seed = seed || gap > tolerance || dot(n0, nq) < toonCosFeatureAngle;
   }
-  gl_FragData[0] = vec4(seed ? toonWidthAt(r0) : 0.0, 0.0, 0.0, 0.0);
+  float halfWidth = 0.5 * toonWidthAt(r0);
+  gl_FragData[0] = vec4(seed ? halfWidth * halfWidth : -1.0, 0.0, 0.0, 0.0);
 }

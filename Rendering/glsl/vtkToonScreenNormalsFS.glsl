@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // ToonVTK screen outline, stage 1 of 4 (after the delegate's picture): the geometric normal
 // of the surface at each pixel, in view coordinates, rebuilt from the depth picture alone.
-// Output: xyz the unit normal facing the camera, w 1 on a surface and 0 on background.
+// Output: xyz the unit normal facing the camera (0 on background), w the window depth (1 on
+// background): stage 2 reads both from this one texture, one read per pixel.
 //
 // A one-sided difference is taken on each axis, from the side where the depth continues
 // straight: window depth is affine in screen position over a plane (under both perspective
@@ -47,7 +48,7 @@ void main()
   float d0 = toonDepthAt(p);
   if (toonIsBackground(d0))
   {
-    gl_FragData[0] = vec4(0.0);
+    gl_FragData[0] = vec4(0.0, 0.0, 0.0, 1.0);
     return;
   }
   vec3 p0 = toonViewPosition(p, d0);
@@ -59,5 +60,5 @@ void main()
   {
     n = -n;
   }
-  gl_FragData[0] = vec4(n, 1.0);
+  gl_FragData[0] = vec4(n, d0);
 }

@@ -12,7 +12,10 @@
 //   for pixel, as its second;
 // - in the distance reference's scene-size unit (a scene size of 2 world units), the
 //   distances halve and the widths double, clamped at 8: measured again, to within 1 px;
-// - so are the linear and logarithmic mappings' widths (near 3, far 14, in world units).
+// - so are the linear and logarithmic mappings' widths (near 3, far 14, in world units);
+// - with the mapping clamped to [1, 1] (the pass then inks the seeds without its dilation
+//   stage), every border is exactly 1 pixel wide, where the mappings above drew wider ones.
+#include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
@@ -157,5 +160,19 @@ int TestToonOutlineScreenWidth(int, char*[])
   ok &= measure(toontest::Capture(window), "(linear, 3 to 14)");
   pass->GetWidthMapping()->SetModeToLogarithmic();
   ok &= measure(toontest::Capture(window), "(logarithmic, 3 to 14)");
+  pass->GetWidthMapping()->SetRange(1.0, 1.0);
+  {
+    const toontest::Image image = toontest::Capture(window);
+    bool single = true;
+    for (vtkActor* actor : { nearActor.Get(), farActor.Get() })
+    {
+      const toontest::Region r = toontest::ScreenRegion(renderer, actor->GetBounds(), 0);
+      const int top = Run(image, (r.X0 + r.X1) / 2, std::min(image.Height - 1, r.Y1 + 10), 0, -1);
+      const int left = Run(image, std::max(0, r.X0 - 10), (r.Y0 + r.Y1) / 2, 1, 0);
+      std::cout << "  widths [1, 1]: top border " << top << " px, left border " << left << " px\n";
+      single &= top == 1 && left == 1;
+    }
+    ok &= toontest::Check(single, "with the widths clamped to [1, 1], every border is 1 px wide");
+  }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
