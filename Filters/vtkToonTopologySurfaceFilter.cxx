@@ -17,6 +17,7 @@
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticCleanPolyData.h"
+#include "vtkToonLargeBuffer.h"
 #include "vtkToonRemoveDuplicateFaces.h"
 #include "vtkTriangleFilter.h"
 #include "vtkTypeInt32Array.h"
@@ -37,9 +38,8 @@ std::atomic<int> EdgeTableBuilds{ 0 };
 
 // A polygon side as seen from its smaller point: the larger point and the polygon, with the
 // side's direction in the lowest bit (0: from the smaller id to the larger). Stored in 32 bits
-// when the surface's ids allow: the sides are the table's largest scratch space, and on the
-// machines measured (see docs/benchmarks.md) its first touch cost more than its sorting.
-template<typename S>
+// when the surface's ids allow: the sides are the table's largest scratch space.
+template <typename S>
 struct Side
 {
   S Other;
@@ -51,9 +51,23 @@ struct Side
   }
 };
 
+// Why the table is built the way it is (measured with toon-bench --only=view, llvmpipe, two
+// cores of a virtual machine): a first touch of a 4 KiB page cost about 11 us there, so at 2M
+// triangles the memory that the table and the extractor's per-surface arrays first touched
+// cost more than all their arithmetic, and the table alone took 290 ms. So every large block
+// is a vtkToonLargeBuffer (2 MiB pages), the counters are S wide and serve again for the
+// edges, and the output arrays are written once, in parallel, without SetNumberOfTuples()'s
+// allocation. Atomic counters shared by the threads cost as much again as plain ones in a
+// range of polygons per thread (17 and 21 ms against 6 and 16 ms for the count and the
+// scatter at 2M). Now the table takes about 55 ms there.
+
+// The most polygon ranges the table's count and scatter run in parallel: each holds a counter
+// per point.
+constexpr vtkIdType MaximumRanges = 8;
+
 // The edge table of polygons given as offsets and connectivity (either storage width); ghosts
 // holds 1 per ghost polygon, or is null when there are none.
-template<typename S, typename Id>
+template <typename S, typename Id>
 void BuildTable(const Id* offsets,
   const Id* connectivity,
   const unsigned char* ghosts,
@@ -63,112 +77,155 @@ void BuildTable(const Id* offsets,
   vtkIdTypeArray* edgeFaces,
   vtkUnsignedCharArray* edgeFlags)
 {
-  // 1. How many sides each point is the smaller end of.
-  std::unique_ptr<std::atomic<vtkIdType>[]> count(new std::atomic<vtkIdType>[points + 1]);
-  vtkSMPTools::For(0, points + 1,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        count[i].store(0, std::memory_order_relaxed);
-      }
-    });
-  auto forEachSide = [&](vtkIdType face, auto&& visit)
+  // The polygons in one contiguous range per thread (at most MaximumRanges), each with
+  // counters of its own, so that no counter is shared (no atomics) and the sides land in a
+  // fixed order.
+  const vtkIdType ranges = std::max<vtkIdType>(1,
+    std::min<vtkIdType>({ vtkSMPTools::GetEstimatedNumberOfThreads(), MaximumRanges,
+      polygons / 4096 }));
+  const vtkIdType stride = points + 1;
+  // 1. How many sides each point is the smaller end of, in each range.
+  vtkToonLargeBuffer::Pointer<S> count = vtkToonLargeBuffer::Make<S>(ranges * stride);
+  vtkToonLargeBuffer::Pointer<S> start = vtkToonLargeBuffer::Make<S>(points + 1);
+  if (!count || !start)
   {
-    const vtkIdType first = static_cast<vtkIdType>(offsets[face]);
-    const vtkIdType n = static_cast<vtkIdType>(offsets[face + 1]) - first;
-    for (vtkIdType i = 0; i < n; ++i)
+    return;
+  }
+  auto forEachSide = [&](vtkIdType range, auto&& visit)
+  {
+    const vtkIdType firstFace = polygons * range / ranges;
+    const vtkIdType lastFace = polygons * (range + 1) / ranges;
+    for (vtkIdType face = firstFace; face < lastFace; ++face)
     {
-      const vtkIdType a = static_cast<vtkIdType>(connectivity[first + i]);
-      const vtkIdType b = static_cast<vtkIdType>(connectivity[first + (i + 1) % n]);
-      if (a != b)
+      const vtkIdType first = static_cast<vtkIdType>(offsets[face]);
+      const vtkIdType n = static_cast<vtkIdType>(offsets[face + 1]) - first;
+      for (vtkIdType i = 0; i < n; ++i)
       {
-        visit(a, b);
+        const vtkIdType a = static_cast<vtkIdType>(connectivity[first + i]);
+        const vtkIdType b =
+          static_cast<vtkIdType>(connectivity[first + (i + 1 < n ? i + 1 : 0)]);
+        if (a != b)
+        {
+          visit(face, a, b);
+        }
       }
     }
   };
-  vtkSMPTools::For(0, polygons,
+  vtkSMPTools::For(0, ranges, 1,
     [&](vtkIdType begin, vtkIdType end)
     {
-      for (vtkIdType f = begin; f < end; ++f)
+      for (vtkIdType r = begin; r < end; ++r)
       {
-        forEachSide(f,
-          [&](vtkIdType a, vtkIdType b)
-          { count[std::min(a, b)].fetch_add(1, std::memory_order_relaxed); });
+        S* mine = count.get() + r * stride;
+        std::fill(mine, mine + stride, S(0));
+        forEachSide(r, [mine](vtkIdType, vtkIdType a, vtkIdType b) { ++mine[std::min(a, b)]; });
       }
     });
-  // 2. Buckets by smaller point.
-  std::vector<vtkIdType> start(points + 1, 0);
+  // 2. Buckets by smaller point, each range's sides after the earlier ranges'; the counters
+  // become each range's next free slot in the bucket.
+  S next = 0;
   for (vtkIdType p = 0; p < points; ++p)
   {
-    start[p + 1] = start[p] + count[p].load(std::memory_order_relaxed);
-    count[p].store(start[p], std::memory_order_relaxed);
+    start[p] = next;
+    for (vtkIdType r = 0; r < ranges; ++r)
+    {
+      S& here = count[r * stride + p];
+      const S sides = here;
+      here = next;
+      next += sides;
+    }
   }
-  // Not value-initialised: every slot is written below.
-  std::unique_ptr<Side<S>[]> sides(new Side<S>[start[points]]);
-  vtkSMPTools::For(0, polygons,
+  start[points] = next;
+  const vtkIdType sideCount = static_cast<vtkIdType>(next);
+  vtkToonLargeBuffer::Pointer<Side<S>> sides = vtkToonLargeBuffer::Make<Side<S>>(sideCount);
+  if (!sides)
+  {
+    return;
+  }
+  vtkSMPTools::For(0, ranges, 1,
     [&](vtkIdType begin, vtkIdType end)
     {
-      for (vtkIdType f = begin; f < end; ++f)
+      for (vtkIdType r = begin; r < end; ++r)
       {
-        forEachSide(f,
-          [&](vtkIdType a, vtkIdType b)
+        S* mine = count.get() + r * stride;
+        forEachSide(r,
+          [&](vtkIdType f, vtkIdType a, vtkIdType b)
           {
-            const vtkIdType low = std::min(a, b);
-            const vtkIdType slot = count[low].fetch_add(1, std::memory_order_relaxed);
-            sides[slot] =
+            sides[mine[std::min(a, b)]++] =
               Side<S>{ static_cast<S>(std::max(a, b)), static_cast<S>(2 * f + (a < b ? 0 : 1)) };
           });
       }
     });
-  // 3. Each bucket sorted (they are a few sides long), and its edges counted.
-  std::vector<vtkIdType> edgesOf(points + 1, 0);
+  // The first range's counters are reused for each point's edges.
+  S* edgesOf = count.get();
+  // 3. Each bucket sorted, and its edges counted.
   vtkSMPTools::For(0, points,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType p = begin; p < end; ++p)
       {
-        std::sort(sides.get() + start[p], sides.get() + start[p + 1]);
-        vtkIdType edges = 0;
-        for (vtkIdType s = start[p]; s < start[p + 1]; ++s)
+        Side<S>* first = sides.get() + start[p];
+        Side<S>* last = sides.get() + start[p + 1];
+        // A bucket holds about three sides: insertion sort, unless it is a long one (the
+        // centre of a fan).
+        if (last - first > 32)
         {
-          edges += (s == start[p] || sides[s].Other != sides[s - 1].Other) ? 1 : 0;
+          std::sort(first, last);
+        }
+        for (Side<S>* s = first + 1; s < last; ++s)
+        {
+          const Side<S> side = *s;
+          Side<S>* to = s;
+          for (; to > first && side < to[-1]; --to)
+          {
+            to[0] = to[-1];
+          }
+          *to = side;
+        }
+        S edges = 0;
+        for (const Side<S>* s = first; s < last; ++s)
+        {
+          edges += (s == first || s->Other != s[-1].Other) ? 1 : 0;
         }
         edgesOf[p] = edges;
       }
     });
-  vtkIdType total = 0;
-  for (vtkIdType p = 0; p <= points; ++p)
+  // edgesOf becomes each point's first edge.
+  S total = 0;
+  for (vtkIdType p = 0; p < points; ++p)
   {
-    const vtkIdType here = edgesOf[p];
+    const S here = edgesOf[p];
     edgesOf[p] = total;
     total += here;
   }
   // 4. One tuple per edge.
-  edgePoints->SetNumberOfComponents(2);
-  edgePoints->SetNumberOfTuples(total);
-  edgeFaces->SetNumberOfComponents(2);
-  edgeFaces->SetNumberOfTuples(total);
-  edgeFlags->SetNumberOfComponents(1);
-  edgeFlags->SetNumberOfTuples(total);
-  vtkIdType* pointIds = edgePoints->GetPointer(0);
-  vtkIdType* faceIds = edgeFaces->GetPointer(0);
-  unsigned char* flags = edgeFlags->GetPointer(0);
+  vtkIdType* pointIds = vtkToonLargeBuffer::Resize(edgePoints, 2, total);
+  vtkIdType* faceIds = vtkToonLargeBuffer::Resize(edgeFaces, 2, total);
+  unsigned char* flags = vtkToonLargeBuffer::Resize(edgeFlags, 1, total);
+  if (!pointIds || !faceIds || !flags)
+  {
+    edgePoints->SetNumberOfTuples(0);
+    edgeFaces->SetNumberOfTuples(0);
+    edgeFlags->SetNumberOfTuples(0);
+    return;
+  }
   vtkSMPTools::For(0, points,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType p = begin; p < end; ++p)
       {
-        vtkIdType edge = edgesOf[p];
-        for (vtkIdType s = start[p]; s < start[p + 1];)
+        vtkIdType edge = static_cast<vtkIdType>(edgesOf[p]);
+        const vtkIdType bucketEnd = static_cast<vtkIdType>(start[p + 1]);
+        for (vtkIdType s = static_cast<vtkIdType>(start[p]); s < bucketEnd;)
         {
           vtkIdType last = s;
-          vtkIdType left = -1, right = -1, firstFace = sides[s].FaceAndWay / 2;
+          vtkIdType left = -1, right = -1;
+          const vtkIdType firstFace = static_cast<vtkIdType>(sides[s].FaceAndWay / 2);
           vtkIdType distinct = 0, previous = -1;
           bool allGhosts = ghosts != nullptr;
-          while (last < start[p + 1] && sides[last].Other == sides[s].Other)
+          while (last < bucketEnd && sides[last].Other == sides[s].Other)
           {
-            const vtkIdType face = sides[last].FaceAndWay / 2;
+            const vtkIdType face = static_cast<vtkIdType>(sides[last].FaceAndWay / 2);
             (sides[last].FaceAndWay % 2 == 0 ? left : right) = face;
             distinct += face != previous ? 1 : 0;
             allGhosts = allGhosts && ghosts[face];
@@ -188,7 +245,7 @@ void BuildTable(const Id* offsets,
             flag |= vtkToonTopologySurfaceFilter::OneWayEdge;
           }
           pointIds[2 * edge] = p;
-          pointIds[2 * edge + 1] = sides[s].Other;
+          pointIds[2 * edge + 1] = static_cast<vtkIdType>(sides[s].Other);
           faceIds[2 * edge] = left;
           faceIds[2 * edge + 1] = right;
           flags[edge] = flag;
@@ -314,9 +371,9 @@ void vtkToonTopologySurfaceFilter::AddEdgeTable(vtkPolyData* surface)
           edgeFlags);
       }
     };
-    // 32-bit sides hold point ids and 2 * polygon id + 1.
+    // 32-bit sides and counters hold point ids, 2 * polygon id + 1 and side counts.
     const vtkIdType limit = std::numeric_limits<vtkTypeUInt32>::max();
-    if (points <= limit && polygons <= (limit - 1) / 2)
+    if (points < limit && polygons <= (limit - 1) / 2 && corners < limit)
     {
       build(vtkTypeUInt32());
     }

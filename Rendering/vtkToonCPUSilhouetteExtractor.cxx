@@ -7,7 +7,9 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
+#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -22,8 +24,10 @@
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
+#include "vtkToonLargeBuffer.h"
 #include "vtkToonTopologySurfaceFilter.h"
 #include "vtkTransform.h"
+#include "vtkTriangle.h"
 #include "vtkTypeInt32Array.h"
 #include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
@@ -35,14 +39,23 @@
 #include <cmath>
 #include <vector>
 
-// Why the per-view pass looks the way it does (measured with BenchmarkToonSilhouette on
-// llvmpipe, two loaded cores): vtkPolyDataSilhouette walks a std::map of edges and reads two
-// points per edge through vtkPoints at every view. Here the edges that can be silhouettes
-// (two polygons, opposite windings, both with a normal) are kept in one flat array with their
-// midpoints, computed once, and their two polygons' indices, so a view reads 40 bytes per
-// candidate edge in order plus the polygon normals, which neighbouring edges share. The
-// arithmetic is vtkPolyDataSilhouette's, in the same order and in double precision, so an
-// edge on the edge of turning away is decided as it decides it.
+// Why the per-view pass looks the way it does: vtkPolyDataSilhouette walks a std::map of edges
+// and reads two points per edge through vtkPoints at every view. Here a view walks the edge
+// table's flat arrays in order (the polygons and flags of each edge, its two point ids), reads
+// the two points from the coordinates themselves and the polygon normals, which neighbouring
+// edges share, computed once per surface. The arithmetic is vtkPolyDataSilhouette's, in the
+// same order and in double precision, so an edge on the edge of turning away is decided as it
+// decides it.
+//
+// Why the per-surface work is so little (measured with toon-bench --only=view, llvmpipe, two
+// cores of a virtual machine, where a first touch of a 4 KiB page cost about 11 us): an
+// earlier version kept the candidate edges with their midpoints (48 bytes each), the polygons'
+// usable-area flags and the kept edges in arrays of its own, built in serial loops through
+// vtkPoints; at 2M triangles its first update on a surface with an edge table took 450 ms,
+// mostly page faults, against vtkPolyDataSilhouette's 820 ms. Now a surface costs its polygon
+// normals (one parallel pass over the coordinates, on 2 MiB pages) and one parallel pass over
+// the edges for the creases and borders, whose usable-area test runs only for the few edges
+// whose normals differ by more than the feature angle.
 
 vtkStandardNewMacro(vtkToonCPUSilhouetteExtractor);
 
@@ -78,41 +91,98 @@ void ParallelFor(vtkIdType first, vtkIdType last, Body&& body)
   vtkSMPTools::For(first, last, body);
 }
 
-struct Candidate
+// The points of the surface as the per-view pass reads them: the input's own float or double
+// values, or a double copy of other kinds.
+struct PointValues
 {
-  glm::dvec3 Middle;
-  vtkIdType Left;
-  vtkIdType Right;
+  vtkSmartPointer<vtkDataArray> Data; // the coordinates that Float or Double point into
+  const float* Float = nullptr;
+  const double* Double = nullptr;
+  vtkToonLargeBuffer::Pointer<double> Copy;
+
+  void Set(vtkPoints* points)
+  {
+    this->Float = nullptr;
+    this->Double = nullptr;
+    this->Copy.reset();
+    vtkDataArray* data = points->GetData();
+    this->Data = data;
+    if (auto* f = vtkFloatArray::SafeDownCast(data))
+    {
+      this->Float = f->GetPointer(0);
+    }
+    else if (auto* d = vtkDoubleArray::SafeDownCast(data))
+    {
+      this->Double = d->GetPointer(0);
+    }
+    else
+    {
+      const vtkIdType count = points->GetNumberOfPoints();
+      this->Copy = vtkToonLargeBuffer::Make<double>(3 * count);
+      double* copy = this->Copy.get();
+      ParallelFor(0, count,
+        [&](vtkIdType begin, vtkIdType end)
+        {
+          for (vtkIdType p = begin; p < end; ++p)
+          {
+            points->GetPoint(p, copy + 3 * p);
+          }
+        });
+      this->Double = copy;
+    }
+  }
+
+  /// Calls work(values), values the float or double point coordinates.
+  template <typename Work>
+  void Dispatch(Work&& work) const
+  {
+    if (this->Float)
+    {
+      work(this->Float);
+    }
+    else
+    {
+      work(this->Double);
+    }
+  }
 };
 
-// Calls visit(face, npts, pts) for every polygon, in parallel.
-template <typename Visit>
-void ForEachPolygon(vtkCellArray* polys, Visit&& visit)
+// Every polygon's normal as vtkPolygon::ComputeNormal gives it: for a triangle
+// vtkTriangle::ComputeNormal on the corners read straight from the coordinates (the same
+// doubles, so the same bits), for other polygons vtkPolygon's own loop.
+template <typename P, typename Id>
+void ComputePolygonNormals(const P* x, vtkPoints* points, const Id* offsets,
+  const Id* connectivity, vtkIdType faces, glm::dvec3* normals)
 {
-  const vtkIdType count = polys->GetNumberOfCells();
-  auto run = [&](auto* offsets, auto* connectivity)
-  {
-    ParallelFor(0, count,
-      [&](vtkIdType begin, vtkIdType end)
+  ParallelFor(0, faces,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      std::vector<vtkIdType> ids;
+      for (vtkIdType f = begin; f < end; ++f)
       {
-        std::vector<vtkIdType> ids;
-        for (vtkIdType f = begin; f < end; ++f)
+        const vtkIdType first = static_cast<vtkIdType>(offsets[f]);
+        const vtkIdType n = static_cast<vtkIdType>(offsets[f + 1]) - first;
+        double normal[3] = { 0.0, 0.0, 0.0 };
+        if (n == 3)
         {
-          const vtkIdType first = static_cast<vtkIdType>(offsets[f]);
-          const vtkIdType n = static_cast<vtkIdType>(offsets[f + 1]) - first;
-          ids.assign(connectivity + first, connectivity + first + n);
-          visit(f, n, ids.data());
+          double v[3][3];
+          for (int c = 0; c < 3; ++c)
+          {
+            const P* corner = x + 3 * static_cast<vtkIdType>(connectivity[first + c]);
+            v[c][0] = corner[0];
+            v[c][1] = corner[1];
+            v[c][2] = corner[2];
+          }
+          vtkTriangle::ComputeNormal(v[0], v[1], v[2], normal);
         }
-      });
-  };
-  if (polys->IsStorage64Bit())
-  {
-    run(polys->GetOffsetsArray64()->GetPointer(0), polys->GetConnectivityArray64()->GetPointer(0));
-  }
-  else
-  {
-    run(polys->GetOffsetsArray32()->GetPointer(0), polys->GetConnectivityArray32()->GetPointer(0));
-  }
+        else
+        {
+          ids.assign(connectivity + first, connectivity + first + n);
+          vtkPolygon::ComputeNormal(points, static_cast<int>(n), ids.data(), normal);
+        }
+        normals[f] = glm::dvec3(normal[0], normal[1], normal[2]);
+      }
+    });
 }
 }
 
@@ -126,12 +196,11 @@ struct vtkToonCPUSilhouetteExtractor::Internals
   vtkSmartPointer<vtkIdTypeArray> EdgePoints;
   vtkSmartPointer<vtkIdTypeArray> EdgeFaces;
   vtkSmartPointer<vtkUnsignedCharArray> EdgeFlags;
-  // Per polygon: vtkPolygon::ComputeNormal's normal, and whether it is usable for creases.
-  std::vector<glm::dvec3> Normals;
-  std::vector<unsigned char> Usable;
-  // The edges that can be silhouettes, and their edge ids.
-  std::vector<Candidate> Candidates;
-  std::vector<vtkIdType> CandidateEdges;
+  // Per polygon: vtkPolygon::ComputeNormal's normal.
+  vtkToonLargeBuffer::Pointer<glm::dvec3> Normals;
+  vtkIdType Faces = 0;
+  vtkIdType Edges = 0;
+  PointValues Coordinates;
 
   // The view-independent edges (sorted by edge id) and what they were made for.
   std::vector<vtkIdType> StaticEdges;
@@ -174,10 +243,9 @@ struct vtkToonCPUSilhouetteExtractor::Internals
 //------------------------------------------------------------------------------
 void vtkToonCPUSilhouetteExtractor::Internals::Build(vtkPolyData* input)
 {
-  this->Normals.clear();
-  this->Usable.clear();
-  this->Candidates.clear();
-  this->CandidateEdges.clear();
+  this->Normals.reset();
+  this->Faces = 0;
+  this->Edges = 0;
   this->StaticValid = false;
   this->SmoothValid = false;
   this->Surface = input;
@@ -198,55 +266,28 @@ void vtkToonCPUSilhouetteExtractor::Internals::Build(vtkPolyData* input)
   }
 
   const vtkIdType faces = polys->GetNumberOfCells();
-  this->Normals.resize(faces);
-  this->Usable.resize(faces);
-  ForEachPolygon(polys,
-    [&](vtkIdType f, vtkIdType n, const vtkIdType* pts)
-    {
-      double normal[3] = { 0.0, 0.0, 0.0 };
-      vtkPolygon::ComputeNormal(points, static_cast<int>(n), pts, normal);
-      this->Normals[f] = glm::dvec3(normal[0], normal[1], normal[2]);
-      // The crease test's degeneracy rule, on Newell's area vector.
-      double area[3];
-      this->Usable[f] = vtkToonEdgeSegmentFilter::ComputeUsableArea(points, n, pts, area) ? 1 : 0;
-    });
-
-  // The candidates: two polygons of opposite windings, both with a normal, not both ghosts.
-  const vtkIdType edges = this->EdgePoints->GetNumberOfTuples();
-  const vtkIdType* pointIds = this->EdgePoints->GetPointer(0);
-  const vtkIdType* faceIds = this->EdgeFaces->GetPointer(0);
-  const unsigned char* flags = this->EdgeFlags->GetPointer(0);
-  // Reserved: growing these by doubling touches every page several times, and page faults
-  // are what a first update on a large surface waits for most on a virtual machine.
-  this->Candidates.reserve(edges);
-  this->CandidateEdges.reserve(edges);
-  auto hasNormal = [this](vtkIdType f)
+  this->Normals = vtkToonLargeBuffer::Make<glm::dvec3>(faces);
+  if (!this->Normals)
   {
-    const glm::dvec3& n = this->Normals[f];
-    return std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z) > 0.5;
-  };
-  const unsigned char notCandidate =
-    vtkToonTopologySurfaceFilter::OneWayEdge | vtkToonTopologySurfaceFilter::GhostEdge;
-  for (vtkIdType e = 0; e < edges; ++e)
-  {
-    const vtkIdType left = faceIds[2 * e];
-    const vtkIdType right = faceIds[2 * e + 1];
-    if (left < 0 || right < 0 || (flags[e] & notCandidate) || !hasNormal(left) ||
-      !hasNormal(right))
-    {
-      continue;
-    }
-    double a[3], b[3];
-    points->GetPoint(pointIds[2 * e], a);
-    points->GetPoint(pointIds[2 * e + 1], b);
-    Candidate candidate;
-    candidate.Middle =
-      glm::dvec3((a[0] + b[0]) * 0.5, (a[1] + b[1]) * 0.5, (a[2] + b[2]) * 0.5);
-    candidate.Left = left;
-    candidate.Right = right;
-    this->Candidates.push_back(candidate);
-    this->CandidateEdges.push_back(e);
+    return;
   }
+  this->Coordinates.Set(points);
+  this->Coordinates.Dispatch(
+    [&](const auto* x)
+    {
+      if (polys->IsStorage64Bit())
+      {
+        ComputePolygonNormals(x, points, polys->GetOffsetsArray64()->GetPointer(0),
+          polys->GetConnectivityArray64()->GetPointer(0), faces, this->Normals.get());
+      }
+      else
+      {
+        ComputePolygonNormals(x, points, polys->GetOffsetsArray32()->GetPointer(0),
+          polys->GetConnectivityArray32()->GetPointer(0), faces, this->Normals.get());
+      }
+    });
+  this->Faces = faces;
+  this->Edges = this->EdgePoints->GetNumberOfTuples();
 }
 
 //------------------------------------------------------------------------------
@@ -256,46 +297,82 @@ void vtkToonCPUSilhouetteExtractor::Internals::BuildStatic(double featureAngle)
   this->StaticKinds.clear();
   this->StaticAngle = featureAngle;
   this->StaticValid = true;
-  if (!this->EdgePoints || this->Normals.empty())
+  if (this->Edges == 0 || this->Faces == 0)
   {
     return;
   }
   const double creaseCos = std::cos(vtkMath::RadiansFromDegrees(featureAngle));
-  const vtkIdType edges = this->EdgePoints->GetNumberOfTuples();
   const vtkIdType* faceIds = this->EdgeFaces->GetPointer(0);
   const unsigned char* flags = this->EdgeFlags->GetPointer(0);
-  for (vtkIdType e = 0; e < edges; ++e)
+  const glm::dvec3* normals = this->Normals.get();
+  vtkPoints* points = this->Surface->GetPoints();
+  vtkCellArray* polys = this->Surface->GetPolys();
+  // Each thread's kept edges, as (edge, kind); a crease's polygons are tested for a usable
+  // area (the crease test's degeneracy rule, on Newell's area vector) only when their normals
+  // differ by more than the angle, which few do.
+  vtkSMPThreadLocal<std::vector<std::pair<vtkIdType, unsigned char>>> kept;
+  vtkSMPThreadLocal<vtkSmartPointer<vtkIdList>> scratch;
+  auto usable = [&](vtkIdType f)
   {
-    if (flags[e] & vtkToonTopologySurfaceFilter::GhostEdge)
+    vtkSmartPointer<vtkIdList>& ids = scratch.Local();
+    if (!ids)
     {
-      // The ghost-cell rule: an edge of ghost polygons only is the neighbour's to draw.
-      continue;
+      ids = vtkSmartPointer<vtkIdList>::New();
     }
-    const int count = flags[e] & vtkToonTopologySurfaceFilter::FaceCountMask;
-    unsigned char kind = 255;
-    if (count == 1)
+    polys->GetCellAtId(f, ids);
+    double area[3];
+    return vtkToonEdgeSegmentFilter::ComputeUsableArea(
+      points, ids->GetNumberOfIds(), ids->GetPointer(0), area);
+  };
+  ParallelFor(0, this->Edges,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      kind = BorderEdge;
-    }
-    else if (count >= 3)
-    {
-      kind = NonManifoldEdge;
-    }
-    else
-    {
-      const vtkIdType p = faceIds[2 * e];
-      const vtkIdType q = faceIds[2 * e + 1];
-      if (p >= 0 && q >= 0 && this->Usable[p] && this->Usable[q] &&
-        glm::dot(this->Normals[p], this->Normals[q]) < creaseCos)
+      auto& mine = kept.Local();
+      for (vtkIdType e = begin; e < end; ++e)
       {
-        kind = CreaseEdge;
+        if (flags[e] & vtkToonTopologySurfaceFilter::GhostEdge)
+        {
+          // The ghost-cell rule: an edge of ghost polygons only is the neighbour's to draw.
+          continue;
+        }
+        const int count = flags[e] & vtkToonTopologySurfaceFilter::FaceCountMask;
+        unsigned char kind = 255;
+        if (count == 1)
+        {
+          kind = BorderEdge;
+        }
+        else if (count >= 3)
+        {
+          kind = NonManifoldEdge;
+        }
+        else
+        {
+          const vtkIdType p = faceIds[2 * e];
+          const vtkIdType q = faceIds[2 * e + 1];
+          if (p >= 0 && q >= 0 && glm::dot(normals[p], normals[q]) < creaseCos && usable(p) &&
+            usable(q))
+          {
+            kind = CreaseEdge;
+          }
+        }
+        if (kind != 255)
+        {
+          mine.emplace_back(e, kind);
+        }
       }
-    }
-    if (kind != 255)
-    {
-      this->StaticEdges.push_back(e);
-      this->StaticKinds.push_back(kind);
-    }
+    });
+  std::vector<std::pair<vtkIdType, unsigned char>> all;
+  for (auto& mine : kept)
+  {
+    all.insert(all.end(), mine.begin(), mine.end());
+  }
+  std::sort(all.begin(), all.end());
+  this->StaticEdges.reserve(all.size());
+  this->StaticKinds.reserve(all.size());
+  for (const auto& edge : all)
+  {
+    this->StaticEdges.push_back(edge.first);
+    this->StaticKinds.push_back(edge.second);
   }
 }
 
@@ -312,7 +389,7 @@ void vtkToonCPUSilhouetteExtractor::Internals::BuildSmooth(vtkPolyData* input)
   this->EdgeZeros.clear();
   vtkPoints* points = input->GetPoints();
   vtkCellArray* polys = input->GetPolys();
-  if (!points || !polys || this->Normals.empty() || !this->EdgePoints)
+  if (!points || !polys || this->Faces == 0 || !this->EdgePoints)
   {
     return;
   }
@@ -649,7 +726,7 @@ int vtkToonCPUSilhouetteExtractor::RequestData(vtkInformation*,
   const bool smoothMode = this->SmoothSilhouettes;
   vtkCamera* camera = this->Camera;
   if (this->Silhouettes && camera &&
-    (smoothMode ? !internal.Normals.empty() : !internal.Candidates.empty()))
+    internal.Faces > 0 && internal.Edges > 0)
   {
     double position[3], focal[3];
     camera->GetPosition(position);
@@ -796,16 +873,17 @@ void vtkToonCPUSilhouetteExtractor::Internals::ExtractEdges(const glm::dvec3& or
   bool parallel,
   std::vector<vtkIdType>& silhouettes)
 {
-  const glm::dvec3* normals = this->Normals.data();
-  const Candidate* candidates = this->Candidates.data();
-  const vtkIdType* candidateEdges = this->CandidateEdges.data();
+  const glm::dvec3* normals = this->Normals.get();
+  const vtkIdType* pointIds = this->EdgePoints->GetPointer(0);
+  const vtkIdType* faceIds = this->EdgeFaces->GetPointer(0);
+  const unsigned char* flags = this->EdgeFlags->GetPointer(0);
   auto dot = [](const glm::dvec3& a, const glm::dvec3& b)
   { return a.x * b.x + a.y * b.y + a.z * b.z; };
   if (parallel)
   {
-    this->Facing.resize(this->Normals.size());
+    this->Facing.resize(this->Faces);
     double* facing = this->Facing.data();
-    ParallelFor(0, static_cast<vtkIdType>(this->Normals.size()),
+    ParallelFor(0, this->Faces,
       [&](vtkIdType begin, vtkIdType end)
       {
         for (vtkIdType f = begin; f < end; ++f)
@@ -819,30 +897,50 @@ void vtkToonCPUSilhouetteExtractor::Internals::ExtractEdges(const glm::dvec3& or
   {
     found.clear();
   }
-  ParallelFor(0, static_cast<vtkIdType>(this->Candidates.size()),
-    [&](vtkIdType begin, vtkIdType end)
+  // Not candidates: one-way edges (vtkPolyDataSilhouette sees one polygon there) and edges of
+  // ghost polygons only. An edge without two polygons, or with a polygon without a normal
+  // (vtkPolyDataSilhouette's "winged" test), has a zero d1 or d2, so d1 * d2 < 0 fails there.
+  const unsigned char notCandidate =
+    vtkToonTopologySurfaceFilter::OneWayEdge | vtkToonTopologySurfaceFilter::GhostEdge;
+  this->Coordinates.Dispatch(
+    [&](const auto* x)
     {
-      std::vector<vtkIdType>& found = this->Found.Local();
-      for (vtkIdType c = begin; c < end; ++c)
-      {
-        const Candidate& candidate = candidates[c];
-        double d1, d2;
-        if (parallel)
+      ParallelFor(0, this->Edges,
+        [&](vtkIdType begin, vtkIdType end)
         {
-          d1 = facing[candidate.Left];
-          d2 = facing[candidate.Right];
-        }
-        else
-        {
-          const glm::dvec3 toOrigin = origin - candidate.Middle;
-          d1 = dot(toOrigin, normals[candidate.Left]);
-          d2 = dot(toOrigin, normals[candidate.Right]);
-        }
-        if (d1 * d2 < 0)
-        {
-          found.push_back(candidateEdges[c]);
-        }
-      }
+          std::vector<vtkIdType>& found = this->Found.Local();
+          for (vtkIdType e = begin; e < end; ++e)
+          {
+            const vtkIdType left = faceIds[2 * e];
+            const vtkIdType right = faceIds[2 * e + 1];
+            if (left < 0 || right < 0 || (flags[e] & notCandidate))
+            {
+              continue;
+            }
+            double d1, d2;
+            if (parallel)
+            {
+              d1 = facing[left];
+              d2 = facing[right];
+            }
+            else
+            {
+              // vtkPolyDataSilhouette's arithmetic, in its order.
+              const auto* a = x + 3 * pointIds[2 * e];
+              const auto* b = x + 3 * pointIds[2 * e + 1];
+              const glm::dvec3 toOrigin(
+                origin.x - ((static_cast<double>(a[0]) + static_cast<double>(b[0])) * 0.5),
+                origin.y - ((static_cast<double>(a[1]) + static_cast<double>(b[1])) * 0.5),
+                origin.z - ((static_cast<double>(a[2]) + static_cast<double>(b[2])) * 0.5));
+              d1 = dot(toOrigin, normals[left]);
+              d2 = dot(toOrigin, normals[right]);
+            }
+            if (d1 * d2 < 0)
+            {
+              found.push_back(e);
+            }
+          }
+        });
     });
   size_t total = 0;
   for (auto& found : this->Found)

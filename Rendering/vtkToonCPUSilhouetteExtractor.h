@@ -14,12 +14,14 @@
  * The work is split by what it depends on:
  * - Per input surface (GetEdgeTableBuildCount() counts these): the edge table, read from the
  *   input's field data where it carries one (vtkToonTopologySurfaceFilter's, as every outline
- *   topology surface does) and built once otherwise; every polygon's normal; every edge's
- *   midpoint and its two polygons, for the edges that can be silhouettes. In parallel
+ *   topology surface does) and built once otherwise (the table's own linear-time build);
+ *   every polygon's normal, read from the float or double coordinates directly. In parallel
  *   (vtkSMPTools).
- * - Per input surface and FeatureAngle: the crease, border and non-manifold edges, kept.
- * - Per view: one parallel pass over the candidate edges, two dot products each, and the
- *   output's cell arrays: the silhouettes, then the kept edges that are not silhouettes.
+ * - Per input surface and FeatureAngle: the crease, border and non-manifold edges, kept (one
+ *   parallel pass over the edge table).
+ * - Per view: one parallel pass over the edge table, two dot products for each edge of two
+ *   polygons, and the output's cell arrays: the silhouettes, then the kept edges that are not
+ *   silhouettes.
  *
  * Edge rules (as vtkToonEdgeExtractor states, with these details): a silhouette edge has a
  * "left" and a "right" polygon (the table's, vtkPolyDataSilhouette's rule), both with a
@@ -76,7 +78,7 @@ public:
   static const char* GetEdgeIdArrayName();
 
   /**
-   * How many times the per-surface arrays (edge table, polygon normals, candidate edges) were
+   * How many times the per-surface arrays (edge table, polygon normals) were
    * made: once per new input surface, never per camera move.
    */
   vtkGetMacro(EdgeTableBuildCount, int);
