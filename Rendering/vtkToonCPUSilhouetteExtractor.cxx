@@ -184,6 +184,54 @@ void ComputePolygonNormals(const P* x, vtkPoints* points, const Id* offsets,
       }
     });
 }
+
+// The silhouette edges among edges [begin, end) of the table, appended to found: those whose
+// two polygons lie on opposite sides of the viewer, as seen from the edge's middle (x, the
+// point coordinates; origin, the eye) or along the view (facing, each polygon's dot with the
+// view direction). Not candidates: one-way edges (vtkPolyDataSilhouette sees one polygon
+// there) and edges of ghost polygons only. An edge without two polygons, or with a polygon
+// without a normal (vtkPolyDataSilhouette's "winged" test), has a zero d1 or d2, so
+// d1 * d2 < 0 fails there.
+template <bool Parallel, typename P>
+void FindSilhouettes(vtkIdType begin, vtkIdType end, const P* x, const vtkIdType* pointIds,
+  const vtkIdType* faceIds, const unsigned char* flags, const glm::dvec3* normals,
+  const double* facing, const glm::dvec3 origin, std::vector<vtkIdType>& found)
+{
+  constexpr unsigned char notCandidate =
+    vtkToonTopologySurfaceFilter::OneWayEdge | vtkToonTopologySurfaceFilter::GhostEdge;
+  for (vtkIdType e = begin; e < end; ++e)
+  {
+    const vtkIdType left = faceIds[2 * e];
+    const vtkIdType right = faceIds[2 * e + 1];
+    if (left < 0 || right < 0 || (flags[e] & notCandidate))
+    {
+      continue;
+    }
+    double d1, d2;
+    if (Parallel)
+    {
+      d1 = facing[left];
+      d2 = facing[right];
+    }
+    else
+    {
+      // vtkPolyDataSilhouette's arithmetic, in its order.
+      const P* a = x + 3 * pointIds[2 * e];
+      const P* b = x + 3 * pointIds[2 * e + 1];
+      const double vx = origin.x - ((static_cast<double>(a[0]) + static_cast<double>(b[0])) * 0.5);
+      const double vy = origin.y - ((static_cast<double>(a[1]) + static_cast<double>(b[1])) * 0.5);
+      const double vz = origin.z - ((static_cast<double>(a[2]) + static_cast<double>(b[2])) * 0.5);
+      const glm::dvec3& l = normals[left];
+      const glm::dvec3& r = normals[right];
+      d1 = vx * l.x + vy * l.y + vz * l.z;
+      d2 = vx * r.x + vy * r.y + vz * r.z;
+    }
+    if (d1 * d2 < 0)
+    {
+      found.push_back(e);
+    }
+  }
+}
 }
 
 struct vtkToonCPUSilhouetteExtractor::Internals
@@ -897,11 +945,6 @@ void vtkToonCPUSilhouetteExtractor::Internals::ExtractEdges(const glm::dvec3& or
   {
     found.clear();
   }
-  // Not candidates: one-way edges (vtkPolyDataSilhouette sees one polygon there) and edges of
-  // ghost polygons only. An edge without two polygons, or with a polygon without a normal
-  // (vtkPolyDataSilhouette's "winged" test), has a zero d1 or d2, so d1 * d2 < 0 fails there.
-  const unsigned char notCandidate =
-    vtkToonTopologySurfaceFilter::OneWayEdge | vtkToonTopologySurfaceFilter::GhostEdge;
   this->Coordinates.Dispatch(
     [&](const auto* x)
     {
@@ -909,36 +952,15 @@ void vtkToonCPUSilhouetteExtractor::Internals::ExtractEdges(const glm::dvec3& or
         [&](vtkIdType begin, vtkIdType end)
         {
           std::vector<vtkIdType>& found = this->Found.Local();
-          for (vtkIdType e = begin; e < end; ++e)
+          if (parallel)
           {
-            const vtkIdType left = faceIds[2 * e];
-            const vtkIdType right = faceIds[2 * e + 1];
-            if (left < 0 || right < 0 || (flags[e] & notCandidate))
-            {
-              continue;
-            }
-            double d1, d2;
-            if (parallel)
-            {
-              d1 = facing[left];
-              d2 = facing[right];
-            }
-            else
-            {
-              // vtkPolyDataSilhouette's arithmetic, in its order.
-              const auto* a = x + 3 * pointIds[2 * e];
-              const auto* b = x + 3 * pointIds[2 * e + 1];
-              const glm::dvec3 toOrigin(
-                origin.x - ((static_cast<double>(a[0]) + static_cast<double>(b[0])) * 0.5),
-                origin.y - ((static_cast<double>(a[1]) + static_cast<double>(b[1])) * 0.5),
-                origin.z - ((static_cast<double>(a[2]) + static_cast<double>(b[2])) * 0.5));
-              d1 = dot(toOrigin, normals[left]);
-              d2 = dot(toOrigin, normals[right]);
-            }
-            if (d1 * d2 < 0)
-            {
-              found.push_back(e);
-            }
+            FindSilhouettes<true>(
+              begin, end, x, pointIds, faceIds, flags, normals, facing, origin, found);
+          }
+          else
+          {
+            FindSilhouettes<false>(
+              begin, end, x, pointIds, faceIds, flags, normals, facing, origin, found);
           }
         });
     });

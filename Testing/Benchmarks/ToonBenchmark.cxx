@@ -15,7 +15,9 @@
 //
 // Groups: frame (frame time, camera turning), first (time to the first picture), view (the
 // host time of one camera change: vtkPolyDataSilhouette's update against the CPU extractor's
-// and the GPU silhouette kind's render path without its draw call), filter
+// and the GPU silhouette kind's render path without its draw call; then the first update of
+// a new vtkPolyDataSilhouette against a new CPU extractor's, both on a topology surface
+// without an edge table, and the CPU extractor's on one that carries it), filter
 // (vtkToonSurfaceFilter against vtkDataSetSurfaceFilter + vtkPolyDataNormals), toon-render
 // (the tool end to end on a generated file, with the child's peak memory), screen (the screen
 // outline's frame against the painter's alone at 100k, 2M and 8M triangles, and the pass's
@@ -717,6 +719,76 @@ private:
   vtkSmartPointer<vtkAlgorithm> Filter;
 };
 
+/// What a first update runs on: vtkPolyDataSilhouette, or the CPU extractor on a topology
+/// surface without or with vtkToonTopologySurfaceFilter's edge table.
+enum class FirstUpdateKind
+{
+  Reference,
+  Extractor,
+  ExtractorOnTable
+};
+
+/**
+ * The first update of a new silhouette filter (its per-surface work included) over a new
+ * data set that shares the topology surface's points and polygons, the camera as in
+ * ExtractionTrial. Without the edge table each filter builds its own edge adjacency; with it
+ * (what toon-render and the silhouette actor get from vtkToonSurfaceFilter) the extractor
+ * reads it.
+ */
+class FirstUpdateTrial : public Trial
+{
+public:
+  FirstUpdateTrial(std::shared_ptr<SceneSpec> spec, FirstUpdateKind kind)
+    : Spec(std::move(spec))
+    , Which(kind)
+  {
+  }
+  void Prepare() override
+  {
+    this->Camera->SetPosition(0.3, 0.2, 3.0);
+    this->Camera->SetFocalPoint(0.0, 0.0, 0.0);
+    this->After();
+  }
+  bool Run(Sample&) override
+  {
+    if (this->Which == FirstUpdateKind::Reference)
+    {
+      vtkNew<vtkPolyDataSilhouette> vtk;
+      vtk->SetEnableFeatureAngle(0);
+      vtk->BorderEdgesOff();
+      vtk->SetDirectionToCameraOrigin();
+      vtk->SetCamera(this->Camera);
+      vtk->SetInputData(this->Input);
+      vtk->Update();
+    }
+    else
+    {
+      vtkNew<vtkToonCPUSilhouetteExtractor> ours;
+      ours->SetCamera(this->Camera);
+      ours->SetInputData(this->Input);
+      ours->Update();
+    }
+    return false;
+  }
+  void After() override
+  {
+    // A new data set for every run, so that nothing one run builds on it serves the next.
+    this->Input = vtkSmartPointer<vtkPolyData>::New();
+    this->Input->SetPoints(this->Spec->Topology->GetPoints());
+    this->Input->SetPolys(this->Spec->Topology->GetPolys());
+    if (this->Which == FirstUpdateKind::ExtractorOnTable)
+    {
+      this->Input->SetFieldData(this->Spec->Topology->GetFieldData());
+    }
+  }
+
+private:
+  std::shared_ptr<SceneSpec> Spec;
+  FirstUpdateKind Which;
+  vtkNew<vtkCamera> Camera;
+  vtkSmartPointer<vtkPolyData> Input;
+};
+
 /// Per camera change (1 degree), Views frames: the GPU kind's host time in its render path.
 class GPUHostTrial : public Trial
 {
@@ -769,6 +841,13 @@ void CompareViewChange(const std::string& name, double x, vtkIdType triangles, i
         [=]() { return std::unique_ptr<Trial>(new ExtractionTrial(spec, false, views)); } },
       { "gpu kind, host",
         [=]() { return std::unique_ptr<Trial>(new GPUHostTrial(spec, views)); } } },
+    repetitions);
+  const auto first = [spec](FirstUpdateKind kind)
+  { return [=]() { return std::unique_ptr<Trial>(new FirstUpdateTrial(spec, kind)); }; };
+  Compare("view", name + ", first", x,
+    { { "vtkPolyDataSilhouette", first(FirstUpdateKind::Reference) },
+      { "cpu extractor", first(FirstUpdateKind::Extractor) },
+      { "cpu, on edge table", first(FirstUpdateKind::ExtractorOnTable) } },
     repetitions);
 }
 
@@ -975,6 +1054,15 @@ void PrintRatios(std::ostream& os)
     else if (r.Group == "view" && r.Kind == "gpu kind, host")
     {
       target = 0.01;
+    }
+    else if (r.Group == "view" && r.Kind == "cpu extractor")
+    {
+      // Per camera change >= 10x faster than vtkPolyDataSilhouette; first update >= 5x.
+      target = r.Case.find(", first") != std::string::npos ? 0.2 : 0.1;
+    }
+    else if (r.Group == "view" && r.Kind == "cpu, on edge table")
+    {
+      target = 0.2;
     }
     else if (r.Group == "filter" && r.Kind == "toon")
     {
