@@ -41,6 +41,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataAlgorithm.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkPolyDataSilhouette.h"
@@ -662,6 +663,31 @@ protected:
 };
 vtkStandardNewMacro(TimedSilhouetteActor);
 
+/// The camera of the extraction rows, looking at the sphere from outside.
+void PlaceExtractionCamera(vtkCamera* camera)
+{
+  camera->SetPosition(0.3, 0.2, 3.0);
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+}
+
+/// vtkPolyDataSilhouette (reference) or the CPU extractor, looking through camera.
+vtkSmartPointer<vtkPolyDataAlgorithm> NewSilhouetteFilter(bool reference, vtkCamera* camera)
+{
+  if (reference)
+  {
+    // Silhouettes only, as the CPU extractor's per-view pass finds them.
+    auto vtk = vtkSmartPointer<vtkPolyDataSilhouette>::New();
+    vtk->SetEnableFeatureAngle(0);
+    vtk->BorderEdgesOff();
+    vtk->SetDirectionToCameraOrigin();
+    vtk->SetCamera(camera);
+    return vtk;
+  }
+  auto ours = vtkSmartPointer<vtkToonCPUSilhouetteExtractor>::New();
+  ours->SetCamera(camera);
+  return ours;
+}
+
 /// Per camera change (1 degree), Views times: an extraction's update, on its own.
 class ExtractionTrial : public Trial
 {
@@ -674,24 +700,8 @@ public:
   }
   void Prepare() override
   {
-    this->Camera->SetPosition(0.3, 0.2, 3.0);
-    this->Camera->SetFocalPoint(0.0, 0.0, 0.0);
-    if (this->Reference)
-    {
-      // Silhouettes only, as the CPU extractor's per-view pass finds them.
-      auto vtk = vtkSmartPointer<vtkPolyDataSilhouette>::New();
-      vtk->SetEnableFeatureAngle(0);
-      vtk->BorderEdgesOff();
-      vtk->SetDirectionToCameraOrigin();
-      vtk->SetCamera(this->Camera);
-      this->Filter = vtk;
-    }
-    else
-    {
-      auto ours = vtkSmartPointer<vtkToonCPUSilhouetteExtractor>::New();
-      ours->SetCamera(this->Camera);
-      this->Filter = ours;
-    }
+    PlaceExtractionCamera(this->Camera);
+    this->Filter = NewSilhouetteFilter(this->Reference, this->Camera);
     this->Filter->SetInputDataObject(this->Spec->Topology);
     this->Filter->Update(); // the per-surface work, not timed
   }
@@ -716,7 +726,7 @@ private:
   bool Reference;
   int Views;
   vtkNew<vtkCamera> Camera;
-  vtkSmartPointer<vtkAlgorithm> Filter;
+  vtkSmartPointer<vtkPolyDataAlgorithm> Filter;
 };
 
 /// What a first update runs on: vtkPolyDataSilhouette, or the CPU extractor on a topology
@@ -745,29 +755,15 @@ public:
   }
   void Prepare() override
   {
-    this->Camera->SetPosition(0.3, 0.2, 3.0);
-    this->Camera->SetFocalPoint(0.0, 0.0, 0.0);
+    PlaceExtractionCamera(this->Camera);
     this->After();
   }
   bool Run(Sample&) override
   {
-    if (this->Which == FirstUpdateKind::Reference)
-    {
-      vtkNew<vtkPolyDataSilhouette> vtk;
-      vtk->SetEnableFeatureAngle(0);
-      vtk->BorderEdgesOff();
-      vtk->SetDirectionToCameraOrigin();
-      vtk->SetCamera(this->Camera);
-      vtk->SetInputData(this->Input);
-      vtk->Update();
-    }
-    else
-    {
-      vtkNew<vtkToonCPUSilhouetteExtractor> ours;
-      ours->SetCamera(this->Camera);
-      ours->SetInputData(this->Input);
-      ours->Update();
-    }
+    vtkSmartPointer<vtkPolyDataAlgorithm> filter =
+      NewSilhouetteFilter(this->Which == FirstUpdateKind::Reference, this->Camera);
+    filter->SetInputData(this->Input);
+    filter->Update();
     return false;
   }
   void After() override
@@ -1054,6 +1050,11 @@ void PrintRatios(std::ostream& os)
     else if (r.Group == "view" && r.Kind == "gpu kind, host")
     {
       target = 0.01;
+    }
+    else if (r.Group == "first" && r.Kind == "painter+silhouette" && r.X >= 1e6)
+    {
+      // The first frame with a silhouette at 1M and 2M triangles (issue 9).
+      target = 1.5;
     }
     else if (r.Group == "view" && r.Kind == "cpu extractor")
     {
