@@ -15,4 +15,4 @@ set(private_classes
 vtk_module_add_module(ToonVTK::FiltersToon
   CLASSES ${classes}
   PRIVATE_CLASSES ${private_classes}
-  PRIVATE_HEADERS vtkToonFaceHash.h vtkToonLargeBuffer.h)
+  PRIVATE_HEADERS vtkToonFaceHash.h vtkToonLargeBuffer.h vtkToonPointCoordinates.h)

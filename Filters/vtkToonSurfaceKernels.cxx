@@ -12,7 +12,6 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
-#include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkMath.h"
@@ -24,7 +23,7 @@
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
-#include "vtkTriangle.h"
+#include "vtkToonPointCoordinates.h"
 
 #include <algorithm>
 #include <atomic>
@@ -53,68 +52,6 @@ struct Cells
 
 static_assert(sizeof(vtkIdType) == sizeof(vtkTypeInt64), "64-bit vtkIdType expected");
 
-/// The point coordinates as doubles (a copy when they are stored otherwise).
-std::vector<double> Coordinates(vtkPoints* points)
-{
-  const vtkIdType count = points->GetNumberOfPoints();
-  std::vector<double> xyz(3 * count);
-  vtkDataArray* data = points->GetData();
-  vtkSMPTools::For(0,
-    count,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      for (vtkIdType p = begin; p < end; ++p)
-      {
-        data->GetTuple(p, xyz.data() + 3 * p);
-      }
-    });
-  return xyz;
-}
-
-/// Point coordinates as doubles: read in place from float or double storage, else copied.
-class PointCoordinates
-{
-public:
-  explicit PointCoordinates(vtkPoints* points)
-  {
-    vtkDataArray* data = points->GetData();
-    if (auto floats = vtkFloatArray::SafeDownCast(data))
-    {
-      this->Floats = floats->GetPointer(0);
-    }
-    else if (auto doubles = vtkDoubleArray::SafeDownCast(data))
-    {
-      this->Doubles = doubles->GetPointer(0);
-    }
-    else
-    {
-      this->Copy = Coordinates(points);
-      this->Doubles = this->Copy.data();
-    }
-  }
-  void Get(vtkIdType p, double x[3]) const
-  {
-    if (this->Floats)
-    {
-      const float* f = this->Floats + 3 * p;
-      x[0] = f[0];
-      x[1] = f[1];
-      x[2] = f[2];
-    }
-    else
-    {
-      const double* d = this->Doubles + 3 * p;
-      x[0] = d[0];
-      x[1] = d[1];
-      x[2] = d[2];
-    }
-  }
-
-private:
-  const float* Floats = nullptr;
-  const double* Doubles = nullptr;
-  std::vector<double> Copy;
-};
 }
 
 //------------------------------------------------------------------------------
@@ -288,7 +225,7 @@ bool IsCleanAlready(vtkPolyData* triangles)
   {
     return false;
   }
-  const PointCoordinates xyz(points);
+  const vtkToonPointCoordinates xyz(points);
   std::vector<vtkIdType> order(count);
   std::iota(order.begin(), order.end(), 0);
   const auto less = [&xyz](vtkIdType a, vtkIdType b)
@@ -453,34 +390,27 @@ std::vector<float> PolygonNormals(vtkPoints* points, vtkCellArray* input)
 {
   vtkSmartPointer<vtkCellArray> polys = With64BitStorage(input);
   const Cells cells(polys);
-  const PointCoordinates xyz(points);
+  const vtkToonPointCoordinates xyz(points);
   std::vector<float> cellNormals(3 * cells.Count);
-  vtkSMPTools::For(0,
-    cells.Count,
-    [&](vtkIdType begin, vtkIdType end)
+  xyz.Dispatch(
+    [&](const auto* x)
     {
-      double n[3];
-      for (vtkIdType c = begin; c < end; ++c)
-      {
-        if (cells.Size(c) == 3)
+      vtkSMPTools::For(0,
+        cells.Count,
+        [&](vtkIdType begin, vtkIdType end)
         {
-          // vtkPolygon::ComputeNormal()'s triangle case, without its virtual point reads.
-          const vtkTypeInt64* t = cells.Begin(c);
-          double v[3][3];
-          xyz.Get(t[0], v[0]);
-          xyz.Get(t[1], v[1]);
-          xyz.Get(t[2], v[2]);
-          vtkTriangle::ComputeNormal(v[0], v[1], v[2], n);
-        }
-        else
-        {
-          vtkPolygon::ComputeNormal(points, static_cast<int>(cells.Size(c)), cells.Begin(c), n);
-        }
-        for (int k = 0; k < 3; ++k)
-        {
-          cellNormals[3 * c + k] = static_cast<float>(n[k]);
-        }
-      }
+          std::vector<vtkIdType> scratch;
+          double n[3];
+          for (vtkIdType c = begin; c < end; ++c)
+          {
+            vtkToonPointCoordinates::PolygonNormal(
+              x, points, cells.Size(c), cells.Begin(c), scratch, n);
+            for (int k = 0; k < 3; ++k)
+            {
+              cellNormals[3 * c + k] = static_cast<float>(n[k]);
+            }
+          }
+        });
     });
   return cellNormals;
 }
@@ -544,7 +474,7 @@ vtkSmartPointer<vtkFloatArray> SumNormals(
 bool AngleWeightedAt(vtkIdType point,
   const Cells& cells,
   const PointPolygons& links,
-  const PointCoordinates& xyz,
+  const vtkToonPointCoordinates& xyz,
   double sum[3])
 {
   sum[0] = sum[1] = sum[2] = 0.0;
@@ -605,7 +535,7 @@ vtkSmartPointer<vtkFloatArray> AngleWeightedNormals(vtkPoints* points,
   const std::vector<float>& cellNormals)
 {
   const Cells cells(polys);
-  const PointCoordinates xyz(points);
+  const vtkToonPointCoordinates xyz(points);
   const vtkIdType count = points->GetNumberOfPoints();
   vtkSmartPointer<vtkFloatArray> normals = NewNormals(count);
   float* out = normals->GetPointer(0);
@@ -1075,7 +1005,7 @@ void WeightByAngle(vtkPoints* points,
   vtkDataArray* weighted)
 {
   const Cells cells(polys);
-  const PointCoordinates xyz(points);
+  const vtkToonPointCoordinates xyz(points);
   vtkSMPTools::For(0,
     points->GetNumberOfPoints(),
     [&](vtkIdType begin, vtkIdType end)

@@ -7,7 +7,6 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataSetAttributes.h"
-#include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
@@ -19,15 +18,14 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkPolygon.h"
 #include "vtkProp3D.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkToonLargeBuffer.h"
+#include "vtkToonPointCoordinates.h"
 #include "vtkToonTopologySurfaceFilter.h"
 #include "vtkTransform.h"
-#include "vtkTriangle.h"
 #include "vtkTypeInt32Array.h"
 #include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
@@ -91,65 +89,7 @@ void ParallelFor(vtkIdType first, vtkIdType last, Body&& body)
   vtkSMPTools::For(first, last, body);
 }
 
-// The points of the surface as the per-view pass reads them: the input's own float or double
-// values, or a double copy of other kinds.
-struct PointValues
-{
-  vtkSmartPointer<vtkDataArray> Data; // the coordinates that Float or Double point into
-  const float* Float = nullptr;
-  const double* Double = nullptr;
-  vtkToonLargeBuffer::Pointer<double> Copy;
-
-  void Set(vtkPoints* points)
-  {
-    this->Float = nullptr;
-    this->Double = nullptr;
-    this->Copy.reset();
-    vtkDataArray* data = points->GetData();
-    this->Data = data;
-    if (auto* f = vtkFloatArray::SafeDownCast(data))
-    {
-      this->Float = f->GetPointer(0);
-    }
-    else if (auto* d = vtkDoubleArray::SafeDownCast(data))
-    {
-      this->Double = d->GetPointer(0);
-    }
-    else
-    {
-      const vtkIdType count = points->GetNumberOfPoints();
-      this->Copy = vtkToonLargeBuffer::Make<double>(3 * count);
-      double* copy = this->Copy.get();
-      ParallelFor(0, count,
-        [&](vtkIdType begin, vtkIdType end)
-        {
-          for (vtkIdType p = begin; p < end; ++p)
-          {
-            points->GetPoint(p, copy + 3 * p);
-          }
-        });
-      this->Double = copy;
-    }
-  }
-
-  /// Calls work(values), values the float or double point coordinates.
-  template <typename Work>
-  void Dispatch(Work&& work) const
-  {
-    if (this->Float)
-    {
-      work(this->Float);
-    }
-    else
-    {
-      work(this->Double);
-    }
-  }
-};
-
-// Every polygon's normal as vtkPolygon::ComputeNormal gives it: for a triangle
-// vtkTriangle::ComputeNormal on the corners read straight from the coordinates (the same
-// doubles, so the same bits), for other polygons vtkPolygon's own loop.
+// Every polygon's normal as vtkPolygon::ComputeNormal gives it, from the coordinates x.
 template <typename P, typename Id>
 void ComputePolygonNormals(const P* x, vtkPoints* points, const Id* offsets,
   const Id* connectivity, vtkIdType faces, glm::dvec3* normals)
@@ -157,29 +97,14 @@ void ComputePolygonNormals(const P* x, vtkPoints* points, const Id* offsets,
   ParallelFor(0, faces,
     [&](vtkIdType begin, vtkIdType end)
     {
-      std::vector<vtkIdType> ids;
+      std::vector<vtkIdType> scratch;
       for (vtkIdType f = begin; f < end; ++f)
       {
         const vtkIdType first = static_cast<vtkIdType>(offsets[f]);
         const vtkIdType n = static_cast<vtkIdType>(offsets[f + 1]) - first;
         double normal[3] = { 0.0, 0.0, 0.0 };
-        if (n == 3)
-        {
-          double v[3][3];
-          for (int c = 0; c < 3; ++c)
-          {
-            const P* corner = x + 3 * static_cast<vtkIdType>(connectivity[first + c]);
-            v[c][0] = corner[0];
-            v[c][1] = corner[1];
-            v[c][2] = corner[2];
-          }
-          vtkTriangle::ComputeNormal(v[0], v[1], v[2], normal);
-        }
-        else
-        {
-          ids.assign(connectivity + first, connectivity + first + n);
-          vtkPolygon::ComputeNormal(points, static_cast<int>(n), ids.data(), normal);
-        }
+        vtkToonPointCoordinates::PolygonNormal(
+          x, points, n, connectivity + first, scratch, normal);
         normals[f] = glm::dvec3(normal[0], normal[1], normal[2]);
       }
     });
@@ -248,7 +173,7 @@ struct vtkToonCPUSilhouetteExtractor::Internals
   vtkToonLargeBuffer::Pointer<glm::dvec3> Normals;
   vtkIdType Faces = 0;
   vtkIdType Edges = 0;
-  PointValues Coordinates;
+  vtkToonPointCoordinates Coordinates;
 
   // The view-independent edges (sorted by edge id) and what they were made for.
   std::vector<vtkIdType> StaticEdges;
