@@ -72,7 +72,7 @@ void VisitHolders(vtkProp* prop, Visit&& visit, int depth = 0)
 /**
  * The renderer `wanted` (nullptr: the first one) holding `prop`, directly or through
  * assemblies, and the matrix a draw there gives the prop (the assemblies' matrices times its
- * own; not computed when matrix is nullptr). nullptr when no such renderer holds it.
+ * own). nullptr when no such renderer holds it.
  */
 vtkRenderer* FindHolder(vtkProp3D* prop, vtkRenderer* wanted, vtkMatrix4x4* matrix, int depth = 0)
 {
@@ -87,20 +87,14 @@ vtkRenderer* FindHolder(vtkProp3D* prop, vtkRenderer* wanted, vtkMatrix4x4* matr
     {
       if (!wanted || renderer == wanted)
       {
-        if (matrix)
-        {
-          matrix->DeepCopy(prop->GetMatrix());
-        }
+        matrix->DeepCopy(prop->GetMatrix());
         return renderer;
       }
     }
     else if (vtkRenderer* renderer =
                FindHolder(vtkProp3D::SafeDownCast(consumer), wanted, matrix, depth + 1))
     {
-      if (matrix)
-      {
-        vtkMatrix4x4::Multiply4x4(matrix, prop->GetMatrix(), matrix);
-      }
+      vtkMatrix4x4::Multiply4x4(matrix, prop->GetMatrix(), matrix);
       return renderer;
     }
   }
@@ -359,7 +353,7 @@ int vtkDistanceBinnedToonPainter::GetShaderBuildCount()
 }
 
 //------------------------------------------------------------------------------
-bool vtkDistanceBinnedToonPainter::HasOneRenderer(vtkActor* actor) const
+vtkRenderer* vtkDistanceBinnedToonPainter::GetOnlyRenderer(vtkActor* actor) const
 {
   vtkRenderer* found = nullptr;
   bool several = false;
@@ -372,7 +366,7 @@ bool vtkDistanceBinnedToonPainter::HasOneRenderer(vtkActor* actor) const
         found = renderer;
       }
     });
-  return found && !several;
+  return several ? nullptr : found;
 }
 
 //------------------------------------------------------------------------------
@@ -497,7 +491,7 @@ void vtkDistanceBinnedToonPainter::SetDrawUniforms(
   {
     // The one renderer holding the actor draws it now, with its active camera; the actor's
     // matrix is the one this draw uses (an assembly sets its parts' before drawing them).
-    vtkRenderer* renderer = FindHolder(actor, nullptr, nullptr);
+    vtkRenderer* renderer = this->GetOnlyRenderer(actor);
     vtkCamera* camera =
       renderer && renderer->IsActiveCameraCreated() ? renderer->GetActiveCamera() : nullptr;
     double bands = MaximumBandCount;

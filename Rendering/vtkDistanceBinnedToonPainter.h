@@ -217,9 +217,10 @@ private:
     const std::string& geometryShader,
     std::string& fragmentShader,
     bool drawBandCount);
-  // Whether exactly one renderer holds the actor (directly or through assemblies): its draws
-  // then get the band count the painter computes (see InjectShaderCode's drawBandCount).
-  bool HasOneRenderer(vtkActor* actor) const;
+  // The renderer holding the actor (directly or through assemblies) when exactly one does,
+  // else nullptr: its draws then get the band count the painter computes (see
+  // InjectShaderCode's drawBandCount).
+  vtkRenderer* GetOnlyRenderer(vtkActor* actor) const;
   void SetDrawUniforms(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkActor* actor);
   void CoverHolders(vtkActor* actor);
   void OnActorDeleted(vtkObject* caller, unsigned long event, void* data);

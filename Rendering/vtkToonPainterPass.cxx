@@ -19,7 +19,7 @@ bool vtkToonPainterPass::PostReplaceShaderValues(std::string& vertexShader,
   {
     return true;
   }
-  const bool drawBandCount = this->Painter->HasOneRenderer(this->Actor);
+  const bool drawBandCount = this->Painter->GetOnlyRenderer(this->Actor) != nullptr;
   if (this->Painter->InjectShaderCode(vertexShader, geometryShader, fragmentShader, drawBandCount))
   {
     this->CountShaderBuild();
@@ -35,7 +35,7 @@ vtkMTimeType vtkToonPainterPass::GetShaderStageMTime()
   // Asked by the mapper before each draw, which rebuilds its shaders when this time is
   // newer than their source.
   if (this->Painter && this->Actor && this->Built &&
-    this->Painter->HasOneRenderer(this->Actor) != this->BuiltWithDrawBandCount)
+    (this->Painter->GetOnlyRenderer(this->Actor) != nullptr) != this->BuiltWithDrawBandCount)
   {
     this->Built = false; // one rebuild
     this->FormTime.Modified();
