@@ -39,9 +39,7 @@ constexpr const char* MappingModeUniform = "toonMappingMode";
 constexpr const char* MappingParametersUniform = "toonMappingKNearFar";
 constexpr const char* MappingRangeUniform = "toonMappingRange";
 constexpr const char* BandLimitsUniform = "toonBandLimits";
-constexpr const char* SmoothTransitionsUniform = "toonSmoothTransitions";
 constexpr const char* SpecularBandsUniform = "toonSpecularBands";
-constexpr const char* QuantizeSpecularUniform = "toonQuantizeSpecular";
 constexpr const char* DrawBandCountUniform = "toonDrawBandCount";
 // How many assembly levels above an actor are searched for its renderers.
 constexpr int MaximumAssemblyDepth = 16;
@@ -370,10 +368,18 @@ vtkRenderer* vtkDistanceBinnedToonPainter::GetOnlyRenderer(vtkActor* actor) cons
 }
 
 //------------------------------------------------------------------------------
+int vtkDistanceBinnedToonPainter::GetShaderForm(vtkActor* actor) const
+{
+  return (this->GetOnlyRenderer(actor) ? DrawBandCountForm : 0) |
+    (this->SmoothTransitions ? SmoothTransitionsForm : 0) |
+    (this->QuantizeSpecular ? QuantizeSpecularForm : 0);
+}
+
+//------------------------------------------------------------------------------
 bool vtkDistanceBinnedToonPainter::InjectShaderCode(std::string& vertexShader,
   const std::string& geometryShader,
   std::string& fragmentShader,
-  bool drawBandCount)
+  int form)
 {
   // Only VTK's Blinn-Phong style light code leaves `diffuse` and `specular`
   // behind; unlit fragments (complexity 0, value passes) and PBR stay as VTK
@@ -404,7 +410,17 @@ bool vtkDistanceBinnedToonPainter::InjectShaderCode(std::string& vertexShader,
     }
     return false;
   }
-  std::string bands = vtkToonBandsDec;
+  // The switches that select code (see glsl/vtkToonBandsDec.glsl).
+  std::string bands;
+  if (form & SmoothTransitionsForm)
+  {
+    bands += "#define TOON_SMOOTH_TRANSITIONS\n";
+  }
+  if (form & QuantizeSpecularForm)
+  {
+    bands += "#define TOON_QUANTIZE_SPECULAR\n";
+  }
+  bands += vtkToonBandsDec;
   // The mapping's GLSL is shared with vtkToonScreenOutlinePass.
   vtkShaderProgram::Substitute(bands, "//TOON::Mapping::Dec", vtkToonMappingDec);
   // The band count is the same for the whole draw: it is computed once per vertex rather
@@ -425,7 +441,7 @@ bool vtkDistanceBinnedToonPainter::InjectShaderCode(std::string& vertexShader,
       : code;
   };
   std::string declarations;
-  if (drawBandCount)
+  if (form & DrawBandCountForm)
   {
     declarations = "#define TOON_BAND_COUNT_FROM_PAINTER\n" + bands;
   }
@@ -485,8 +501,10 @@ void vtkDistanceBinnedToonPainter::SetDrawUniforms(
     attached.DrawReferenceTime = distanceReference->GetMTime();
     attached.DrawMatrixTime = matrixTime;
   }
-  program->SetUniformf(SpecularBandsUniform, static_cast<float>(this->SpecularBands));
-  program->SetUniformi(QuantizeSpecularUniform, this->QuantizeSpecular ? 1 : 0);
+  if (program->IsUniformUsed(SpecularBandsUniform))
+  {
+    program->SetUniformf(SpecularBandsUniform, static_cast<float>(this->SpecularBands));
+  }
   if (drawBandCount)
   {
     // The one renderer holding the actor draws it now, with its active camera; the actor's
@@ -529,7 +547,6 @@ void vtkDistanceBinnedToonPainter::SetDrawUniforms(
   program->SetUniform3f(MappingParametersUniform, parameters);
   program->SetUniform2f(MappingRangeUniform, range);
   program->SetUniform2f(BandLimitsUniform, limits);
-  program->SetUniformi(SmoothTransitionsUniform, this->SmoothTransitions ? 1 : 0);
 }
 
 //------------------------------------------------------------------------------

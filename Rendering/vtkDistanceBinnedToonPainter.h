@@ -37,9 +37,12 @@
  * property keys (vtkOpenGLRenderPass::RenderPasses()), the mechanism VTK's own
  * passes use to change a prop's shaders. The pass adds the banding code after
  * VTK's light code when the mapper builds its shaders, and sets its uniforms
- * before every draw. Moving the camera or changing any painter, mapping or reference
- * setting only changes uniform values; it never rebuilds a shader (GetShaderBuildCount()
- * lets a caller check). If the mapper's light code lacks the variables the banding reads
+ * before every draw. Moving the camera or changing the band limits, the specular band count
+ * or any mapping or reference setting only changes uniform values; it never rebuilds a
+ * shader (GetShaderBuildCount() lets a caller check). SmoothTransitions and QuantizeSpecular
+ * select code instead (a CPU rasteriser such as llvmpipe runs both sides of a branch on a
+ * uniform, so code that is switched off costs nothing only if it is left out): switching
+ * either rebuilds each attached actor's shaders once. If the mapper's light code lacks the variables the banding reads
  * (`diffuse` and `specular`, as another VTK version might write it), the painter warns once
  * and the actor is drawn as VTK draws it; such a build is not counted.
  *
@@ -149,7 +152,8 @@ public:
   ///@{
   /**
    * Blend between neighbouring band counts as the distance changes, instead of
-   * rounding the band count to an integer. Default off.
+   * rounding the band count to an integer. Default off. Switching it rebuilds the attached
+   * actors' shaders once.
    */
   vtkSetMacro(SmoothTransitions, bool);
   vtkGetMacro(SmoothTransitions, bool);
@@ -160,7 +164,8 @@ public:
   /**
    * Quantize the specular highlight into SpecularBands levels. Default on; off
    * leaves VTK's smooth highlight. The highlight's strength is the actor
-   * property's Specular and SpecularPower, as usual.
+   * property's Specular and SpecularPower, as usual. Switching it rebuilds the attached
+   * actors' shaders once.
    */
   vtkSetMacro(QuantizeSpecular, bool);
   vtkGetMacro(QuantizeSpecular, bool);
@@ -197,8 +202,9 @@ public:
   /**
    * How many times a mapper has built shader source for an actor while it was
    * attached, over all actors this painter has shaded. It grows when a shader
-   * must be built (first draw, new data layout, a changed actor property) and
-   * never when only the camera or a painter setting changes.
+   * must be built (first draw, new data layout, a changed actor property, SmoothTransitions
+   * or QuantizeSpecular switched, the actor put in a second renderer or taken out of one) and
+   * never when only the camera or another painter setting changes.
    */
   virtual int GetShaderBuildCount();
 
@@ -211,15 +217,25 @@ private:
   void operator=(const vtkDistanceBinnedToonPainter&) = delete;
 
   friend class vtkToonPainterPass;
+  // What an actor's banding code is built for, as flags: the band count comes from the
+  // painter (one renderer holds the actor, GetOnlyRenderer()) or from the shader's own
+  // measure; SmoothTransitions; QuantizeSpecular. The pass rebuilds the actor's shaders when
+  // the form changes.
+  enum ShaderFormFlags
+  {
+    DrawBandCountForm = 1,
+    SmoothTransitionsForm = 2,
+    QuantizeSpecularForm = 4
+  };
+  int GetShaderForm(vtkActor* actor) const;
   // Called by the pass when a mapper builds shaders and before each draw. InjectShaderCode
-  // returns whether it changed the shader.
+  // adds the code of that form; it returns whether it changed the shader.
   bool InjectShaderCode(std::string& vertexShader,
     const std::string& geometryShader,
     std::string& fragmentShader,
-    bool drawBandCount);
+    int form);
   // The renderer holding the actor (directly or through assemblies) when exactly one does,
-  // else nullptr: its draws then get the band count the painter computes (see
-  // InjectShaderCode's drawBandCount).
+  // else nullptr: its draws then get the band count the painter computes.
   vtkRenderer* GetOnlyRenderer(vtkActor* actor) const;
   void SetDrawUniforms(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkActor* actor);
   void CoverHolders(vtkActor* actor);

@@ -19,13 +19,12 @@ bool vtkToonPainterPass::PostReplaceShaderValues(std::string& vertexShader,
   {
     return true;
   }
-  const bool drawBandCount = this->Painter->GetOnlyRenderer(this->Actor) != nullptr;
-  if (this->Painter->InjectShaderCode(vertexShader, geometryShader, fragmentShader, drawBandCount))
+  const int form = this->Painter->GetShaderForm(this->Actor);
+  if (this->Painter->InjectShaderCode(vertexShader, geometryShader, fragmentShader, form))
   {
     this->CountShaderBuild();
   }
-  this->BuiltWithDrawBandCount = drawBandCount;
-  this->Built = true;
+  this->BuiltForm = form;
   return true;
 }
 
@@ -34,10 +33,10 @@ vtkMTimeType vtkToonPainterPass::GetShaderStageMTime()
 {
   // Asked by the mapper before each draw, which rebuilds its shaders when this time is
   // newer than their source.
-  if (this->Painter && this->Actor && this->Built &&
-    (this->Painter->GetOnlyRenderer(this->Actor) != nullptr) != this->BuiltWithDrawBandCount)
+  if (this->Painter && this->Actor && this->BuiltForm != NotBuilt &&
+    this->Painter->GetShaderForm(this->Actor) != this->BuiltForm)
   {
-    this->Built = false; // one rebuild
+    this->BuiltForm = NotBuilt; // one rebuild
     this->FormTime.Modified();
   }
   return this->FormTime.GetMTime();

@@ -11,9 +11,10 @@
  * painter set the band uniforms. The banding code takes one of two forms (see
  * vtkDistanceBinnedToonPainter): the band count as a uniform the painter computes per draw,
  * for an actor that one renderer holds, or computed in the shader from the draw's matrices
- * otherwise; its shader-stage time changes when the actor goes from one form to the other
- * (added to a second renderer, say), so that the mapper builds the other form before the
- * next draw. It does nothing once Painter is nullptr.
+ * otherwise; and the painter's SmoothTransitions and QuantizeSpecular select code too. Its
+ * shader-stage time changes when the actor goes from one form to another (added to a second
+ * renderer, say, or smooth transitions switched on), so that the mapper builds the new form
+ * before the next draw. It does nothing once Painter is nullptr.
  */
 #ifndef vtkToonPainterPass_h
 #define vtkToonPainterPass_h
@@ -54,10 +55,10 @@ protected:
   vtkToonPainterPass() = default;
   ~vtkToonPainterPass() override = default;
 
-  // The form of the last build (band count from the painter or not), whether there was one,
-  // and when the actor last went from one form to the other.
-  bool BuiltWithDrawBandCount = false;
-  bool Built = false;
+  // The form of the last build (vtkDistanceBinnedToonPainter::GetShaderForm()), NotBuilt
+  // before the first one, and when the actor last went from one form to another.
+  static constexpr int NotBuilt = -1;
+  int BuiltForm = NotBuilt;
   vtkTimeStamp FormTime;
 
 private:

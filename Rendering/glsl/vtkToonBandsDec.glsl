@@ -19,12 +19,15 @@ uniform float toonUnitLength;
 uniform int toonMappingMode;
 uniform vec3 toonMappingKNearFar;
 uniform vec2 toonMappingRange;
-// the painter's band-count limits, and 1 for smooth transitions (fractional band counts).
+// the painter's band-count limits.
 uniform vec2 toonBandLimits;
-uniform int toonSmoothTransitions;
-// Band count of the specular highlight, >= 1, used when toonQuantizeSpecular is 1.
+// Band count of the specular highlight, an integer >= 1, used with TOON_QUANTIZE_SPECULAR.
 uniform float toonSpecularBands;
-uniform int toonQuantizeSpecular;
+//
+// The painter's two switches select code rather than uniform values, because a CPU
+// rasteriser such as llvmpipe runs both sides of every branch: TOON_SMOOTH_TRANSITIONS
+// (fractional band counts, blended) and TOON_QUANTIZE_SPECULAR (the highlight banded too)
+// are defined when they are on, and switching one rebuilds the shaders once.
 
 // toonEvaluateMapping(d, mode, kNearFar, range): vtkToonDistanceMapping::Evaluate().
 //TOON::Mapping::Dec
@@ -60,58 +63,56 @@ float toonBandCount()
   vec4 reference = MCVCMatrix * vec4(toonReferenceMC, 1.0);
   float d = length(reference.xyz / reference.w) / toonUnitLength;
   float bands = toonEvaluateMapping(d, toonMappingMode, toonMappingKNearFar, toonMappingRange);
-  if (toonSmoothTransitions == 0)
+#if !defined(TOON_SMOOTH_TRANSITIONS)
+  // vtkToonDistanceMapping::Quantize(): the nearest integer inside the clamp range.
+  bands = floor(bands + 0.5);
+  float lo = ceil(toonMappingRange.x);
+  float hi = floor(toonMappingRange.y);
+  if (lo <= hi)
   {
-    // vtkToonDistanceMapping::Quantize(): the nearest integer inside the clamp range.
-    bands = floor(bands + 0.5);
-    float lo = ceil(toonMappingRange.x);
-    float hi = floor(toonMappingRange.y);
-    if (lo <= hi)
-    {
-      bands = clamp(bands, lo, hi);
-    }
+    bands = clamp(bands, lo, hi);
   }
+#endif
   bands = clamp(bands, toonBandLimits.x, toonBandLimits.y);
-  return toonSmoothTransitions == 0 ? floor(bands + 0.5) : bands;
+#if defined(TOON_SMOOTH_TRANSITIONS)
+  return bands;
+#else
+  return floor(bands + 0.5);
+#endif
 }
 #endif
 
-// Light level x in [0, 1] clamped into n bands; the bands' levels are
-// 1/n, 2/n, ..., 1 so that the darkest band still shows the object's colour.
+// Light level x >= 0 clamped into n bands, n an integer >= 1 (toonBandCount() is); the
+// bands' levels are 1/n, 2/n, ..., 1 so that the darkest band still shows the object's
+// colour. (Levels above 1 fall in the top band.)
 float toonQuantize(float x, float n)
 {
-  float bands = max(1.0, n);
-  float index = min(floor(clamp(x, 0.0, 1.0) * bands), bands - 1.0);
-  return (index + 1.0) / bands;
+  return min(floor(max(x, 0.0) * n) + 1.0, n) / n;
 }
 
-// toonQuantize for a fractional band count: mixes floor(n) and floor(n) + 1.
+// The banded level of light level x for band count n: with smooth transitions n is
+// fractional and the level mixes those of floor(n) and floor(n) + 1 bands.
 float toonBand(float x, float n)
 {
+#if defined(TOON_SMOOTH_TRANSITIONS)
   float lower = floor(n);
-  float t = n - lower;
-  float level = toonQuantize(x, lower);
-  if (t > 0.0001)
-  {
-    level = mix(level, toonQuantize(x, lower + 1.0), t);
-  }
-  return level;
+  return mix(toonQuantize(x, lower), toonQuantize(x, lower + 1.0), n - lower);
+#else
+  return toonQuantize(x, n);
+#endif
 }
 
-// The highlight clamped into n levels (0, 1/n, ..., 1), rounding to nearest,
-// so that one band gives a hard spot where the highlight exceeds one half.
+// The highlight clamped into n levels (0, 1/n, ..., 1), n an integer >= 1, rounding to
+// nearest, so that one band gives a hard spot where the highlight exceeds one half.
 float toonQuantizeSpecularLevel(float x, float n)
 {
-  float bands = max(1.0, floor(n + 0.5));
-  return min(floor(clamp(x, 0.0, 1.0) * bands + 0.5), bands) / bands;
+  return min(floor(max(x, 0.0) * n + 0.5), n) / n;
 }
 
-// How much light reached the fragment, per channel: lit / base colour.
+// How much light reached the fragment: the largest of lit / base over the channels. A
+// channel whose base colour is (nearly) black counts for nothing: its lit value is as small.
 float toonLightLevel(vec3 lit, vec3 base)
 {
-  vec3 level = vec3(
-    base.r > 0.0001 ? lit.r / base.r : 0.0,
-    base.g > 0.0001 ? lit.g / base.g : 0.0,
-    base.b > 0.0001 ? lit.b / base.b : 0.0);
+  vec3 level = lit / max(base, vec3(0.0001));
   return max(level.r, max(level.g, level.b));
 }

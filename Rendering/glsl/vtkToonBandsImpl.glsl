@@ -8,13 +8,13 @@
     float toonBanded = toonBand(toonLevel, toonBandCount());
     vec3 toonDiffuse = toonLevel > 0.0001 ? diffuse * (toonBanded / toonLevel)
                                           : diffuseColor * toonBanded;
+#if defined(TOON_QUANTIZE_SPECULAR)
+    float toonSpecLevel = toonLightLevel(specular, specularColor);
+    float toonSpecBanded = toonQuantizeSpecularLevel(toonSpecLevel, toonSpecularBands);
+    vec3 toonSpecular = toonSpecLevel > 0.0001 ? specular * (toonSpecBanded / toonSpecLevel)
+                                               : vec3(0.0);
+#else
     vec3 toonSpecular = specular;
-    if (toonQuantizeSpecular != 0)
-    {
-      float toonSpecLevel = toonLightLevel(specular, specularColor);
-      float toonSpecBanded = toonQuantizeSpecularLevel(toonSpecLevel, toonSpecularBands);
-      toonSpecular = toonSpecLevel > 0.0001 ? specular * (toonSpecBanded / toonSpecLevel)
-                                            : vec3(0.0);
-    }
+#endif
     gl_FragData[0] = vec4(ambientColor + toonDiffuse + toonSpecular, opacity);
   }

@@ -1,7 +1,8 @@
 // SPDX-FileCopyrightText: Copyright (c) ToonVTK developers
 // SPDX-License-Identifier: BSD-3-Clause
 // Moving the camera or changing any band parameter changes uniform values
-// only and never rebuilds a shader.
+// only and never rebuilds a shader; the two switches that select code
+// (SmoothTransitions, QuantizeSpecular) rebuild once each.
 //
 // How we know: a vtkOpenGLPolyDataMapper edits its shader source only inside
 // BuildShaders(), which it calls only when GetNeedToRebuildShaders() says so,
@@ -76,10 +77,7 @@ int TestToonNoRecompile(int, char*[])
   window->Render();
   painter->GetBandMapping()->SetModeToLogarithmic();
   window->Render();
-  painter->SmoothTransitionsOn();
-  window->Render();
   painter->SetSpecularBands(3);
-  painter->QuantizeSpecularOff();
   window->Render();
   painter->GetDistanceReference()->SetReferencePointToOrigin();
   window->Render();
@@ -89,14 +87,38 @@ int TestToonNoRecompile(int, char*[])
   window->Render();
 
   std::cout << "shader builds: " << builds << " after the first render, "
-            << painter->GetShaderBuildCount() << " after 19 more renders\n";
+            << painter->GetShaderBuildCount() << " after 18 more renders\n";
   ok &= toontest::Check(painter->GetShaderBuildCount() == builds,
     "camera moves and band parameter changes rebuilt no shader");
+
+  // The switches rebuild once each, and setting one to what it is rebuilds nothing.
+  const size_t levelsSharp = levelsNow();
+  painter->SmoothTransitionsOn();
+  window->Render();
+  window->Render();
+  ok &= toontest::Check(painter->GetShaderBuildCount() == builds + 1,
+    "switching SmoothTransitions on rebuilt the shader once");
+  painter->QuantizeSpecularOff();
+  window->Render();
+  painter->QuantizeSpecularOff();
+  window->Render();
+  ok &= toontest::Check(painter->GetShaderBuildCount() == builds + 2,
+    "switching QuantizeSpecular off rebuilt the shader once");
+  painter->SmoothTransitionsOff();
+  painter->QuantizeSpecularOn();
+  window->Render();
+  ok &= toontest::Check(painter->GetShaderBuildCount() == builds + 3,
+    "switching both back rebuilt the shader once more");
+  const size_t levelsSharpAgain = levelsNow();
+  ok &= toontest::Check(levelsSharp == levelsSharpAgain,
+    "and the picture has its levels again (" + std::to_string(levelsSharp) + ", " +
+      std::to_string(levelsSharpAgain) + ")");
+  const int switchedBuilds = painter->GetShaderBuildCount();
 
   // The counter does count rebuilds: a changed actor property rebuilds.
   actor->GetProperty()->SetInterpolationToFlat();
   window->Render();
-  ok &= toontest::Check(painter->GetShaderBuildCount() > builds,
+  ok &= toontest::Check(painter->GetShaderBuildCount() > switchedBuilds,
     "a changed interpolation (which VTK compiles into the shader) is counted as a rebuild");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
