@@ -13,11 +13,19 @@
 // count, builds shaders, buffers and edge tables.
 //
 //   toon-actor-frames [--kind=plain|painter|painter+silhouette|painter+gpu-silhouette|
-//                      painter+hull] [--actors=N] [--frames=N] [--triangles=N]
-//                     [--width=N] [--height=N]
+//                      painter+hull|painter+screen] [--actors=N] [--frames=N]
+//                     [--triangles=N] [--width=N] [--height=N] [--multisamples=N]
 //
 // The window is 800 x 600 pixels, toon-bench's; a smaller one (--width, --height) leaves
 // out most of llvmpipe's pixel work, which is the same for every kind, and keeps the host's.
+// --multisamples sets the window's multisampling (VTK's default otherwise); toon-bench's
+// screen rows draw with 0, as the screen outline draws its scene without it, so that
+//
+//   build/toon-run valgrind --tool=callgrind --toggle-collect=ToonDrawFrames \
+//     build/bin/toon-actor-frames --kind=painter+screen --actors=1 --triangles=100000 \
+//     --multisamples=0 --frames=3
+//
+// less the same with --kind=painter counts the outline's stages.
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkDistanceBinnedToonPainter.h"
@@ -31,6 +39,7 @@
 #include "vtkSphereSource.h"
 #include "vtkToonOutline.h"
 #include "vtkToonOutlineActor.h"
+#include "vtkToonScreenOutlinePass.h"
 #include "vtkToonSilhouetteActor.h"
 #include "vtkToonSurfaceFilter.h"
 
@@ -87,6 +96,7 @@ int main(int argc, char* argv[])
   int triangles = 1000; // toon-bench's actors have 1,000 triangles each
   int width = 800;
   int height = 600;
+  int multiSamples = -1; // VTK's default
   for (int i = 1; i < argc; ++i)
   {
     const std::string argument = argv[i];
@@ -115,10 +125,15 @@ int main(int argc, char* argv[])
     {
       height = Positive("height", value);
     }
+    else if (Option(argument, "multisamples", value))
+    {
+      multiSamples = value == "0" ? 0 : Positive("multisamples", value);
+    }
     else
     {
       std::cerr << "toon-actor-frames: unknown argument " << argument
-                << " (--kind=, --actors=, --frames=, --triangles=, --width=, --height=)"
+                << " (--kind=, --actors=, --frames=, --triangles=, --width=, --height=, "
+                   "--multisamples=)"
                 << std::endl;
       return EXIT_FAILURE;
     }
@@ -133,10 +148,11 @@ int main(int argc, char* argv[])
   {
     outline = vtkToonOutline::Hull;
   }
-  else if (kind != "plain" && kind != "painter")
+  else if (kind != "plain" && kind != "painter" && kind != "painter+screen")
   {
     std::cerr << "toon-actor-frames: unknown kind " << kind
-              << " (plain, painter, painter+silhouette, painter+gpu-silhouette, painter+hull)"
+              << " (plain, painter, painter+silhouette, painter+gpu-silhouette, painter+hull, "
+                 "painter+screen)"
               << std::endl;
     return EXIT_FAILURE;
   }
@@ -153,6 +169,10 @@ int main(int argc, char* argv[])
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetSize(width, height);
+  if (multiSamples >= 0)
+  {
+    window->SetMultiSamples(multiSamples);
+  }
   vtkNew<vtkRenderer> renderer;
   window->AddRenderer(renderer);
   vtkNew<vtkDistanceBinnedToonPainter> toon;
@@ -180,6 +200,10 @@ int main(int argc, char* argv[])
         vtkToonSilhouetteActor::SafeDownCast(added)->SetSilhouetteExtractorToGPU();
       }
     }
+  }
+  if (kind == "painter+screen")
+  {
+    vtkToonOutline::AddScreenOutline(renderer)->SetDistanceReference(toon->GetDistanceReference());
   }
   renderer->ResetCamera();
   window->Render(); // shaders, buffers and edge tables: not counted
