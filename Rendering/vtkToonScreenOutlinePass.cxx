@@ -96,6 +96,16 @@
 // picture is a program of its own that neither reads the delegate's colour and depth nor
 // writes gl_FragDepth (6.4 -> 5.5 ms); narrow lines skip the spread stage (spread and ink
 // 10.5 ms -> the disc ink 7.1 ms). The four stages took 27 ms of CPU time, the three 22.
+//
+// Counted with callgrind (llvmpipe in one thread; build/bin/toon-actor-frames
+// --kind=painter+screen, less --kind=painter, 100k triangles, 800x600, no multisampling: its
+// header has the command), the stages cost 171.6M instructions a frame; the normals stage
+// computing the view position of the chosen side only (both were computed, as a CPU
+// rasteriser runs both sides of a branch), the usual projection's inverse read in a few
+// entries rather than as a matrix (vtkToonScreenCommon.glsl), and reads clamped into the
+// rectangle instead of tested against it: 155.3M (-9.5%). Without those changes the stages
+// counted: normals 43M, edges 50M, ink 42M beyond a read a pixel each, most of it texel
+// reads (an R32F read costs about 90 instructions per 8 pixels there).
 
 vtkStandardNewMacro(vtkToonScreenOutlinePass);
 
@@ -140,6 +150,18 @@ const char* StageSource(int stage)
     default: // InkStage, CopyInkStage
       return vtkToonScreenInkFS;
   }
+}
+
+/**
+ * Whether an inverse projection (normalized device to view coordinates) has the form of a
+ * VTK camera's perspective or parallel projection, on or off axis: view x from device x
+ * alone, y from y alone, z and w from the depth alone (all other entries zero).
+ */
+bool HasUsualProjectionForm(vtkMatrix4x4* inverse)
+{
+  const auto& m = inverse->Element;
+  return m[0][1] == 0.0 && m[0][2] == 0.0 && m[1][0] == 0.0 && m[1][2] == 0.0 &&
+    m[2][0] == 0.0 && m[2][1] == 0.0 && m[3][0] == 0.0 && m[3][1] == 0.0;
 }
 
 /**
@@ -251,6 +273,22 @@ struct vtkToonScreenOutlinePass::Internals
   vtkNew<vtkMatrix4x4> DCVC;
   // False once a blit of the delegate's picture into the destination has been refused.
   bool CanBlit = true;
+  // Whether the stages are built for any projection (TOON_GENERAL_PROJECTION,
+  // vtkToonScreenCommon.glsl) or for the form VTK's cameras give.
+  bool GeneralProjection = false;
+
+  /// Builds the stages again, for any projection or for the usual form.
+  void SetGeneralProjection(bool general)
+  {
+    if (general != this->GeneralProjection)
+    {
+      this->GeneralProjection = general;
+      for (auto& quad : this->Stages)
+      {
+        quad.reset();
+      }
+    }
+  }
 
   void Allocate(vtkOpenGLRenderWindow* window, int w, int h)
   {
@@ -287,7 +325,9 @@ struct vtkToonScreenOutlinePass::Internals
     if (!quad)
     {
       std::string fragment = StageSource(stage);
-      vtkShaderProgram::Substitute(fragment, CommonTag, vtkToonScreenCommon);
+      vtkShaderProgram::Substitute(fragment, CommonTag,
+        (this->GeneralProjection ? "#define TOON_GENERAL_PROJECTION\n" : "") +
+          std::string(vtkToonScreenCommon));
       vtkShaderProgram::Substitute(fragment, MappingTag, vtkToonMappingDec);
       vtkShaderProgram::Substitute(
         fragment, InkTag, stage == CopyInkStage ? "#define TOON_COPY_PICTURE" : "");
@@ -512,6 +552,14 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
   internal.Framebuffer->UnBind();
   internal.Framebuffer->RestorePreviousBindingsAndBuffers();
   // The picture goes to the destination now, so the ink stage only adds the lines.
+  // The inverse projection; the stages are built for its form (vtkToonScreenCommon.glsl).
+  vtkCamera* camera = renderer->GetActiveCamera();
+  internal.DCVC->DeepCopy(
+    camera->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1.0, 1.0));
+  internal.DCVC->Invert();
+  internal.SetGeneralProjection(!HasUsualProjectionForm(internal.DCVC));
+  this->LastGeneralProjection = internal.GeneralProjection;
+
   const bool blitted = internal.BlitPicture(state, x, y, w, h);
   // The stages read the depth texture: it must not stay attached while they draw.
   internal.Framebuffer->RemoveDepthAttachment();
@@ -537,11 +585,13 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
     }
   }
 
-  // The inverse projection, transposed as vtkShaderProgram::SetUniformMatrix() takes it.
-  vtkCamera* camera = renderer->GetActiveCamera();
-  internal.DCVC->DeepCopy(
-    camera->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1.0, 1.0));
-  internal.DCVC->Invert();
+  // The inverse projection as the stages read it: its diagonal and last column, or all of it,
+  // transposed as vtkShaderProgram::SetUniformMatrix() takes it.
+  const auto& m = internal.DCVC->Element;
+  const float dcvcScale[4] = { static_cast<float>(m[0][0]), static_cast<float>(m[1][1]),
+    static_cast<float>(m[2][2]), static_cast<float>(m[3][2]) };
+  const float dcvcOffset[4] = { static_cast<float>(m[0][3]), static_cast<float>(m[1][3]),
+    static_cast<float>(m[2][3]), static_cast<float>(m[3][3]) };
   internal.DCVC->Transpose();
   const int size[2] = { w, h };
   // Where the stages run (the header says why this margin).
@@ -556,7 +606,15 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
     program->SetUniform2i("toonSize", size);
     program->SetUniform2i("toonRectLow", rect.data());
     program->SetUniform2i("toonRectHigh", rect.data() + 2);
-    program->SetUniformMatrix("toonDCVCMatrix", internal.DCVC);
+    if (internal.GeneralProjection)
+    {
+      program->SetUniformMatrix("toonDCVCMatrix", internal.DCVC);
+    }
+    else
+    {
+      program->SetUniform4f("toonDCVCScale", dcvcScale);
+      program->SetUniform4f("toonDCVCOffset", dcvcOffset);
+    }
   };
 
   state->vtkglDisable(GL_BLEND);

@@ -158,6 +158,15 @@ public:
    */
   vtkGetMacro(LastStageArea, double);
 
+  /**
+   * Whether the last Render() read the camera's whole inverse projection: true for a stereo
+   * eye, a view shear, a user or an explicit projection; false for the usual perspective and
+   * parallel projections (on or off axis, tiled), whose inverse the stages read in a few
+   * entries, at less cost a pixel (glsl/vtkToonScreenCommon.glsl). Switching from one to the
+   * other builds the stages' shaders again.
+   */
+  vtkGetMacro(LastGeneralProjection, bool);
+
   ///@{
   /**
    * The colour of the lines, RGB in [0, 1]. Default black.
@@ -198,6 +207,7 @@ private:
   double DepthThreshold = 0.02;
   bool RestrictToPropBounds = false;
   double LastStageArea = 0.0;
+  bool LastGeneralProjection = false;
   double OutlineColor[3] = { 0.0, 0.0, 0.0 };
 };
 

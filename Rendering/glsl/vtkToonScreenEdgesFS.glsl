@@ -63,11 +63,7 @@ void main()
   const ivec2 steps[4] = ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1));
   for (int i = 0; i < 4; ++i)
   {
-    ivec2 q = p + steps[i];
-    if (!toonInside(q))
-    {
-      continue;
-    }
+    ivec2 q = toonClampToRect(p + steps[i]);
     vec4 sq = texelFetch(toonNormalTexture, q, 0);
     if (toonIsBackground(sq.w))
     {

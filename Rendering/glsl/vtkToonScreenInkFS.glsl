@@ -47,7 +47,7 @@ void main()
     ivec2 d = toonDisc == 1 ? toonDiscTexels[i] : ivec2(0, i - toonRadius);
     ivec2 q = p + d;
     ink = ink ||
-      (toonInside(q) && texelFetch(toonBudgetTexture, q, 0).r >= float(d.x * d.x + d.y * d.y));
+      texelFetch(toonBudgetTexture, toonClampToRect(q), 0).r >= float(d.x * d.x + d.y * d.y);
   }
 #ifdef TOON_COPY_PICTURE
   gl_FragData[0] = ink ? vec4(toonOutlineColor, 1.0) : texelFetch(toonColorTexture, p, 0);

@@ -35,11 +35,10 @@ vec3 toonTangent(ivec2 p, ivec2 axis, float d0, vec3 p0)
   {
     return vec3(0.0);
   }
-  if (errM <= errP)
-  {
-    return p0 - toonViewPosition(p - axis, dm1);
-  }
-  return toonViewPosition(p + axis, dp1) - p0;
+  // One view position, of the side chosen (a CPU rasteriser runs both sides of a branch).
+  bool minus = errM <= errP;
+  vec3 step = toonViewPosition(minus ? p - axis : p + axis, minus ? dm1 : dp1) - p0;
+  return minus ? -step : step;
 }
 
 void main()

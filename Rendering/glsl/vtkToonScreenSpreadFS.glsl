@@ -24,14 +24,10 @@ void main()
   float best = -1.0;
   for (int dx = -toonRadius; dx <= toonRadius; ++dx)
   {
-    ivec2 q = p + ivec2(dx, 0);
-    if (toonInside(q))
+    float seed = texelFetch(toonSeedTexture, toonClampToRect(p + ivec2(dx, 0)), 0).r;
+    if (seed >= 0.0)
     {
-      float seed = texelFetch(toonSeedTexture, q, 0).r;
-      if (seed >= 0.0)
-      {
-        best = max(best, seed - float(dx * dx));
-      }
+      best = max(best, seed - float(dx * dx));
     }
   }
   gl_FragData[0] = vec4(best, 0.0, 0.0, 0.0);

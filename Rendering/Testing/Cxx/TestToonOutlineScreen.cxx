@@ -153,8 +153,20 @@ bool RunShapes(const Shapes& shapes, const char* what)
   ok &= toontest::Check(change.Changed > change.Before / 2,
     "after a 90 degree turn, more than half as many outline pixels changed as there were");
   ok &= CheckCoverage(window, renderer, shapes, "(after the turn)");
+  ok &= toontest::Check(!pass->GetLastGeneralProjection(),
+    "a perspective view is drawn with the usual projection's few entries");
   toonoutline::ViewParallel(renderer, 0.0, 2.0, 9.0, 2.5);
   ok &= CheckCoverage(window, renderer, shapes, "(parallel projection)");
+  ok &= toontest::Check(!pass->GetLastGeneralProjection(),
+    "so is a parallel projection");
+  // A view shear puts the depth into the projection's x and y: the stages read all of it.
+  renderer->GetActiveCamera()->ParallelProjectionOff();
+  toonoutline::AimAtOrigin(renderer, 0.0, 2.0, 9.0);
+  renderer->GetActiveCamera()->SetViewShear(0.3, 0.2, 1.0);
+  ok &= CheckCoverage(window, renderer, shapes, "(sheared view)");
+  ok &= toontest::Check(pass->GetLastGeneralProjection(),
+    "a sheared view is drawn with the whole inverse projection");
+  renderer->GetActiveCamera()->SetViewShear(0.0, 0.0, 1.0);
 
   // The control: without the pass, no red pixel.
   vtkSmartPointer<vtkToonScreenOutlinePass> kept = pass;
