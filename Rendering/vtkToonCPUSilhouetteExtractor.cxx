@@ -53,9 +53,11 @@
 // LP_NUM_THREADS=0, where llvmpipe's memory does not depend on its threads' timing: 309 MiB
 // against 284 with --plain), at 8M 183 MiB. Per view the sides cost two bits a polygon
 // instead, and a polygon's cross product (no square root); the crease test makes its
-// normals where it needs them. Measured with toon-bench --only=view (llvmpipe, two cores):
-// at 1M triangles a view took 4.6 ms with the kept normals and 6.0 ms without, against
-// vtkPolyDataSilhouette's 133 ms.
+// normals where it needs them. Measured with toon-bench --only=view,toon-render
+// --repetitions=3 (llvmpipe, two cores shared with other work), one run before and one after:
+// at 1M triangles a view took 4.6 ms with the kept normals (0.025 of vtkPolyDataSilhouette's)
+// and 8.8 ms without (0.067), a first update on the edge table 13.6 ms (0.033) and 18.1 ms
+// (0.047).
 //
 // Why the per-surface work is so little (measured with toon-bench --only=view, llvmpipe, two
 // cores of a virtual machine, where a first touch of a 4 KiB page cost about 11 us): an
