@@ -47,3 +47,15 @@ target_link_libraries(toon-actor-frames
     VTK::RenderingOpenGL2)
 vtk_module_autoinit(TARGETS toon-actor-frames
   MODULES ToonVTK::RenderingToon VTK::RenderingOpenGL2)
+
+# toon-vtk-render: plain VTK drawing a .vtp (reader, vtkPolyDataNormals, mapper, one render),
+# the memory baseline of toon-bench's toon-render rows.
+add_executable(toon-vtk-render ToonVTKRender.cxx)
+target_link_libraries(toon-vtk-render
+  PRIVATE
+    VTK::FiltersCore
+    VTK::IOImage
+    VTK::IOXML
+    VTK::RenderingCore
+    VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS toon-vtk-render MODULES VTK::RenderingOpenGL2)

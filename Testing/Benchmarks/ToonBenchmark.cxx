@@ -1010,6 +1010,24 @@ std::string MakeSphereFile(const std::string& folder, vtkIdType triangles)
   return path;
 }
 
+/// The kind of the toon-render rows that is plain VTK alone (toon-vtk-render): the memory
+/// baseline of issue 9's target.
+constexpr const char* PlainVTKKind = "VTK alone";
+
+/// toon-vtk-render, beside this program; empty when it is not there.
+std::string PlainVTKTool()
+{
+  char self[4096];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof(self) - 1);
+  if (n <= 0)
+  {
+    return std::string();
+  }
+  std::string path(self, static_cast<size_t>(n));
+  path = path.substr(0, path.find_last_of('/') + 1) + "toon-vtk-render";
+  return access(path.c_str(), X_OK) == 0 ? path : std::string();
+}
+
 void CompareTool(const std::string& tool, const std::string& file, double triangles,
   const std::string& name, const std::string& folder, int repetitions)
 {
@@ -1020,6 +1038,20 @@ void CompareTool(const std::string& tool, const std::string& file, double triang
     command.insert(command.end(), kind.second.begin(), kind.second.end());
     kinds.push_back(
       { kind.first, [=]() { return std::unique_ptr<Trial>(new ToolTrial(command)); } });
+  }
+  // Plain VTK drawing the same file (reader, vtkPolyDataNormals, mapper, one render).
+  const std::string vtkTool = PlainVTKTool();
+  if (!vtkTool.empty())
+  {
+    const std::vector<std::string> command = { vtkTool, file, folder + "/toon-bench-vtk.png" };
+    kinds.push_back(
+      { PlainVTKKind, [=]() { return std::unique_ptr<Trial>(new ToolTrial(command)); } });
+  }
+  else
+  {
+    std::cerr << "toon-bench: no toon-vtk-render beside toon-bench; the silhouette's memory is "
+                 "compared with --plain's"
+              << std::endl;
   }
   Compare("toon-render", name, triangles, kinds, repetitions);
 }
@@ -1145,7 +1177,17 @@ void PrintRatios(std::ostream& os)
     }
     if (r.Group == "toon-render")
     {
-      // Peak memory against the baseline's (--plain: reader, normals, mapper, one render).
+      // Peak memory against the baseline's (--plain: toon-render's own pipeline, VTK's
+      // shading) and against plain VTK alone's (toon-vtk-render: reader, vtkPolyDataNormals,
+      // mapper, one render), which issue 9's memory target names.
+      const Result* plainVTK = nullptr;
+      for (const Result& b : Results)
+      {
+        if (b.Group == r.Group && b.Case == r.Case && b.Kind == PlainVTKKind)
+        {
+          plainVTK = &b;
+        }
+      }
       for (const Result& b : Results)
       {
         if (b.Group == r.Group && b.Case == r.Case && b.Kind == r.Baseline)
@@ -1154,9 +1196,17 @@ void PrintRatios(std::ostream& os)
           const double base = Median(Field(b.Samples, &Sample::PeakMiB));
           os << "; peak " << Fixed(peak, 0) << " MiB / " << Fixed(base, 0)
              << " MiB = " << Fixed(base > 0.0 ? peak / base : 0.0, 3);
+          const double vtkPeak = plainVTK ? Median(Field(plainVTK->Samples, &Sample::PeakMiB)) : 0;
+          if (plainVTK && r.Kind != PlainVTKKind)
+          {
+            os << ", / VTK alone's " << Fixed(vtkPeak, 0)
+               << " MiB = " << Fixed(vtkPeak > 0.0 ? peak / vtkPeak : 0.0, 3);
+          }
           if (r.Kind == "--outline silhouette" && r.X == 1e6)
           {
-            os << "  target <= 1.00: " << (peak <= base ? "met" : "MISSED");
+            const double limit = plainVTK ? vtkPeak : base;
+            os << "  target <= 1.00 (of " << (plainVTK ? "VTK alone" : "--plain")
+               << "): " << (peak <= limit ? "met" : "MISSED");
           }
         }
       }
