@@ -6,6 +6,7 @@
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkCommand.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
@@ -13,6 +14,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -25,7 +27,6 @@
 #include "vtkToonLargeBuffer.h"
 #include "vtkToonPointCoordinates.h"
 #include "vtkToonTopologySurfaceFilter.h"
-#include "vtkTransform.h"
 #include "vtkTypeInt32Array.h"
 #include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
@@ -672,12 +673,32 @@ int vtkToonCPUSilhouetteExtractor::RequestData(vtkInformation*,
     vtkErrorMacro("RequestData: the input and output must be vtkPolyData.");
     return 0;
   }
+  return this->Execute(input, output) ? 1 : 0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkToonCPUSilhouetteExtractor::Extract(vtkPolyData* input, vtkPolyData* output)
+{
+  if (!input || !output)
+  {
+    vtkErrorMacro("Extract: the input and output must be vtkPolyData.");
+    return false;
+  }
+  this->InvokeEvent(vtkCommand::StartEvent);
+  const bool done = this->Execute(input, output);
+  this->InvokeEvent(vtkCommand::EndEvent);
+  return done;
+}
+
+//------------------------------------------------------------------------------
+bool vtkToonCPUSilhouetteExtractor::Execute(vtkPolyData* input, vtkPolyData* output)
+{
   Internals& internal = *this->Internal;
   output->Initialize();
   vtkPoints* points = input->GetPoints();
   if (!points)
   {
-    return 1;
+    return true;
   }
 
   if (input != internal.Input || input->GetMTime() != internal.InputTime)
@@ -708,11 +729,16 @@ int vtkToonCPUSilhouetteExtractor::RequestData(vtkInformation*,
     {
       // vtkPolyDataSilhouette's computation: the camera taken into the input's coordinates.
       // (n . v is the same in both for any affine matrix: normals go by its inverse transpose.)
-      vtkNew<vtkTransform> transform;
-      transform->SetMatrix(prop->GetMatrix());
-      transform->Inverse();
-      transform->TransformPoint(focal, focal);
-      transform->TransformPoint(position, position);
+      // The inverse and its products as vtkTransform computes them, without making one.
+      double inverse[16];
+      vtkMatrix4x4::Invert(prop->GetMatrix()->GetData(), inverse);
+      for (double* point : { focal, position })
+      {
+        const double in[4] = { point[0], point[1], point[2], 1.0 };
+        double out[4];
+        vtkMatrix4x4::MultiplyPoint(inverse, in, out);
+        std::copy(out, out + 3, point);
+      }
     }
     const glm::dvec3 origin(position[0], position[1], position[2]);
     const glm::dvec3 vector(
@@ -837,7 +863,7 @@ int vtkToonCPUSilhouetteExtractor::RequestData(vtkInformation*,
   output->SetLines(lines);
   output->GetCellData()->AddArray(kinds);
   output->GetCellData()->AddArray(edgeIds);
-  return 1;
+  return true;
 }
 
 //------------------------------------------------------------------------------

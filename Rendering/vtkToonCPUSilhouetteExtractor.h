@@ -110,6 +110,16 @@ public:
   vtkGetMacro(SmoothSilhouetteLift, double);
   ///@}
 
+  /**
+   * The extraction without the pipeline: the lines of `input` for the current camera, prop
+   * and settings into `output`, the same as an update makes them, between a StartEvent and an
+   * EndEvent as an update fires them. The extractor's own output is left as it is. Returns
+   * false, with an error, when either is missing. vtkToonCPUSilhouetteStrategy calls it for
+   * every camera change, where a pipeline update of a small surface's extractor cost more than
+   * its edge tests.
+   */
+  bool Extract(vtkPolyData* input, vtkPolyData* output);
+
 protected:
   vtkToonCPUSilhouetteExtractor();
   ~vtkToonCPUSilhouetteExtractor() override;
@@ -121,6 +131,9 @@ protected:
 private:
   vtkToonCPUSilhouetteExtractor(const vtkToonCPUSilhouetteExtractor&) = delete;
   void operator=(const vtkToonCPUSilhouetteExtractor&) = delete;
+
+  // The extraction of RequestData() and Extract().
+  bool Execute(vtkPolyData* input, vtkPolyData* output);
 
   int EdgeTableBuildCount = 0;
   bool SmoothSilhouettes = false;

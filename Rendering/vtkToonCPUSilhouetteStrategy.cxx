@@ -9,6 +9,8 @@
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLPolyDataMapper.h"
+#include "vtkOpenGLVertexBufferObject.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkRenderWindow.h"
@@ -19,7 +21,6 @@
 #include "vtkToonSilhouetteLineSplitter.h"
 #include "vtkToonSilhouettePass.h"
 #include "vtkToonStrokeFilter.h"
-#include "vtkTrivialProducer.h"
 #include "vtkWeakPointer.h"
 #include "vtkWindow.h"
 
@@ -51,6 +52,15 @@ void ConfigureMappers(vtkPolyDataMapper* silhouetteMapper, vtkPolyDataMapper* ed
   for (vtkPolyDataMapper* mapper : { silhouetteMapper, edgeMapper })
   {
     mapper->ScalarVisibilityOff();
+    // The silhouette shift reads the other end, the point beyond and the outward vector in
+    // model coordinates, as the points are: VTK's shift and scale of the points alone (for
+    // lines under about 0.03 or over about 30 units across) would put them in two frames.
+    // It also saves a range computation of the points at every upload, which is every camera
+    // change. The GPU kind's mapper does the same.
+    if (auto* openGL = vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
+    {
+      openGL->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
+    }
   }
 }
 
@@ -66,13 +76,17 @@ struct vtkToonCPUSilhouetteStrategy::Internals
   // extractor's output, taken when it ran for this renderer), its split and its two
   // mappers with their buffers, and what the extraction was made from. Another renderer
   // drawing in between touches none of it, so a renderer whose camera did not move runs
-  // nothing again.
+  // nothing again. The split runs with the extraction, outside the pipeline (Split()): its
+  // outputs are the mappers' input data, so a draw's pipeline update is the trivial one a
+  // plain actor's mapper makes (a pipeline update of the splitter and of its two inputs cost
+  // more than the split of a small actor's lines).
   struct View
   {
     vtkWeakPointer<vtkRenderer> Renderer;
     vtkNew<vtkPolyData> Lines;
-    vtkNew<vtkTrivialProducer> LinesProducer;
     vtkNew<vtkToonSilhouetteLineSplitter> Splitter;
+    vtkNew<vtkPolyData> Silhouettes;
+    vtkNew<vtkPolyData> Others;
     // The silhouette lines, moved off the object by the pass.
     vtkSmartPointer<vtkPolyDataMapper> SilhouetteMapper;
     // Every other line, where the extractor put it.
@@ -92,6 +106,8 @@ struct vtkToonCPUSilhouetteStrategy::Internals
   };
 
   vtkSmartPointer<vtkToonEdgeExtractor> Extractor;
+  // The default extractor's lines for the view being extracted (Extract()).
+  vtkNew<vtkPolyData> Extraction;
   // The actor's own mapper and its partner, used by the first renderer's view.
   vtkNew<vtkPolyDataMapper> SilhouetteMapper;
   vtkNew<vtkPolyDataMapper> EdgeMapper;
@@ -152,13 +168,8 @@ struct vtkToonCPUSilhouetteStrategy::Internals
       view.SilhouetteMapper = this->SilhouetteMapper.Get();
       view.EdgeMapper = this->EdgeMapper.Get();
     }
-    view.LinesProducer->SetOutput(view.Lines);
-    view.Splitter->SetInputConnection(
-      vtkToonSilhouetteLineSplitter::LinesPort, view.LinesProducer->GetOutputPort());
-    view.SilhouetteMapper->SetInputConnection(
-      view.Splitter->GetOutputPort(vtkToonSilhouetteLineSplitter::SilhouettePort));
-    view.EdgeMapper->SetInputConnection(
-      view.Splitter->GetOutputPort(vtkToonSilhouetteLineSplitter::OtherPort));
+    view.SilhouetteMapper->SetInputData(view.Silhouettes);
+    view.EdgeMapper->SetInputData(view.Others);
     return view;
   }
 };
@@ -233,9 +244,7 @@ vtkPolyData* vtkToonCPUSilhouetteStrategy::GetLines()
 vtkPolyData* vtkToonCPUSilhouetteStrategy::GetSilhouetteLines()
 {
   Internals& internal = *this->Internal;
-  return internal.Current
-    ? internal.Current->Splitter->GetOutput(vtkToonSilhouetteLineSplitter::SilhouettePort)
-    : nullptr;
+  return internal.Current ? internal.Current->Silhouettes.Get() : nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -247,11 +256,11 @@ void vtkToonCPUSilhouetteStrategy::Render(vtkToonSilhouetteActor* actor, vtkRend
     actor->RenderMapper(renderer, this->Internal->SilhouetteMapper);
     return;
   }
-  // This renderer's own mappers. Drawing the silhouettes brought the split up to date: the
-  // other lines are drawn only when there are some (a closed smooth surface has none), which
-  // saves the empty draw's pipeline update and state changes.
+  // This renderer's own mappers, their lines split in Prepare(): the other lines are drawn
+  // only when there are some (a closed smooth surface has none), which saves the empty
+  // draw's pipeline update and state changes.
   actor->RenderMapper(renderer, view->SilhouetteMapper);
-  if (view->Splitter->GetOutput(vtkToonSilhouetteLineSplitter::OtherPort)->GetNumberOfCells() > 0)
+  if (view->Others->GetNumberOfCells() > 0)
   {
     actor->RenderMapper(renderer, view->EdgeMapper);
   }
@@ -318,8 +327,15 @@ bool vtkToonCPUSilhouetteStrategy::Prepare(vtkToonSilhouetteActor* actor,
   {
     extractor->SetCamera(camera);
     extractor->SetProp3D(shaded);
-    extractor->Update();
-    vtkPolyData* lines = extractor->GetOutput();
+    // The default extractor runs without the pipeline, on the surface brought up to date
+    // above; any other through its update.
+    vtkPolyData* lines = internal.Extraction;
+    auto* direct = vtkToonCPUSilhouetteExtractor::SafeDownCast(extractor);
+    if (!direct || !direct->Extract(vtkPolyData::SafeDownCast(surface), lines))
+    {
+      extractor->Update();
+      lines = extractor->GetOutput();
+    }
     if (strokes)
     {
       vtkToonStrokeFilter* filter = internal.Strokes;
@@ -334,6 +350,8 @@ bool vtkToonCPUSilhouetteStrategy::Prepare(vtkToonSilhouetteActor* actor,
     }
     view.Lines->ShallowCopy(lines);
     view.Lines->Modified();
+    view.Splitter->Split(
+      view.Lines, vtkPolyData::SafeDownCast(surface), view.Silhouettes, view.Others);
     view.Extracted = true;
     view.Extractor = extractor;
     view.SettingsTime = extractor->GetSettingsMTime();
@@ -347,7 +365,6 @@ bool vtkToonCPUSilhouetteStrategy::Prepare(vtkToonSilhouetteActor* actor,
     view.Size[0] = size[0];
     view.Size[1] = size[1];
   }
-  view.Splitter->SetInputConnection(vtkToonSilhouetteLineSplitter::SurfacePort, topology);
   internal.Current = &view;
   internal.Pass->Mapper = view.SilhouetteMapper;
   internal.Pass->Width = static_cast<float>(width);

@@ -178,14 +178,24 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
-  vtkPolyData* lines = vtkPolyData::GetData(inputVector[LinesPort]);
-  vtkPolyData* surface = vtkPolyData::GetData(inputVector[SurfacePort]);
-  vtkPolyData* silhouettes = vtkPolyData::GetData(outputVector, SilhouettePort);
-  vtkPolyData* others = vtkPolyData::GetData(outputVector, OtherPort);
+  return this->Split(vtkPolyData::GetData(inputVector[LinesPort]),
+           vtkPolyData::GetData(inputVector[SurfacePort]),
+           vtkPolyData::GetData(outputVector, SilhouettePort),
+           vtkPolyData::GetData(outputVector, OtherPort))
+    ? 1
+    : 0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkToonSilhouetteLineSplitter::Split(vtkPolyData* lines,
+  vtkPolyData* surface,
+  vtkPolyData* silhouettes,
+  vtkPolyData* others)
+{
   if (!lines || !surface || !silhouettes || !others)
   {
-    vtkErrorMacro("RequestData: the inputs and outputs must be vtkPolyData.");
-    return 0;
+    vtkErrorMacro("Split: the lines, the surface and both outputs must be vtkPolyData.");
+    return false;
   }
   Internals& internal = *this->Internal;
   silhouettes->Initialize();
@@ -219,7 +229,7 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
   vtkCellArray* cells = lines->GetLines();
   if (!points || !cells || cells->GetNumberOfCells() == 0)
   {
-    return 1;
+    return true;
   }
 
   // Sort the lines by kind; the silhouette lines as segments, with the silhouette lines
@@ -269,7 +279,7 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
   }
   if (segments.empty())
   {
-    return 1;
+    return true;
   }
   std::sort(joints.begin(), joints.end());
 
@@ -433,7 +443,7 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
     array->Modified();
     silhouettes->GetPointData()->AddArray(array);
   }
-  return 1;
+  return true;
 }
 
 //------------------------------------------------------------------------------

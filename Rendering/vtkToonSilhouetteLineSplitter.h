@@ -78,6 +78,17 @@ public:
   /// How many times the per-surface tables were built.
   vtkGetMacro(TableBuildCount, int);
 
+  /**
+   * The split without the pipeline: `lines` on `surface` into `silhouettes` and `others`, the
+   * outputs of SilhouettePort and OtherPort, as RequestData() makes them. Returns false, with
+   * an error, when one is missing. vtkToonCPUSilhouetteStrategy calls it for every camera
+   * change, where a pipeline update of this filter cost more than the split of a small surface.
+   */
+  bool Split(vtkPolyData* lines,
+    vtkPolyData* surface,
+    vtkPolyData* silhouettes,
+    vtkPolyData* others);
+
 protected:
   vtkToonSilhouetteLineSplitter();
   ~vtkToonSilhouetteLineSplitter() override;

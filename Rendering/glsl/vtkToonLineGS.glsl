@@ -58,6 +58,16 @@ void main()
   {
     return;
   }
+  // A segment with both ends beyond the near or the far plane (the edges the GPU kind does not
+  // draw are moved there: vtkToonGPUSilhouetteImpl.glsl) gives no quad: the quad keeps its
+  // ends' depths, so OpenGL would clip it away whole after the work of emitting it.
+  if ((gl_in[0].gl_Position.z > gl_in[0].gl_Position.w &&
+        gl_in[1].gl_Position.z > gl_in[1].gl_Position.w) ||
+    (gl_in[0].gl_Position.z < -gl_in[0].gl_Position.w &&
+      gl_in[1].gl_Position.z < -gl_in[1].gl_Position.w))
+  {
+    return;
+  }
   vec2 toonEnds[2] = vec2[2](gl_in[0].gl_Position.xy / gl_in[0].gl_Position.w,
     gl_in[1].gl_Position.xy / gl_in[1].gl_Position.w);
   vec2 toonAlong = (toonEnds[1] - toonEnds[0]) * 0.5 * toonLineViewport;

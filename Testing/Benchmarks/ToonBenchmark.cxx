@@ -11,7 +11,7 @@
 //   build/toon-run build/bin/toon-bench [--quick] [--repetitions=N] [--csv=FILE]
 //                                       [--only=GROUP[,GROUP]] [--toon-render=PATH]
 //                                       [--data=DIR] [--kinds=KIND[,KIND]]
-//                                       [--max-triangles=N]
+//                                       [--max-triangles=N] [--rows=ROWS[,ROWS]]
 //
 // Groups: frame (frame time, camera turning), first (time to the first picture), view (the
 // host time of one camera change: vtkPolyDataSilhouette's update against the CPU extractor's
@@ -27,6 +27,8 @@
 // the named rendering kinds (plain, the baseline, is always kept): --kinds=painter for the
 // painter's rows alone. --max-triangles leaves out the surface-filter, screen and toon-render
 // rows of spheres above N triangles (the 8M ones), for a full run that must fit a time.
+// --rows keeps only the frame and first rows by triangle count (--rows=triangles) or by actor
+// count (--rows=actors); both by default.
 //
 // To add a row: a rendering kind is one entry of RenderKinds() (a name and what it adds to
 // a scene of shaded actors); a surface kind is one entry of FilterKinds(); a toon-render
@@ -1219,7 +1221,7 @@ int main(int argc, char* argv[])
   bool quick = false;
   int repetitions = 5;
   vtkIdType maxTriangles = 0;
-  std::string csv, only, data = ".", tool;
+  std::string csv, only, rows, data = ".", tool;
   for (int i = 1; i < argc; ++i)
   {
     const char* a = argv[i];
@@ -1246,6 +1248,10 @@ int main(int argc, char* argv[])
     else if (!Value(a, "--max-triangles=").empty())
     {
       maxTriangles = std::atoll(a + 16);
+    }
+    else if (!Value(a, "--rows=").empty())
+    {
+      rows = Value(a, "--rows=");
     }
     else if (!Value(a, "--kinds=").empty())
     {
@@ -1293,13 +1299,13 @@ int main(int argc, char* argv[])
                 << "); run through build/toon-run" << std::endl;
       continue;
     }
-    for (const vtkIdType t : triangles)
+    for (const vtkIdType t : Wanted(rows, "triangles") ? triangles : std::vector<vtkIdType>{})
     {
       const int frames = quick ? 3 : (t >= 1000000 ? 5 : 20);
       CompareRendering(group, std::to_string(t / 1000) + "k triangles", static_cast<double>(t), t,
         1, repetitions, frames);
     }
-    for (const int n : actors)
+    for (const int n : Wanted(rows, "actors") ? actors : std::vector<int>{})
     {
       CompareRendering(group, std::to_string(n) + (n == 1 ? " actor" : " actors"), n,
         trianglesPerActor, n, repetitions, quick ? 3 : 10);
