@@ -8,10 +8,12 @@
 // ghost-cell rule: no line on an edge whose polygons are all ghosts (there the meshes without
 // their ghost array have lines), and vtkPolyDataSilhouette's silhouettes less those edges.
 #include "vtkActor.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
+#include "vtkCommand.h"
 #include "vtkCubeSource.h"
 #include "vtkCylinderSource.h"
 #include "vtkDataArray.h"
@@ -245,6 +247,14 @@ int TestToonCPUSilhouetteExtractor(int, char*[])
     int ghostLines = 0, unghostedGhostLines = 0;
     vtkNew<vtkToonCPUSilhouetteExtractor> fast;
     fast->SetInputData(surface);
+    // The extraction the silhouette actor makes, without the pipeline (Extract()), and the
+    // StartEvent and EndEvent it fires as an update does.
+    vtkNew<vtkPolyData> direct;
+    int directEvents = 0;
+    vtkNew<vtkCallbackCommand> countEvents;
+    countEvents->SetClientData(&directEvents);
+    countEvents->SetCallback([](vtkObject*, unsigned long, void* count, void*)
+      { ++*static_cast<int*>(count); });
     vtkNew<vtkToonPolyDataSilhouetteExtractor> reference;
     reference->SetInputData(surface);
     vtkNew<vtkPolyDataSilhouette> vtk;
@@ -290,6 +300,15 @@ int TestToonCPUSilhouetteExtractor(int, char*[])
       vtk->Update();
 
       const std::set<Line> fastLines = LinesOf(fast->GetOutput(), true);
+      directEvents = 0;
+      const unsigned long startTag = fast->AddObserver(vtkCommand::StartEvent, countEvents);
+      const unsigned long endTag = fast->AddObserver(vtkCommand::EndEvent, countEvents);
+      const bool extracted = fast->Extract(surface, direct);
+      fast->RemoveObserver(startTag);
+      fast->RemoveObserver(endTag);
+      ok &= Check(extracted && directEvents == 2 && LinesOf(direct, true) == fastLines,
+        mesh.first + ", " + view.Name +
+          ": Extract() gives the update's lines, between a StartEvent and an EndEvent");
       const std::set<Line> referenceLines = LinesOf(reference->GetOutput(), true);
       std::set<Line> fastSilhouettes, vtkSilhouettes;
       for (const Line& line : LinesOf(vtk->GetOutput(), false))

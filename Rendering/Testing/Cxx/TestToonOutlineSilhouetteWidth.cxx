@@ -16,7 +16,10 @@
 // - a run counts the pixels at least half covered by the line (its long edges cover partial
 //   pixels, so one soft pixel may lie between a run and the background);
 // - a sphere wound inside out (its polygons reversed) is outlined the same way: the line
-//   still moves away from the object, not into it.
+//   still moves away from the object, not into it;
+// - so is a sphere whose model coordinates are 100 times larger, its actor scaled back (its
+//   lines then span over 30 units, where VTK would shift and scale the line points' buffer
+//   apart from the model-coordinate arrays the line shift reads).
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkNew.h"
@@ -29,6 +32,8 @@
 #include "vtkReverseSense.h"
 #include "vtkSphereSource.h"
 #include "vtkToonSilhouetteActor.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
 
 #include "vtkToonOutlineTestUtilities.h"
 
@@ -350,5 +355,17 @@ int TestToonOutlineSilhouetteWidth(int, char*[])
   nearActor->GetMapper()->SetInputConnection(reverse->GetOutputPort());
   nearMask = toonoutline::ObjectMask(window, renderer, { nearActor });
   ok &= measure("the near sphere wound inside out");
+
+  // The near sphere in model coordinates 100 times larger, its actor scaled back: the same
+  // picture.
+  vtkNew<vtkTransform> grow;
+  grow->Scale(100.0, 100.0, 100.0);
+  vtkNew<vtkTransformPolyDataFilter> large;
+  large->SetInputConnection(nearSphere->GetOutputPort());
+  large->SetTransform(grow);
+  nearActor->GetMapper()->SetInputConnection(large->GetOutputPort());
+  nearActor->SetScale(0.01);
+  nearMask = toonoutline::ObjectMask(window, renderer, { nearActor });
+  ok &= measure("the near sphere's model 100 times larger, its actor scaled back");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
