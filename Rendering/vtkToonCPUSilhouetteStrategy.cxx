@@ -52,6 +52,9 @@ void ConfigureMappers(vtkPolyDataMapper* silhouetteMapper, vtkPolyDataMapper* ed
   for (vtkPolyDataMapper* mapper : { silhouetteMapper, edgeMapper })
   {
     mapper->ScalarVisibilityOff();
+    // Their input is data the strategy fills and marks modified itself (the view's split), so
+    // a draw skips the pipeline update of it.
+    mapper->StaticOn();
     // The silhouette shift reads the other end, the point beyond and the outward vector in
     // model coordinates, as the points are: VTK's shift and scale of the points alone (for
     // lines under about 0.03 or over about 30 units across) would put them in two frames.

@@ -199,7 +199,12 @@ bool vtkToonSilhouetteLineSplitter::Split(vtkPolyData* lines,
   }
   Internals& internal = *this->Internal;
   silhouettes->Initialize();
-  others->Initialize();
+  // An empty output is not cleared again (the other lines of a closed smooth surface, every
+  // frame): with a small actor's lines, clearing it cost a tenth of the split.
+  if (others->GetNumberOfPoints() > 0 || others->GetNumberOfCells() > 0)
+  {
+    others->Initialize();
+  }
   // Lines that name their edges in the surface's edge table need no table of their own.
   auto* lineEdgeIds = vtkIdTypeArray::SafeDownCast(
     lines->GetCellData()->GetArray(vtkToonCPUSilhouetteExtractor::GetEdgeIdArrayName()));
@@ -236,7 +241,7 @@ bool vtkToonSilhouetteLineSplitter::Split(vtkPolyData* lines,
   // meeting at each point.
   vtkDataArray* kinds =
     lines->GetCellData()->GetArray(vtkToonEdgeExtractor::GetEdgeKindArrayName());
-  vtkNew<vtkCellArray> otherCells;
+  vtkSmartPointer<vtkCellArray> otherCells; // made at the first line that is not a silhouette
   std::vector<std::pair<vtkIdType, vtkIdType>>& segments = internal.Segments;
   std::vector<vtkIdType>& segmentEdges = internal.SegmentEdges;
   std::vector<vtkIdType>& segmentCells = internal.SegmentCells;
@@ -257,6 +262,10 @@ bool vtkToonSilhouetteLineSplitter::Split(vtkPolyData* lines,
       kinds->GetComponent(cell, 0) == vtkToonEdgeExtractor::SilhouetteEdge;
     if (!silhouette)
     {
+      if (!otherCells)
+      {
+        otherCells = vtkSmartPointer<vtkCellArray>::New();
+      }
       otherCells->InsertNextCell(npts, pts);
       continue;
     }
@@ -272,7 +281,7 @@ bool vtkToonSilhouetteLineSplitter::Split(vtkPolyData* lines,
       }
     }
   }
-  if (otherCells->GetNumberOfCells() > 0)
+  if (otherCells)
   {
     others->SetPoints(points);
     others->SetLines(otherCells);
