@@ -178,18 +178,33 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
-  vtkPolyData* lines = vtkPolyData::GetData(inputVector[LinesPort]);
-  vtkPolyData* surface = vtkPolyData::GetData(inputVector[SurfacePort]);
-  vtkPolyData* silhouettes = vtkPolyData::GetData(outputVector, SilhouettePort);
-  vtkPolyData* others = vtkPolyData::GetData(outputVector, OtherPort);
+  return this->Split(vtkPolyData::GetData(inputVector[LinesPort]),
+           vtkPolyData::GetData(inputVector[SurfacePort]),
+           vtkPolyData::GetData(outputVector, SilhouettePort),
+           vtkPolyData::GetData(outputVector, OtherPort))
+    ? 1
+    : 0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkToonSilhouetteLineSplitter::Split(vtkPolyData* lines,
+  vtkPolyData* surface,
+  vtkPolyData* silhouettes,
+  vtkPolyData* others)
+{
   if (!lines || !surface || !silhouettes || !others)
   {
-    vtkErrorMacro("RequestData: the inputs and outputs must be vtkPolyData.");
-    return 0;
+    vtkErrorMacro("Split: the lines, the surface and both outputs must be vtkPolyData.");
+    return false;
   }
   Internals& internal = *this->Internal;
   silhouettes->Initialize();
-  others->Initialize();
+  // An empty output is not cleared again (the other lines of a closed smooth surface, every
+  // frame): with a small actor's lines, clearing it cost a tenth of the split.
+  if (others->GetNumberOfPoints() > 0 || others->GetNumberOfCells() > 0)
+  {
+    others->Initialize();
+  }
   // Lines that name their edges in the surface's edge table need no table of their own.
   auto* lineEdgeIds = vtkIdTypeArray::SafeDownCast(
     lines->GetCellData()->GetArray(vtkToonCPUSilhouetteExtractor::GetEdgeIdArrayName()));
@@ -219,14 +234,14 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
   vtkCellArray* cells = lines->GetLines();
   if (!points || !cells || cells->GetNumberOfCells() == 0)
   {
-    return 1;
+    return true;
   }
 
   // Sort the lines by kind; the silhouette lines as segments, with the silhouette lines
   // meeting at each point.
   vtkDataArray* kinds =
     lines->GetCellData()->GetArray(vtkToonEdgeExtractor::GetEdgeKindArrayName());
-  vtkNew<vtkCellArray> otherCells;
+  vtkSmartPointer<vtkCellArray> otherCells; // made at the first line that is not a silhouette
   std::vector<std::pair<vtkIdType, vtkIdType>>& segments = internal.Segments;
   std::vector<vtkIdType>& segmentEdges = internal.SegmentEdges;
   std::vector<vtkIdType>& segmentCells = internal.SegmentCells;
@@ -247,6 +262,10 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
       kinds->GetComponent(cell, 0) == vtkToonEdgeExtractor::SilhouetteEdge;
     if (!silhouette)
     {
+      if (!otherCells)
+      {
+        otherCells = vtkSmartPointer<vtkCellArray>::New();
+      }
       otherCells->InsertNextCell(npts, pts);
       continue;
     }
@@ -262,14 +281,14 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
       }
     }
   }
-  if (otherCells->GetNumberOfCells() > 0)
+  if (otherCells)
   {
     others->SetPoints(points);
     others->SetLines(otherCells);
   }
   if (segments.empty())
   {
-    return 1;
+    return true;
   }
   std::sort(joints.begin(), joints.end());
 
@@ -433,7 +452,7 @@ int vtkToonSilhouetteLineSplitter::RequestData(vtkInformation*,
     array->Modified();
     silhouettes->GetPointData()->AddArray(array);
   }
-  return 1;
+  return true;
 }
 
 //------------------------------------------------------------------------------
