@@ -12,6 +12,7 @@
 //                                       [--only=GROUP[,GROUP]] [--toon-render=PATH]
 //                                       [--data=DIR] [--kinds=KIND[,KIND]]
 //                                       [--max-triangles=N] [--rows=ROWS[,ROWS]]
+//                                       [--actor-triangles=N]
 //
 // Groups: frame (frame time, camera turning), first (time to the first picture), view (the
 // host time of one camera change: vtkPolyDataSilhouette's update against the CPU extractor's
@@ -28,7 +29,8 @@
 // painter's rows alone. --max-triangles leaves out the surface-filter, screen and toon-render
 // rows of spheres above N triangles (the 8M ones), for a full run that must fit a time.
 // --rows keeps only the frame and first rows by triangle count (--rows=triangles) or by actor
-// count (--rows=actors); both by default.
+// count (--rows=actors); both by default. --actor-triangles sets the triangles of each actor
+// in the rows by actor count (default 1,000; issue 9 states its many-actor target for 2,000).
 //
 // To add a row: a rendering kind is one entry of RenderKinds() (a name and what it adds to
 // a scene of shaded actors); a surface kind is one entry of FilterKinds(); a toon-render
@@ -1271,6 +1273,7 @@ int main(int argc, char* argv[])
   bool quick = false;
   int repetitions = 5;
   vtkIdType maxTriangles = 0;
+  vtkIdType trianglesPerActor = 1000; // --actor-triangles
   std::string csv, only, rows, data = ".", tool;
   for (int i = 1; i < argc; ++i)
   {
@@ -1298,6 +1301,10 @@ int main(int argc, char* argv[])
     else if (!Value(a, "--max-triangles=").empty())
     {
       maxTriangles = std::atoll(a + 16);
+    }
+    else if (!Value(a, "--actor-triangles=").empty())
+    {
+      trianglesPerActor = std::max<vtkIdType>(100, std::atoll(a + 18));
     }
     else if (!Value(a, "--rows=").empty())
     {
@@ -1335,7 +1342,7 @@ int main(int argc, char* argv[])
           : std::vector<vtkIdType>{ 10000, 100000, 1000000, 2000000 };
   const std::vector<int> actors = quick ? std::vector<int>{ 1, 10, 100 }
                                         : std::vector<int>{ 1, 10, 100, 1000 };
-  const vtkIdType trianglesPerActor = 1000;
+
   for (const std::string group : { "frame", "first" })
   {
     if (!Wanted(only, group))
