@@ -24,6 +24,7 @@
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
+#include "vtkToonLargeBuffer.h"
 #include "vtkToonPointCoordinates.h"
 #include "vtkToonTopologySurfaceFilter.h"
 #include "vtkTypeInt32Array.h"
@@ -35,39 +36,25 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <vector>
 
 // Why the per-view pass looks the way it does: vtkPolyDataSilhouette walks a std::map of edges
-// and reads two points per edge through vtkPoints at every view. Here a view makes one
-// parallel pass over the polygons, which finds the side of the viewer that each one faces
-// wherever that is certain (FindSides), then walks the edge table's flat arrays in order (the
-// polygons and flags of each edge), where two sides decide an edge. For the few edges whose
-// polygons are seen within rounding of edge-on, the arithmetic is vtkPolyDataSilhouette's, in
-// the same order and in double precision, on the same normals, so an edge on the edge of
-// turning away is decided as it decides it.
-//
-// Why no polygon normals are kept: an earlier version kept every polygon's normal in doubles
-// (24 bytes a polygon), made at the first update. In toon-render that first update runs
-// while llvmpipe holds the shaded surface's binned triangles, the peak of the run, so the
-// normals added to the peak in full: at 1M triangles 25 MiB (toon-render's peak with
-// LP_NUM_THREADS=0, where llvmpipe's memory does not depend on its threads' timing: 309 MiB
-// against 284 with --plain), at 8M 183 MiB. Per view the sides cost two bits a polygon
-// instead, and a polygon's cross product (no square root); the crease test makes its
-// normals where it needs them. Measured with toon-bench --only=view,toon-render
-// --repetitions=3 (llvmpipe, two cores shared with other work), one run before and one after:
-// at 1M triangles a view took 4.6 ms with the kept normals (0.025 of vtkPolyDataSilhouette's)
-// and 8.8 ms without (0.067), a first update on the edge table 13.6 ms (0.033) and 18.1 ms
-// (0.047).
+// and reads two points per edge through vtkPoints at every view. Here a view walks the edge
+// table's flat arrays in order (the polygons and flags of each edge, its two point ids), reads
+// the two points from the coordinates themselves and the polygon normals, which neighbouring
+// edges share, computed once per surface. The arithmetic is vtkPolyDataSilhouette's, in the
+// same order and in double precision, so an edge on the edge of turning away is decided as it
+// decides it.
 //
 // Why the per-surface work is so little (measured with toon-bench --only=view, llvmpipe, two
 // cores of a virtual machine, where a first touch of a 4 KiB page cost about 11 us): an
 // earlier version kept the candidate edges with their midpoints (48 bytes each), the polygons'
 // usable-area flags and the kept edges in arrays of its own, built in serial loops through
 // vtkPoints; at 2M triangles its first update on a surface with an edge table took 450 ms,
-// mostly page faults, against vtkPolyDataSilhouette's 820 ms. Now a surface costs one
-// parallel pass over the edges for the creases and borders, whose usable-area test runs only
-// for the few edges whose normals differ by more than the feature angle.
+// mostly page faults, against vtkPolyDataSilhouette's 820 ms. Now a surface costs its polygon
+// normals (one parallel pass over the coordinates, on 2 MiB pages) and one parallel pass over
+// the edges for the creases and borders, whose usable-area test runs only for the few edges
+// whose normals differ by more than the feature angle.
 
 vtkStandardNewMacro(vtkToonCPUSilhouetteExtractor);
 
@@ -103,206 +90,41 @@ void ParallelFor(vtkIdType first, vtkIdType last, Body&& body)
   vtkSMPTools::For(first, last, body);
 }
 
-// Calls work(x, offsets, connectivity): the point coordinates as they are stored (float or
-// double values, three per point) and the polygons' cell arrays (32 or 64 bit ids), so that a
-// loop over polygons is compiled for each kind and branches once, not per polygon.
-template <typename Work>
-void DispatchPolygons(const vtkToonPointCoordinates& coordinates, vtkCellArray* polys,
-  Work&& work)
-{
-  coordinates.Dispatch(
-    [&](const auto* x)
-    {
-      if (polys->IsStorage64Bit())
-      {
-        work(x, polys->GetOffsetsArray64()->GetPointer(0),
-          polys->GetConnectivityArray64()->GetPointer(0));
-      }
-      else
-      {
-        work(x, polys->GetOffsetsArray32()->GetPointer(0),
-          polys->GetConnectivityArray32()->GetPointer(0));
-      }
-    });
-}
-
-// Polygon f's normal as vtkPolygon::ComputeNormal gives it, from the coordinates x.
+// Every polygon's normal as vtkPolygon::ComputeNormal gives it, from the coordinates x.
 template <typename P, typename Id>
-glm::dvec3 PolygonNormal(const P* x, vtkPoints* points, const Id* offsets,
-  const Id* connectivity, vtkIdType f, std::vector<vtkIdType>& scratch)
+void ComputePolygonNormals(const P* x, vtkPoints* points, const Id* offsets,
+  const Id* connectivity, vtkIdType faces, glm::dvec3* normals)
 {
-  const vtkIdType first = static_cast<vtkIdType>(offsets[f]);
-  const vtkIdType n = static_cast<vtkIdType>(offsets[f + 1]) - first;
-  double normal[3] = { 0.0, 0.0, 0.0 };
-  vtkToonPointCoordinates::PolygonNormal(x, points, n, connectivity + first, scratch, normal);
-  return glm::dvec3(normal[0], normal[1], normal[2]);
-}
-
-template <typename P, typename Id>
-glm::dvec3 Corner(const P* x, Id id)
-{
-  const P* p = x + 3 * static_cast<vtkIdType>(id);
-  return glm::dvec3(p[0], p[1], p[2]);
-}
-
-// Polygon f's normal direction: for a triangle, the cross product that
-// vtkTriangle::ComputeNormal scales to unit length (the same bits, without the square root
-// and the divisions), for another polygon vtkPolygon::ComputeNormal's normal.
-template <typename P, typename Id>
-glm::dvec3 NormalDirection(const P* x, vtkPoints* points, const Id* offsets,
-  const Id* connectivity, vtkIdType f, std::vector<vtkIdType>& scratch)
-{
-  const vtkIdType first = static_cast<vtkIdType>(offsets[f]);
-  if (static_cast<vtkIdType>(offsets[f + 1]) - first != 3)
-  {
-    return PolygonNormal(x, points, offsets, connectivity, f, scratch);
-  }
-  const Id* ids = connectivity + first;
-  const glm::dvec3 v2 = Corner(x, ids[1]);
-  return glm::cross(Corner(x, ids[2]) - v2, Corner(x, ids[0]) - v2);
-}
-
-double SumOfMagnitudes(const glm::dvec3& v)
-{
-  return std::abs(v.x) + std::abs(v.y) + std::abs(v.z);
-}
-
-// How far from zero a polygon's facing value (FindSides) must be, in units of the size of the
-// numbers that it and vtkPolyDataSilhouette's dot product are computed from, for its sign to
-// be that of the dot product whatever the rounding (a few units of the double epsilon at
-// most; this is many times that).
-constexpr double SideTolerance = 64.0 * std::numeric_limits<double>::epsilon();
-// And how far in absolute terms, so that the product of two dot products that are trusted
-// (d1 * d2 in vtkPolyDataSilhouette) cannot underflow to zero.
-constexpr double SideFloor = 1e-140;
-
-// Which side of the viewer each polygon faces, for this view: front or back where the sign of
-// vtkPolyDataSilhouette's dot product (the view vector from the middle of an edge, or the
-// view direction, with vtkPolygon::ComputeNormal's normal) is certain at every edge of the
-// polygon, unknown where it may not be (then an edge of the polygon is tested as
-// vtkPolyDataSilhouette tests it). Why certain: an edge's middle m lies between two corners,
-// so with a corner a, (o - m) . n = (o - a) . n - (m - a) . n, and |(m - a) . n| is at most
-// the largest |(p - a) . n| over the corners p (zero but for rounding on a triangle, the
-// polygon's unevenness otherwise); what is left is rounding, below SideTolerance times the
-// size of the numbers. A triangle's normal here is the cross product that
-// vtkTriangle::ComputeNormal scales to unit length (NormalDirection).
-// A polygon's side of the viewer in one view (FindSides): two bits, four polygons a byte.
-enum Side : unsigned char
-{
-  UnknownSide = 0,
-  FrontSide = 1,
-  BackSide = 2,
-};
-constexpr vtkIdType SidesPerByte = 4;
-
-unsigned char SideOf(const unsigned char* sides, vtkIdType f)
-{
-  return (sides[f / SidesPerByte] >> (2 * (f % SidesPerByte))) & 3;
-}
-
-template <typename P, typename Id>
-void FindSides(const P* x, vtkPoints* points, const Id* offsets, const Id* connectivity,
-  vtkIdType faces, bool parallel, const glm::dvec3& origin, const glm::dvec3& vector,
-  unsigned char* sides)
-{
-  const double viewSize = SumOfMagnitudes(parallel ? vector : origin);
-  auto sideOf = [&](vtkIdType f, std::vector<vtkIdType>& scratch) -> unsigned char
-  {
-    const vtkIdType first = static_cast<vtkIdType>(offsets[f]);
-    const vtkIdType n = static_cast<vtkIdType>(offsets[f + 1]) - first;
-    const Id* ids = connectivity + first;
-    if (n < 3)
-    {
-      return UnknownSide;
-    }
-    const glm::dvec3 a = Corner(x, ids[0]);
-    const glm::dvec3 normal = NormalDirection(x, points, offsets, connectivity, f, scratch);
-    double facing = 0.0;
-    double uneven = 0.0;
-    double size = viewSize;
-    if (parallel)
-    {
-      facing = glm::dot(vector, normal);
-    }
-    else
-    {
-      facing = glm::dot(origin - a, normal);
-      double corners = SumOfMagnitudes(a);
-      for (vtkIdType i = 1; i < n; ++i)
-      {
-        const glm::dvec3 p = Corner(x, ids[i]);
-        uneven = std::max(uneven, std::abs(glm::dot(p - a, normal)));
-        corners = std::max(corners, SumOfMagnitudes(p));
-      }
-      size += corners;
-    }
-    const double bound = uneven + (SideTolerance * size + SideFloor) * SumOfMagnitudes(normal);
-    return facing > bound ? FrontSide : (facing < -bound ? BackSide : UnknownSide);
-  };
-  // Each byte written whole by one thread.
-  ParallelFor(0, (faces + SidesPerByte - 1) / SidesPerByte,
+  ParallelFor(0, faces,
     [&](vtkIdType begin, vtkIdType end)
     {
       std::vector<vtkIdType> scratch;
-      for (vtkIdType byte = begin; byte < end; ++byte)
+      for (vtkIdType f = begin; f < end; ++f)
       {
-        unsigned char packed = 0;
-        const vtkIdType last = std::min(faces, (byte + 1) * SidesPerByte);
-        for (vtkIdType f = byte * SidesPerByte; f < last; ++f)
-        {
-          packed |= static_cast<unsigned char>(sideOf(f, scratch) << (2 * (f % SidesPerByte)));
-        }
-        sides[byte] = packed;
+        const vtkIdType first = static_cast<vtkIdType>(offsets[f]);
+        const vtkIdType n = static_cast<vtkIdType>(offsets[f + 1]) - first;
+        double normal[3] = { 0.0, 0.0, 0.0 };
+        vtkToonPointCoordinates::PolygonNormal(
+          x, points, n, connectivity + first, scratch, normal);
+        normals[f] = glm::dvec3(normal[0], normal[1], normal[2]);
       }
     });
-}
-
-// How far the cosine between two polygons' normal directions must be from the crease angle's
-// cosine for vtkPolyDataSilhouette's test on their unit normals to agree whatever the
-// rounding: the two differ by a few units of the double epsilon.
-constexpr double CreaseTolerance = 1e-9;
-
-// vtkPolyDataSilhouette's crease test on polygons p and q: the dot product of their unit
-// normals below creaseCos. Decided on the normal directions where that is certain (the
-// cosine further than CreaseTolerance from creaseCos), which saves most of the square roots
-// and divisions; otherwise on the normals, as vtkPolyDataSilhouette computes them.
-template <typename P, typename Id>
-bool IsCrease(const P* x, vtkPoints* points, const Id* offsets, const Id* connectivity,
-  vtkIdType p, vtkIdType q, double creaseCos, std::vector<vtkIdType>& scratch)
-{
-  const glm::dvec3 dp = NormalDirection(x, points, offsets, connectivity, p, scratch);
-  const glm::dvec3 dq = NormalDirection(x, points, offsets, connectivity, q, scratch);
-  const double lengths = std::sqrt(glm::dot(dp, dp) * glm::dot(dq, dq));
-  if (lengths > 0.0 && std::isfinite(lengths))
-  {
-    const double cosine = glm::dot(dp, dq) / lengths;
-    if (std::abs(cosine - creaseCos) > CreaseTolerance)
-    {
-      return cosine < creaseCos;
-    }
-  }
-  const glm::dvec3 np = PolygonNormal(x, points, offsets, connectivity, p, scratch);
-  const glm::dvec3 nq = PolygonNormal(x, points, offsets, connectivity, q, scratch);
-  return np.x * nq.x + np.y * nq.y + np.z * nq.z < creaseCos;
 }
 
 // The silhouette edges among edges [begin, end) of the table, appended to found: those whose
 // two polygons lie on opposite sides of the viewer, as seen from the edge's middle (x, the
-// point coordinates; origin, the eye) or along the view. Where both polygons' sides are
-// certain (FindSides) they decide; otherwise vtkPolyDataSilhouette's arithmetic does, in its
-// order, with the two polygons' normals computed here. Not candidates: one-way edges
-// (vtkPolyDataSilhouette sees one polygon there) and edges of ghost polygons only. An edge
-// without two polygons, or with a polygon without a normal (vtkPolyDataSilhouette's "winged"
-// test), has a zero d1 or d2, so d1 * d2 < 0 fails there.
-template <bool Parallel, typename P, typename Id>
-void FindSilhouettes(vtkIdType begin, vtkIdType end, const P* x, vtkPoints* points,
-  const Id* offsets, const Id* connectivity, const vtkIdType* pointIds, const vtkIdType* faceIds,
-  const unsigned char* flags, const unsigned char* sides, const glm::dvec3 origin,
-  const glm::dvec3 vector, std::vector<vtkIdType>& found)
+// point coordinates; origin, the eye) or along the view (facing, each polygon's dot with the
+// view direction). Not candidates: one-way edges (vtkPolyDataSilhouette sees one polygon
+// there) and edges of ghost polygons only. An edge without two polygons, or with a polygon
+// without a normal (vtkPolyDataSilhouette's "winged" test), has a zero d1 or d2, so
+// d1 * d2 < 0 fails there.
+template <bool Parallel, typename P>
+void FindSilhouettes(vtkIdType begin, vtkIdType end, const P* x, const vtkIdType* pointIds,
+  const vtkIdType* faceIds, const unsigned char* flags, const glm::dvec3* normals,
+  const double* facing, const glm::dvec3 origin, std::vector<vtkIdType>& found)
 {
   constexpr unsigned char notCandidate =
     vtkToonTopologySurfaceFilter::OneWayEdge | vtkToonTopologySurfaceFilter::GhostEdge;
-  std::vector<vtkIdType> scratch;
   for (vtkIdType e = begin; e < end; ++e)
   {
     const vtkIdType left = faceIds[2 * e];
@@ -311,23 +133,11 @@ void FindSilhouettes(vtkIdType begin, vtkIdType end, const P* x, vtkPoints* poin
     {
       continue;
     }
-    const unsigned char leftSide = SideOf(sides, left);
-    const unsigned char rightSide = SideOf(sides, right);
-    if (leftSide != UnknownSide && rightSide != UnknownSide)
-    {
-      if (leftSide != rightSide)
-      {
-        found.push_back(e);
-      }
-      continue;
-    }
-    const glm::dvec3 l = PolygonNormal(x, points, offsets, connectivity, left, scratch);
-    const glm::dvec3 r = PolygonNormal(x, points, offsets, connectivity, right, scratch);
     double d1, d2;
     if (Parallel)
     {
-      d1 = vector.x * l.x + vector.y * l.y + vector.z * l.z;
-      d2 = vector.x * r.x + vector.y * r.y + vector.z * r.z;
+      d1 = facing[left];
+      d2 = facing[right];
     }
     else
     {
@@ -337,6 +147,8 @@ void FindSilhouettes(vtkIdType begin, vtkIdType end, const P* x, vtkPoints* poin
       const double vx = origin.x - ((static_cast<double>(a[0]) + static_cast<double>(b[0])) * 0.5);
       const double vy = origin.y - ((static_cast<double>(a[1]) + static_cast<double>(b[1])) * 0.5);
       const double vz = origin.z - ((static_cast<double>(a[2]) + static_cast<double>(b[2])) * 0.5);
+      const glm::dvec3& l = normals[left];
+      const glm::dvec3& r = normals[right];
       d1 = vx * l.x + vy * l.y + vz * l.z;
       d2 = vx * r.x + vy * r.y + vz * r.z;
     }
@@ -358,7 +170,8 @@ struct vtkToonCPUSilhouetteExtractor::Internals
   vtkSmartPointer<vtkIdTypeArray> EdgePoints;
   vtkSmartPointer<vtkIdTypeArray> EdgeFaces;
   vtkSmartPointer<vtkUnsignedCharArray> EdgeFlags;
-  // No polygon normals are kept (see "Why no polygon normals are kept" below).
+  // Per polygon: vtkPolygon::ComputeNormal's normal.
+  vtkToonLargeBuffer::Pointer<glm::dvec3> Normals;
   vtkIdType Faces = 0;
   vtkIdType Edges = 0;
   vtkToonPointCoordinates Coordinates;
@@ -370,10 +183,9 @@ struct vtkToonCPUSilhouetteExtractor::Internals
   vtkMTimeType StaticTime = 0; // InputTime of the surface they were made for
   bool StaticValid = false;
 
-  // Per view: each polygon's side of the viewer (FindSides), the silhouettes each thread
-  // found.
-  std::vector<unsigned char> Sides;
+  // Per view: the silhouettes each thread found.
   vtkSMPThreadLocal<std::vector<vtkIdType>> Found;
+  std::vector<double> Facing; // parallel projection: each polygon's dot with the view
 
   // Smooth silhouettes, per input surface (made at the first smooth view): the points and
   // their unit normals, the polygons (offsets and point ids) and, per polygon corner, the
@@ -405,6 +217,7 @@ struct vtkToonCPUSilhouetteExtractor::Internals
 //------------------------------------------------------------------------------
 void vtkToonCPUSilhouetteExtractor::Internals::Build(vtkPolyData* input)
 {
+  this->Normals.reset();
   this->Faces = 0;
   this->Edges = 0;
   this->StaticValid = false;
@@ -426,8 +239,28 @@ void vtkToonCPUSilhouetteExtractor::Internals::Build(vtkPolyData* input)
     return;
   }
 
+  const vtkIdType faces = polys->GetNumberOfCells();
+  this->Normals = vtkToonLargeBuffer::Make<glm::dvec3>(faces);
+  if (!this->Normals)
+  {
+    return;
+  }
   this->Coordinates.Set(points);
-  this->Faces = polys->GetNumberOfCells();
+  this->Coordinates.Dispatch(
+    [&](const auto* x)
+    {
+      if (polys->IsStorage64Bit())
+      {
+        ComputePolygonNormals(x, points, polys->GetOffsetsArray64()->GetPointer(0),
+          polys->GetConnectivityArray64()->GetPointer(0), faces, this->Normals.get());
+      }
+      else
+      {
+        ComputePolygonNormals(x, points, polys->GetOffsetsArray32()->GetPointer(0),
+          polys->GetConnectivityArray32()->GetPointer(0), faces, this->Normals.get());
+      }
+    });
+  this->Faces = faces;
   this->Edges = this->EdgePoints->GetNumberOfTuples();
 }
 
@@ -445,12 +278,12 @@ void vtkToonCPUSilhouetteExtractor::Internals::BuildStatic(double featureAngle)
   const double creaseCos = std::cos(vtkMath::RadiansFromDegrees(featureAngle));
   const vtkIdType* faceIds = this->EdgeFaces->GetPointer(0);
   const unsigned char* flags = this->EdgeFlags->GetPointer(0);
+  const glm::dvec3* normals = this->Normals.get();
   vtkPoints* points = this->Surface->GetPoints();
   vtkCellArray* polys = this->Surface->GetPolys();
-  // Each thread's kept edges, as (edge, kind); an edge's two polygon normals are computed
-  // here (vtkPolyDataSilhouette's crease test: their dot product below the angle's cosine), and
-  // a crease's polygons are tested for a usable area (the crease test's degeneracy rule, on
-  // Newell's area vector) only when their normals differ by more than the angle, which few do.
+  // Each thread's kept edges, as (edge, kind); a crease's polygons are tested for a usable
+  // area (the crease test's degeneracy rule, on Newell's area vector) only when their normals
+  // differ by more than the angle, which few do.
   vtkSMPThreadLocal<std::vector<std::pair<vtkIdType, unsigned char>>> kept;
   vtkSMPThreadLocal<vtkSmartPointer<vtkIdList>> scratch;
   auto usable = [&](vtkIdType f)
@@ -465,48 +298,42 @@ void vtkToonCPUSilhouetteExtractor::Internals::BuildStatic(double featureAngle)
     return vtkToonEdgeSegmentFilter::ComputeUsableArea(
       points, ids->GetNumberOfIds(), ids->GetPointer(0), area);
   };
-  DispatchPolygons(this->Coordinates, polys,
-    [&](const auto* x, const auto* offsets, const auto* connectivity)
+  ParallelFor(0, this->Edges,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      ParallelFor(0, this->Edges,
-        [&](vtkIdType begin, vtkIdType end)
+      auto& mine = kept.Local();
+      for (vtkIdType e = begin; e < end; ++e)
+      {
+        if (flags[e] & vtkToonTopologySurfaceFilter::GhostEdge)
         {
-          auto& mine = kept.Local();
-          std::vector<vtkIdType> ids;
-          for (vtkIdType e = begin; e < end; ++e)
+          // The ghost-cell rule: an edge of ghost polygons only is the neighbour's to draw.
+          continue;
+        }
+        const int count = flags[e] & vtkToonTopologySurfaceFilter::FaceCountMask;
+        unsigned char kind = 255;
+        if (count == 1)
+        {
+          kind = BorderEdge;
+        }
+        else if (count >= 3)
+        {
+          kind = NonManifoldEdge;
+        }
+        else
+        {
+          const vtkIdType p = faceIds[2 * e];
+          const vtkIdType q = faceIds[2 * e + 1];
+          if (p >= 0 && q >= 0 && glm::dot(normals[p], normals[q]) < creaseCos && usable(p) &&
+            usable(q))
           {
-            if (flags[e] & vtkToonTopologySurfaceFilter::GhostEdge)
-            {
-              // The ghost-cell rule: an edge of ghost polygons only is the neighbour's to draw.
-              continue;
-            }
-            const int count = flags[e] & vtkToonTopologySurfaceFilter::FaceCountMask;
-            unsigned char kind = 255;
-            if (count == 1)
-            {
-              kind = BorderEdge;
-            }
-            else if (count >= 3)
-            {
-              kind = NonManifoldEdge;
-            }
-            else
-            {
-              const vtkIdType p = faceIds[2 * e];
-              const vtkIdType q = faceIds[2 * e + 1];
-              if (p >= 0 && q >= 0 &&
-                IsCrease(x, points, offsets, connectivity, p, q, creaseCos, ids) && usable(p) &&
-                usable(q))
-              {
-                kind = CreaseEdge;
-              }
-            }
-            if (kind != 255)
-            {
-              mine.emplace_back(e, kind);
-            }
+            kind = CreaseEdge;
           }
-        });
+        }
+        if (kind != 255)
+        {
+          mine.emplace_back(e, kind);
+        }
+      }
     });
   std::vector<std::pair<vtkIdType, unsigned char>> all;
   for (auto& mine : kept)
@@ -591,19 +418,13 @@ void vtkToonCPUSilhouetteExtractor::Internals::BuildSmooth(vtkPolyData* input)
   if (!given)
   {
     // Each point's polygon normals summed (unit normals: every polygon counts once).
-    DispatchPolygons(this->Coordinates, polys,
-      [&](const auto* x, const auto* offsets, const auto* connectivity)
+    for (vtkIdType f = 0; f < faces; ++f)
+    {
+      for (vtkIdType c = this->PolygonOffsets[f]; c < this->PolygonOffsets[f + 1]; ++c)
       {
-        std::vector<vtkIdType> scratch;
-        for (vtkIdType f = 0; f < faces; ++f)
-        {
-          const glm::dvec3 normal = PolygonNormal(x, points, offsets, connectivity, f, scratch);
-          for (vtkIdType c = this->PolygonOffsets[f]; c < this->PolygonOffsets[f + 1]; ++c)
-          {
-            this->PointNormals[this->PolygonPoints[c]] += normal;
-          }
-        }
-      });
+        this->PointNormals[this->PolygonPoints[c]] += this->Normals[f];
+      }
+    }
   }
   ParallelFor(0, pointCount,
     [&](vtkIdType begin, vtkIdType end)
@@ -1051,33 +872,46 @@ void vtkToonCPUSilhouetteExtractor::Internals::ExtractEdges(const glm::dvec3& or
   bool parallel,
   std::vector<vtkIdType>& silhouettes)
 {
+  const glm::dvec3* normals = this->Normals.get();
   const vtkIdType* pointIds = this->EdgePoints->GetPointer(0);
   const vtkIdType* faceIds = this->EdgeFaces->GetPointer(0);
   const unsigned char* flags = this->EdgeFlags->GetPointer(0);
-  vtkPoints* points = this->Surface->GetPoints();
-  this->Sides.resize((this->Faces + SidesPerByte - 1) / SidesPerByte);
-  unsigned char* sides = this->Sides.data();
+  auto dot = [](const glm::dvec3& a, const glm::dvec3& b)
+  { return a.x * b.x + a.y * b.y + a.z * b.z; };
+  if (parallel)
+  {
+    this->Facing.resize(this->Faces);
+    double* facing = this->Facing.data();
+    ParallelFor(0, this->Faces,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType f = begin; f < end; ++f)
+        {
+          facing[f] = dot(vector, normals[f]);
+        }
+      });
+  }
+  const double* facing = this->Facing.data();
   for (auto& found : this->Found)
   {
     found.clear();
   }
-  DispatchPolygons(this->Coordinates, this->Surface->GetPolys(),
-    [&](const auto* x, const auto* offsets, const auto* connectivity)
+  this->Coordinates.Dispatch(
+    [&](const auto* x)
     {
-      FindSides(x, points, offsets, connectivity, this->Faces, parallel, origin, vector, sides);
       ParallelFor(0, this->Edges,
         [&](vtkIdType begin, vtkIdType end)
         {
           std::vector<vtkIdType>& found = this->Found.Local();
           if (parallel)
           {
-            FindSilhouettes<true>(begin, end, x, points, offsets, connectivity, pointIds,
-              faceIds, flags, sides, origin, vector, found);
+            FindSilhouettes<true>(
+              begin, end, x, pointIds, faceIds, flags, normals, facing, origin, found);
           }
           else
           {
-            FindSilhouettes<false>(begin, end, x, points, offsets, connectivity, pointIds,
-              faceIds, flags, sides, origin, vector, found);
+            FindSilhouettes<false>(
+              begin, end, x, pointIds, faceIds, flags, normals, facing, origin, found);
           }
         });
     });

@@ -14,17 +14,14 @@
  * The work is split by what it depends on:
  * - Per input surface (GetEdgeTableBuildCount() counts these): the edge table, read from the
  *   input's field data where it carries one (vtkToonTopologySurfaceFilter's, as every outline
- *   topology surface does) and built once otherwise (the table's own linear-time build).
- *   No polygon normals are kept: the extractor holds two bits per polygon of its own (the
- *   side each faces in the last view) beside the table.
+ *   topology surface does) and built once otherwise (the table's own linear-time build);
+ *   every polygon's normal, read from the float or double coordinates directly. In parallel
+ *   (vtkSMPTools).
  * - Per input surface and FeatureAngle: the crease, border and non-manifold edges, kept (one
- *   parallel pass over the edge table, the polygon normals computed from the coordinates).
- * - Per view: one parallel pass over the polygons (which side of the viewer each faces, from
- *   its corners read in place), one over the edge table (an edge of two polygons is a
- *   silhouette where they face opposite sides; where a polygon is seen within rounding of
- *   edge-on, vtkPolyDataSilhouette's dot products decide, on its normals), and the output's
- *   cell arrays: the silhouettes, then the kept edges that are not silhouettes. All passes in
- *   parallel (vtkSMPTools).
+ *   parallel pass over the edge table).
+ * - Per view: one parallel pass over the edge table, two dot products for each edge of two
+ *   polygons, and the output's cell arrays: the silhouettes, then the kept edges that are not
+ *   silhouettes.
  *
  * Edge rules (as vtkToonEdgeExtractor states, with these details): a silhouette edge has a
  * "left" and a "right" polygon (the table's, vtkPolyDataSilhouette's rule), both with a
@@ -81,8 +78,8 @@ public:
   static const char* GetEdgeIdArrayName();
 
   /**
-   * How many times the per-surface state (the edge table, read or built) was made: once per
-   * new input surface, never per camera move.
+   * How many times the per-surface arrays (edge table, polygon normals) were
+   * made: once per new input surface, never per camera move.
    */
   vtkGetMacro(EdgeTableBuildCount, int);
 

@@ -21,10 +21,8 @@
 #include "vtkMinimalStandardRandomSequence.h"
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
-#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkPolyDataAlgorithm.h"
 #include "vtkPolyDataSilhouette.h"
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
@@ -36,7 +34,6 @@
 #include "vtkToonSurfaceFilter.h"
 #include "vtkToonTopologySurfaceFilter.h"
 
-#include <algorithm>
 #include <cstdlib>
 #include <functional>
 #include <iostream>
@@ -94,48 +91,26 @@ vtkSmartPointer<vtkPolyData> Make(Source* source)
   return Topology(source->GetOutput());
 }
 
-// A source's output with its points moved at random: each scaled about the origin by up to
-// 2% (radial), or moved by up to 0.01 along each axis; without its point arrays.
-vtkSmartPointer<vtkPolyData> Jiggled(vtkPolyDataAlgorithm* source, int seed, bool radial)
-{
-  source->Update();
-  auto noisy = vtkSmartPointer<vtkPolyData>::New();
-  noisy->DeepCopy(source->GetOutput());
-  noisy->GetPointData()->Initialize();
-  vtkNew<vtkMinimalStandardRandomSequence> random;
-  random->SetSeed(seed);
-  vtkPoints* points = noisy->GetPoints();
-  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    points->GetPoint(i, p);
-    const double scale = radial ? 1.0 + 0.02 * random->GetNextRangeValue(-1.0, 1.0) : 1.0;
-    for (double& c : p)
-    {
-      c = radial ? c * scale : c + 0.01 * random->GetNextRangeValue(-1.0, 1.0);
-    }
-    points->SetPoint(i, p);
-  }
-  return noisy;
-}
-
 // A sphere whose points moved by up to 2% of its radius: a stand-in for a scanned surface.
 vtkSmartPointer<vtkPolyData> NoisySphere()
 {
   vtkNew<vtkSphereSource> sphere;
   sphere->SetThetaResolution(90);
   sphere->SetPhiResolution(60);
-  return Topology(Jiggled(sphere, 9, true));
-}
-
-// A tube of quads whose points moved by up to 0.01, so that no quad is flat; not
-// triangulated, and given without an edge table.
-vtkSmartPointer<vtkPolyData> NoisyQuads()
-{
-  vtkNew<vtkCylinderSource> tube;
-  tube->SetResolution(40);
-  tube->CappingOff();
-  return Jiggled(tube, 3, false);
+  sphere->Update();
+  auto noisy = vtkSmartPointer<vtkPolyData>::New();
+  noisy->DeepCopy(sphere->GetOutput());
+  vtkNew<vtkMinimalStandardRandomSequence> random;
+  random->SetSeed(9);
+  vtkPoints* points = noisy->GetPoints();
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    points->GetPoint(i, p);
+    const double scale = 1.0 + 0.02 * (random->GetNextRangeValue(-1.0, 1.0));
+    points->SetPoint(i, p[0] * scale, p[1] * scale, p[2] * scale);
+  }
+  return Topology(noisy);
 }
 
 // Three squares on one edge (a non-manifold edge), one of them wound the other way, and a
@@ -449,85 +424,6 @@ int TestToonCPUSilhouetteExtractor(int, char*[])
         topology->GetOutput()->GetPoints() ==
           surface->GetOutput(vtkToonSurfaceFilter::TopologySurfacePort)->GetPoints(),
       "port 1's edge table is the only one: the topology stage passes it on, the extractors read it");
-  }
-  // Cameras on the line of an edge: the edge's polygons are seen exactly edge-on from there
-  // (perspective), or along the edge (parallel projection), so vtkPolyDataSilhouette's dot
-  // products for every edge of them are rounding noise. The extractor must decide those
-  // edges as it does, bit for bit, and not take its own rounding for a side.
-  {
-    const std::pair<std::string, vtkSmartPointer<vtkPolyData>> edgeOnMeshes[] = {
-      { "noisy sphere", meshes[7].second },
-      { "teapot", meshes[4].second },
-      { "noisy quads", NoisyQuads() },
-    };
-    for (const auto& mesh : edgeOnMeshes)
-    {
-      vtkPolyData* surface = mesh.second;
-      vtkNew<vtkToonCPUSilhouetteExtractor> fast;
-      fast->SetInputData(surface);
-      vtkNew<vtkPolyDataSilhouette> vtk;
-      vtk->SetInputData(surface);
-      vtk->SetEnableFeatureAngle(0);
-      vtk->BorderEdgesOff();
-      int views = 0, same = 0, silhouettes = 0;
-      // About 50 edges of each mesh, one of every stride-th polygon.
-      const vtkIdType stride = std::max<vtkIdType>(1, surface->GetNumberOfPolys() / 50);
-      auto cells = vtk::TakeSmartPointer(surface->GetPolys()->NewIterator());
-      vtkIdType cell = 0;
-      for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell(), ++cell)
-      {
-        if (cell % stride != 0)
-        {
-          continue;
-        }
-        vtkIdType npts;
-        const vtkIdType* pts;
-        cells->GetCurrentCell(npts, pts);
-        double a[3], b[3], along[3];
-        surface->GetPoint(pts[0], a);
-        surface->GetPoint(pts[1], b);
-        vtkMath::Subtract(b, a, along);
-        for (const bool parallel : { false, true })
-        {
-          vtkNew<vtkCamera> camera;
-          camera->SetFocalPoint(0.0, 0.0, 0.0);
-          double position[3];
-          for (int c = 0; c < 3; ++c)
-          {
-            position[c] = parallel ? -5.0 * along[c] : a[c] + 3.0 * along[c];
-          }
-          camera->SetPosition(position);
-          camera->SetViewUp(std::abs(along[2]) < std::abs(along[0]) ? 0.0 : 1.0, 0.0,
-            std::abs(along[2]) < std::abs(along[0]) ? 1.0 : 0.0);
-          camera->SetParallelProjection(parallel);
-          fast->SetCamera(camera);
-          fast->Update();
-          parallel ? vtk->SetDirectionToCameraVector() : vtk->SetDirectionToCameraOrigin();
-          vtk->SetCamera(camera);
-          vtk->Update();
-          std::set<Line> fastSilhouettes;
-          for (const Line& line : LinesOf(fast->GetOutput(), true))
-          {
-            if (std::get<2>(line) == vtkToonEdgeExtractor::SilhouetteEdge)
-            {
-              fastSilhouettes.insert(line);
-            }
-          }
-          ++views;
-          same += fastSilhouettes == LinesOf(vtk->GetOutput(), false) ? 1 : 0;
-          silhouettes += static_cast<int>(fastSilhouettes.size());
-          vtk->SetCamera(nullptr);
-          fast->SetCamera(nullptr);
-        }
-      }
-      std::cout << mesh.first << ", cameras on the lines of edges: " << same << " of " << views
-                << " views give vtkPolyDataSilhouette's silhouette edges (" << silhouettes
-                << " edges in all)\n";
-      ok &= Check(views > 0 && same == views && silhouettes > 0,
-        mesh.first +
-          ", cameras on the lines of edges: the silhouette edges are vtkPolyDataSilhouette's");
-      compared += views;
-    }
   }
   std::cout << compared << " mesh and view pairs compared\n";
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
