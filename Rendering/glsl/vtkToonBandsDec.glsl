@@ -63,7 +63,9 @@ float toonBandCount()
   vec4 reference = MCVCMatrix * vec4(toonReferenceMC, 1.0);
   float d = length(reference.xyz / reference.w) / toonUnitLength;
   float bands = toonEvaluateMapping(d, toonMappingMode, toonMappingKNearFar, toonMappingRange);
-#if !defined(TOON_SMOOTH_TRANSITIONS)
+#if defined(TOON_SMOOTH_TRANSITIONS)
+  return clamp(bands, toonBandLimits.x, toonBandLimits.y);
+#else
   // vtkToonDistanceMapping::Quantize(): the nearest integer inside the clamp range.
   bands = floor(bands + 0.5);
   float lo = ceil(toonMappingRange.x);
@@ -72,12 +74,7 @@ float toonBandCount()
   {
     bands = clamp(bands, lo, hi);
   }
-#endif
-  bands = clamp(bands, toonBandLimits.x, toonBandLimits.y);
-#if defined(TOON_SMOOTH_TRANSITIONS)
-  return bands;
-#else
-  return floor(bands + 0.5);
+  return floor(clamp(bands, toonBandLimits.x, toonBandLimits.y) + 0.5);
 #endif
 }
 #endif
