@@ -558,7 +558,6 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
     camera->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1.0, 1.0));
   internal.DCVC->Invert();
   internal.SetGeneralProjection(!HasUsualProjectionForm(internal.DCVC));
-  this->LastGeneralProjection = internal.GeneralProjection;
 
   const bool blitted = internal.BlitPicture(state, x, y, w, h);
   // The stages read the depth texture: it must not stay attached while they draw.
@@ -712,6 +711,12 @@ void vtkToonScreenOutlinePass::Render(const vtkRenderState* s)
   }
   internal.Depth->Deactivate();
   vtkOpenGLCheckErrorMacro("failed after Render");
+}
+
+//------------------------------------------------------------------------------
+bool vtkToonScreenOutlinePass::GetLastGeneralProjection() const
+{
+  return this->Internal->GeneralProjection; // set by each Render()
 }
 
 //------------------------------------------------------------------------------

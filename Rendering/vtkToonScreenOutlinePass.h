@@ -165,7 +165,7 @@ public:
    * entries, at less cost a pixel (glsl/vtkToonScreenCommon.glsl). Switching from one to the
    * other builds the stages' shaders again.
    */
-  vtkGetMacro(LastGeneralProjection, bool);
+  bool GetLastGeneralProjection() const;
 
   ///@{
   /**
@@ -207,7 +207,6 @@ private:
   double DepthThreshold = 0.02;
   bool RestrictToPropBounds = false;
   double LastStageArea = 0.0;
-  bool LastGeneralProjection = false;
   double OutlineColor[3] = { 0.0, 0.0, 0.0 };
 };
 
