@@ -15,7 +15,7 @@ jobs=${TOONVTK_JOBS:-$(nproc 2>/dev/null || echo 2)}
 if [ ! -f "$build/build.ninja" ]; then
   cmake -S "$top" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
 fi
-cmake --build "$build" -j "$jobs" --target toon-bench toon-render toon-vtk-render
+cmake --build "$build" -j "$jobs" --target toon-bench toon-render
 mkdir -p "$out"
 "$build/toon-run" "$build/bin/toon-bench" --csv="$out/bench.csv" --data="$out" \
   --toon-render="$build/bin/toon-render" "$@" | tee "$out/bench.txt"

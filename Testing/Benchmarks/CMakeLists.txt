@@ -59,3 +59,7 @@ target_link_libraries(toon-vtk-render
     VTK::RenderingCore
     VTK::RenderingOpenGL2)
 vtk_module_autoinit(TARGETS toon-vtk-render MODULES VTK::RenderingOpenGL2)
+# toon-bench runs it by the path CMake gives it, and builds with it.
+target_compile_definitions(toon-bench
+  PRIVATE "TOON_VTK_RENDER=\"$<TARGET_FILE:toon-vtk-render>\"")
+add_dependencies(toon-bench toon-vtk-render)

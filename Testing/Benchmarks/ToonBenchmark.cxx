@@ -1018,20 +1018,6 @@ std::string MakeSphereFile(const std::string& folder, vtkIdType triangles)
 /// baseline of issue 9's target.
 constexpr const char* PlainVTKKind = "VTK alone";
 
-/// toon-vtk-render, beside this program; empty when it is not there.
-std::string PlainVTKTool()
-{
-  char self[4096];
-  const ssize_t n = readlink("/proc/self/exe", self, sizeof(self) - 1);
-  if (n <= 0)
-  {
-    return std::string();
-  }
-  std::string path(self, static_cast<size_t>(n));
-  path = path.substr(0, path.find_last_of('/') + 1) + "toon-vtk-render";
-  return access(path.c_str(), X_OK) == 0 ? path : std::string();
-}
-
 void CompareTool(const std::string& tool, const std::string& file, double triangles,
   const std::string& name, const std::string& folder, int repetitions)
 {
@@ -1043,20 +1029,11 @@ void CompareTool(const std::string& tool, const std::string& file, double triang
     kinds.push_back(
       { kind.first, [=]() { return std::unique_ptr<Trial>(new ToolTrial(command)); } });
   }
-  // Plain VTK drawing the same file (reader, vtkPolyDataNormals, mapper, one render).
-  const std::string vtkTool = PlainVTKTool();
-  if (!vtkTool.empty())
-  {
-    const std::vector<std::string> command = { vtkTool, file, folder + "/toon-bench-vtk.png" };
-    kinds.push_back(
-      { PlainVTKKind, [=]() { return std::unique_ptr<Trial>(new ToolTrial(command)); } });
-  }
-  else
-  {
-    std::cerr << "toon-bench: no toon-vtk-render beside toon-bench; the silhouette's memory is "
-                 "compared with --plain's"
-              << std::endl;
-  }
+  // Plain VTK drawing the same file (reader, vtkPolyDataNormals, mapper, one render), built
+  // with toon-bench (its path from CMake).
+  const std::vector<std::string> command = { TOON_VTK_RENDER, file, folder + "/toon-bench-vtk.png" };
+  kinds.push_back(
+    { PlainVTKKind, [=]() { return std::unique_ptr<Trial>(new ToolTrial(command)); } });
   Compare("toon-render", name, triangles, kinds, repetitions);
 }
 
@@ -1184,35 +1161,26 @@ void PrintRatios(std::ostream& os)
       // Peak memory against the baseline's (--plain: toon-render's own pipeline, VTK's
       // shading) and against plain VTK alone's (toon-vtk-render: reader, vtkPolyDataNormals,
       // mapper, one render), which issue 9's memory target names.
-      const Result* plainVTK = nullptr;
-      for (const Result& b : Results)
+      // The median peak of this row's kind `kind` (0 if it has none).
+      const auto peakOf = [&](const std::string& kind)
       {
-        if (b.Group == r.Group && b.Case == r.Case && b.Kind == PlainVTKKind)
-        {
-          plainVTK = &b;
-        }
+        const auto found = std::find_if(Results.begin(), Results.end(), [&](const Result& b)
+          { return b.Group == r.Group && b.Case == r.Case && b.Kind == kind; });
+        return found == Results.end() ? 0.0 : Median(Field(found->Samples, &Sample::PeakMiB));
+      };
+      const double peak = Median(Field(r.Samples, &Sample::PeakMiB));
+      const double base = peakOf(r.Baseline);
+      const double vtkPeak = peakOf(PlainVTKKind);
+      os << "; peak " << Fixed(peak, 0) << " MiB / " << Fixed(base, 0)
+         << " MiB = " << Fixed(base > 0.0 ? peak / base : 0.0, 3);
+      if (r.Kind != PlainVTKKind)
+      {
+        os << ", / VTK alone's " << Fixed(vtkPeak, 0)
+           << " MiB = " << Fixed(vtkPeak > 0.0 ? peak / vtkPeak : 0.0, 3);
       }
-      for (const Result& b : Results)
+      if (r.Kind == "--outline silhouette" && r.X == 1e6)
       {
-        if (b.Group == r.Group && b.Case == r.Case && b.Kind == r.Baseline)
-        {
-          const double peak = Median(Field(r.Samples, &Sample::PeakMiB));
-          const double base = Median(Field(b.Samples, &Sample::PeakMiB));
-          os << "; peak " << Fixed(peak, 0) << " MiB / " << Fixed(base, 0)
-             << " MiB = " << Fixed(base > 0.0 ? peak / base : 0.0, 3);
-          const double vtkPeak = plainVTK ? Median(Field(plainVTK->Samples, &Sample::PeakMiB)) : 0;
-          if (plainVTK && r.Kind != PlainVTKKind)
-          {
-            os << ", / VTK alone's " << Fixed(vtkPeak, 0)
-               << " MiB = " << Fixed(vtkPeak > 0.0 ? peak / vtkPeak : 0.0, 3);
-          }
-          if (r.Kind == "--outline silhouette" && r.X == 1e6)
-          {
-            const double limit = plainVTK ? vtkPeak : base;
-            os << "  target <= 1.00 (of " << (plainVTK ? "VTK alone" : "--plain")
-               << "): " << (peak <= limit ? "met" : "MISSED");
-          }
-        }
+        os << "  target <= 1.00 (of VTK alone): " << (peak <= vtkPeak ? "met" : "MISSED");
       }
     }
     os << "\n";
