@@ -36,15 +36,17 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 // Why the per-view pass looks the way it does: vtkPolyDataSilhouette walks a std::map of edges
 // and reads two points per edge through vtkPoints at every view. Here a view walks the edge
 // table's flat arrays in order (the polygons and flags of each edge, its two point ids), reads
 // the two points from the coordinates themselves and the polygon normals, which neighbouring
-// edges share, computed once per surface. The arithmetic is vtkPolyDataSilhouette's, in the
-// same order and in double precision, so an edge on the edge of turning away is decided as it
-// decides it.
+// edges share, computed once per surface and kept in float. The arithmetic is
+// vtkPolyDataSilhouette's, in the same order and in double precision, and where a float
+// normal leaves a sign in doubt the double normals are computed again (FloatRounding), so an
+// edge on the edge of turning away is decided as it decides it.
 //
 // Why the per-surface work is so little (measured with toon-bench --only=view, llvmpipe, two
 // cores of a virtual machine, where a first touch of a 4 KiB page cost about 11 us): an
@@ -90,38 +92,96 @@ void ParallelFor(vtkIdType first, vtkIdType last, Body&& body)
   vtkSMPTools::For(first, last, body);
 }
 
-// Every polygon's normal as vtkPolygon::ComputeNormal gives it, from the coordinates x.
+// A polygon's normal as vtkPolygon::ComputeNormal gives it, from the coordinates x (the
+// values of points) and the polygons' offsets and connectivity (either storage width).
 template <typename P, typename Id>
-void ComputePolygonNormals(const P* x, vtkPoints* points, const Id* offsets,
-  const Id* connectivity, vtkIdType faces, glm::dvec3* normals)
+struct ExactNormals
 {
-  ParallelFor(0, faces,
-    [&](vtkIdType begin, vtkIdType end)
+  const P* X;
+  vtkPoints* Points;
+  const Id* Offsets;
+  const Id* Connectivity;
+
+  glm::dvec3 operator()(vtkIdType f, std::vector<vtkIdType>& scratch) const
+  {
+    const vtkIdType first = static_cast<vtkIdType>(this->Offsets[f]);
+    const vtkIdType n = static_cast<vtkIdType>(this->Offsets[f + 1]) - first;
+    double normal[3] = { 0.0, 0.0, 0.0 };
+    vtkToonPointCoordinates::PolygonNormal(
+      this->X, this->Points, n, this->Connectivity + first, scratch, normal);
+    return glm::dvec3(normal[0], normal[1], normal[2]);
+  }
+};
+
+// Calls work(exact) with the ExactNormals of the polygons polys of points, whose coordinates
+// are coordinates.
+template <typename Work>
+void DispatchExactNormals(
+  const vtkToonPointCoordinates& coordinates, vtkPoints* points, vtkCellArray* polys, Work&& work)
+{
+  coordinates.Dispatch(
+    [&](const auto* x)
     {
-      std::vector<vtkIdType> scratch;
-      for (vtkIdType f = begin; f < end; ++f)
+      using P = std::remove_cv_t<std::remove_pointer_t<decltype(x)>>;
+      if (polys->IsStorage64Bit())
       {
-        const vtkIdType first = static_cast<vtkIdType>(offsets[f]);
-        const vtkIdType n = static_cast<vtkIdType>(offsets[f + 1]) - first;
-        double normal[3] = { 0.0, 0.0, 0.0 };
-        vtkToonPointCoordinates::PolygonNormal(
-          x, points, n, connectivity + first, scratch, normal);
-        normals[f] = glm::dvec3(normal[0], normal[1], normal[2]);
+        work(ExactNormals<P, vtkTypeInt64>{ x, points,
+          polys->GetOffsetsArray64()->GetPointer(0),
+          polys->GetConnectivityArray64()->GetPointer(0) });
+      }
+      else
+      {
+        work(ExactNormals<P, vtkTypeInt32>{ x, points,
+          polys->GetOffsetsArray32()->GetPointer(0),
+          polys->GetConnectivityArray32()->GetPointer(0) });
       }
     });
 }
 
+// The polygon normals are kept in single precision (12 bytes a polygon instead of 24: 12 MB
+// of toon-render's peak at 1M triangles, against issue 9's memory target), but every decision
+// is the one the double normals give: a value computed from the float normals decides only
+// when it lies further from the threshold than the rounding can move it; otherwise the two
+// polygons' double normals are computed again, as vtkPolyDataSilhouette computes them. Why
+// the bound holds: the normals are unit (or zero), and rounding one to float moves each
+// component by at most 2^-24 of it, so its dot with v moves by at most 2^-24 (|vx| + |vy| +
+// |vz|); double arithmetic adds a few 2^-53 of that to either dot. One bound serves a whole
+// view: the largest such sum over the surface's bounding box. Values under 1e-150 are
+// computed again too, so that no product of two underflows. Few values fall within the
+// bound (polygons seen within about 1e-7 radians of edge-on, times the surface's size over
+// their distance from the eye), so few normals are computed again.
+constexpr double FloatRounding = 1.0 / 8388608.0; // 2^-23: over 2^-24 plus double rounding
+
+// How far from zero a dot of v with a float normal must lie to have the double normal's
+// sign, for every v from a point in bounds to the eye (or for v = eye, when bounds is null).
+double SignBound(const glm::dvec3& eye, const double* bounds)
+{
+  double sum = 0.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    sum += bounds
+      ? std::max(std::abs(eye[i] - bounds[2 * i]), std::abs(eye[i] - bounds[2 * i + 1]))
+      : std::abs(eye[i]);
+  }
+  return std::max(FloatRounding * sum, 1e-150);
+}
+
 // The silhouette edges among edges [begin, end) of the table, appended to found: those whose
 // two polygons lie on opposite sides of the viewer, as seen from the edge's middle (x, the
-// point coordinates; origin, the eye) or along the view (facing, each polygon's dot with the
-// view direction). Not candidates: one-way edges (vtkPolyDataSilhouette sees one polygon
+// point coordinates; view, the eye) or along the view (facing, each polygon's dot with the
+// view direction, view). Not candidates: one-way edges (vtkPolyDataSilhouette sees one polygon
 // there) and edges of ghost polygons only. An edge without two polygons, or with a polygon
 // without a normal (vtkPolyDataSilhouette's "winged" test), has a zero d1 or d2, so
 // d1 * d2 < 0 fails there.
+// Edges whose decision the float normals leave in doubt go to doubtful, for
+// DecideExactly(): a loop without that work in it ran faster (a camera change at 1M
+// triangles, 3.3 ms against 3.9 with the double normals computed in the loop; 2.9 with the
+// double normals kept).
 template <bool Parallel, typename P>
 void FindSilhouettes(vtkIdType begin, vtkIdType end, const P* x, const vtkIdType* pointIds,
-  const vtkIdType* faceIds, const unsigned char* flags, const glm::dvec3* normals,
-  const double* facing, const glm::dvec3 origin, std::vector<vtkIdType>& found)
+  const vtkIdType* faceIds, const unsigned char* flags, const glm::vec3* normals,
+  const double* facing, const glm::dvec3 view, double bound, std::vector<vtkIdType>& found,
+  std::vector<vtkIdType>& doubtful)
 {
   constexpr unsigned char notCandidate =
     vtkToonTopologySurfaceFilter::OneWayEdge | vtkToonTopologySurfaceFilter::GhostEdge;
@@ -136,22 +196,64 @@ void FindSilhouettes(vtkIdType begin, vtkIdType end, const P* x, const vtkIdType
     double d1, d2;
     if (Parallel)
     {
+      // Each is certain in sign (and over 1e-150) or made from the double normal; a product
+      // that may have underflowed is left to the double normals.
       d1 = facing[left];
       d2 = facing[right];
+      if (d1 != 0.0 && d2 != 0.0 && std::abs(d1 * d2) < 1e-280)
+      {
+        doubtful.push_back(e);
+        continue;
+      }
     }
     else
     {
       // vtkPolyDataSilhouette's arithmetic, in its order.
       const P* a = x + 3 * pointIds[2 * e];
       const P* b = x + 3 * pointIds[2 * e + 1];
-      const double vx = origin.x - ((static_cast<double>(a[0]) + static_cast<double>(b[0])) * 0.5);
-      const double vy = origin.y - ((static_cast<double>(a[1]) + static_cast<double>(b[1])) * 0.5);
-      const double vz = origin.z - ((static_cast<double>(a[2]) + static_cast<double>(b[2])) * 0.5);
-      const glm::dvec3& l = normals[left];
-      const glm::dvec3& r = normals[right];
+      const double vx = view.x - ((static_cast<double>(a[0]) + static_cast<double>(b[0])) * 0.5);
+      const double vy = view.y - ((static_cast<double>(a[1]) + static_cast<double>(b[1])) * 0.5);
+      const double vz = view.z - ((static_cast<double>(a[2]) + static_cast<double>(b[2])) * 0.5);
+      const glm::vec3& l = normals[left];
+      const glm::vec3& r = normals[right];
       d1 = vx * l.x + vy * l.y + vz * l.z;
       d2 = vx * r.x + vy * r.y + vz * r.z;
+      if (!(std::min(std::abs(d1), std::abs(d2)) > bound))
+      {
+        doubtful.push_back(e);
+        continue;
+      }
     }
+    if (d1 * d2 < 0)
+    {
+      found.push_back(e);
+    }
+  }
+}
+
+// FindSilhouettes() for the edges [first, last), on the double normals (exact).
+template <bool Parallel, typename P, typename Exact>
+void DecideExactly(const vtkIdType* first, const vtkIdType* last, const P* x,
+  const vtkIdType* pointIds, const vtkIdType* faceIds, const Exact& exact, const glm::dvec3 view,
+  std::vector<vtkIdType>& found)
+{
+  std::vector<vtkIdType> scratch;
+  for (const vtkIdType* edge = first; edge < last; ++edge)
+  {
+    const vtkIdType e = *edge;
+    const glm::dvec3 l = exact(faceIds[2 * e], scratch);
+    const glm::dvec3 r = exact(faceIds[2 * e + 1], scratch);
+    double vx = view.x, vy = view.y, vz = view.z;
+    if (!Parallel)
+    {
+      const P* a = x + 3 * pointIds[2 * e];
+      const P* b = x + 3 * pointIds[2 * e + 1];
+      vx = view.x - ((static_cast<double>(a[0]) + static_cast<double>(b[0])) * 0.5);
+      vy = view.y - ((static_cast<double>(a[1]) + static_cast<double>(b[1])) * 0.5);
+      vz = view.z - ((static_cast<double>(a[2]) + static_cast<double>(b[2])) * 0.5);
+    }
+    const double d1 = vx * l.x + vy * l.y + vz * l.z;
+    const double d2 = vx * r.x + vy * r.y + vz * r.z;
     if (d1 * d2 < 0)
     {
       found.push_back(e);
@@ -170,8 +272,8 @@ struct vtkToonCPUSilhouetteExtractor::Internals
   vtkSmartPointer<vtkIdTypeArray> EdgePoints;
   vtkSmartPointer<vtkIdTypeArray> EdgeFaces;
   vtkSmartPointer<vtkUnsignedCharArray> EdgeFlags;
-  // Per polygon: vtkPolygon::ComputeNormal's normal.
-  vtkToonLargeBuffer::Pointer<glm::dvec3> Normals;
+  // Per polygon: vtkPolygon::ComputeNormal's normal, rounded to float (see FloatRounding).
+  vtkToonLargeBuffer::Pointer<glm::vec3> Normals;
   vtkIdType Faces = 0;
   vtkIdType Edges = 0;
   vtkToonPointCoordinates Coordinates;
@@ -185,6 +287,9 @@ struct vtkToonCPUSilhouetteExtractor::Internals
 
   // Per view: the silhouettes each thread found.
   vtkSMPThreadLocal<std::vector<vtkIdType>> Found;
+  // Per view: the edges whose float normals left the decision in doubt, per thread and all.
+  vtkSMPThreadLocal<std::vector<vtkIdType>> Doubtful;
+  std::vector<vtkIdType> AllDoubtful;
   std::vector<double> Facing; // parallel projection: each polygon's dot with the view
 
   // Smooth silhouettes, per input surface (made at the first smooth view): the points and
@@ -240,25 +345,25 @@ void vtkToonCPUSilhouetteExtractor::Internals::Build(vtkPolyData* input)
   }
 
   const vtkIdType faces = polys->GetNumberOfCells();
-  this->Normals = vtkToonLargeBuffer::Make<glm::dvec3>(faces);
+  this->Normals = vtkToonLargeBuffer::Make<glm::vec3>(faces);
   if (!this->Normals)
   {
     return;
   }
   this->Coordinates.Set(points);
-  this->Coordinates.Dispatch(
-    [&](const auto* x)
+  glm::vec3* normals = this->Normals.get();
+  DispatchExactNormals(this->Coordinates, points, polys,
+    [&](const auto& exact)
     {
-      if (polys->IsStorage64Bit())
-      {
-        ComputePolygonNormals(x, points, polys->GetOffsetsArray64()->GetPointer(0),
-          polys->GetConnectivityArray64()->GetPointer(0), faces, this->Normals.get());
-      }
-      else
-      {
-        ComputePolygonNormals(x, points, polys->GetOffsetsArray32()->GetPointer(0),
-          polys->GetConnectivityArray32()->GetPointer(0), faces, this->Normals.get());
-      }
+      ParallelFor(0, faces,
+        [&](vtkIdType begin, vtkIdType end)
+        {
+          std::vector<vtkIdType> scratch;
+          for (vtkIdType f = begin; f < end; ++f)
+          {
+            normals[f] = glm::vec3(exact(f, scratch));
+          }
+        });
     });
   this->Faces = faces;
   this->Edges = this->EdgePoints->GetNumberOfTuples();
@@ -278,7 +383,7 @@ void vtkToonCPUSilhouetteExtractor::Internals::BuildStatic(double featureAngle)
   const double creaseCos = std::cos(vtkMath::RadiansFromDegrees(featureAngle));
   const vtkIdType* faceIds = this->EdgeFaces->GetPointer(0);
   const unsigned char* flags = this->EdgeFlags->GetPointer(0);
-  const glm::dvec3* normals = this->Normals.get();
+  const glm::vec3* normals = this->Normals.get();
   vtkPoints* points = this->Surface->GetPoints();
   vtkCellArray* polys = this->Surface->GetPolys();
   // Each thread's kept edges, as (edge, kind); a crease's polygons are tested for a usable
@@ -298,10 +403,27 @@ void vtkToonCPUSilhouetteExtractor::Internals::BuildStatic(double featureAngle)
     return vtkToonEdgeSegmentFilter::ComputeUsableArea(
       points, ids->GetNumberOfIds(), ids->GetPointer(0), area);
   };
+  DispatchExactNormals(this->Coordinates, points, polys,
+    [&](const auto& exact)
+    {
+  // Whether polygons p and q meet at more than the feature angle, as their double normals
+  // decide it (see FloatRounding: the dot of two rounded unit normals moves by at most twice
+  // 2^-24).
+  auto steep = [&](vtkIdType p, vtkIdType q, std::vector<vtkIdType>& ids)
+  {
+    const double dot = glm::dot(glm::dvec3(normals[p]), glm::dvec3(normals[q]));
+    const double bound = 2.0 * FloatRounding;
+    if (dot < creaseCos - bound || dot > creaseCos + bound)
+    {
+      return dot < creaseCos;
+    }
+    return glm::dot(exact(p, ids), exact(q, ids)) < creaseCos;
+  };
   ParallelFor(0, this->Edges,
     [&](vtkIdType begin, vtkIdType end)
     {
       auto& mine = kept.Local();
+      std::vector<vtkIdType> ids;
       for (vtkIdType e = begin; e < end; ++e)
       {
         if (flags[e] & vtkToonTopologySurfaceFilter::GhostEdge)
@@ -323,8 +445,7 @@ void vtkToonCPUSilhouetteExtractor::Internals::BuildStatic(double featureAngle)
         {
           const vtkIdType p = faceIds[2 * e];
           const vtkIdType q = faceIds[2 * e + 1];
-          if (p >= 0 && q >= 0 && glm::dot(normals[p], normals[q]) < creaseCos && usable(p) &&
-            usable(q))
+          if (p >= 0 && q >= 0 && steep(p, q, ids) && usable(p) && usable(q))
           {
             kind = CreaseEdge;
           }
@@ -334,6 +455,7 @@ void vtkToonCPUSilhouetteExtractor::Internals::BuildStatic(double featureAngle)
           mine.emplace_back(e, kind);
         }
       }
+    });
     });
   std::vector<std::pair<vtkIdType, unsigned char>> all;
   for (auto& mine : kept)
@@ -422,7 +544,7 @@ void vtkToonCPUSilhouetteExtractor::Internals::BuildSmooth(vtkPolyData* input)
     {
       for (vtkIdType c = this->PolygonOffsets[f]; c < this->PolygonOffsets[f + 1]; ++c)
       {
-        this->PointNormals[this->PolygonPoints[c]] += this->Normals[f];
+        this->PointNormals[this->PolygonPoints[c]] += glm::dvec3(this->Normals[f]);
       }
     }
   }
@@ -872,46 +994,82 @@ void vtkToonCPUSilhouetteExtractor::Internals::ExtractEdges(const glm::dvec3& or
   bool parallel,
   std::vector<vtkIdType>& silhouettes)
 {
-  const glm::dvec3* normals = this->Normals.get();
+  const glm::vec3* normals = this->Normals.get();
   const vtkIdType* pointIds = this->EdgePoints->GetPointer(0);
   const vtkIdType* faceIds = this->EdgeFaces->GetPointer(0);
   const unsigned char* flags = this->EdgeFlags->GetPointer(0);
-  auto dot = [](const glm::dvec3& a, const glm::dvec3& b)
-  { return a.x * b.x + a.y * b.y + a.z * b.z; };
-  if (parallel)
-  {
-    this->Facing.resize(this->Faces);
-    double* facing = this->Facing.data();
-    ParallelFor(0, this->Faces,
-      [&](vtkIdType begin, vtkIdType end)
-      {
-        for (vtkIdType f = begin; f < end; ++f)
-        {
-          facing[f] = dot(vector, normals[f]);
-        }
-      });
-  }
-  const double* facing = this->Facing.data();
   for (auto& found : this->Found)
   {
     found.clear();
   }
-  this->Coordinates.Dispatch(
-    [&](const auto* x)
+  DispatchExactNormals(this->Coordinates, this->Surface->GetPoints(), this->Surface->GetPolys(),
+    [&](const auto& exact)
     {
+      if (parallel)
+      {
+        // Each polygon's dot with the view direction, from the double normal where the float
+        // one leaves its sign in doubt.
+        this->Facing.resize(this->Faces);
+        double* facing = this->Facing.data();
+        const double bound = SignBound(vector, nullptr);
+        ParallelFor(0, this->Faces,
+          [&](vtkIdType begin, vtkIdType end)
+          {
+            std::vector<vtkIdType> scratch;
+            for (vtkIdType f = begin; f < end; ++f)
+            {
+              const glm::vec3& n = normals[f];
+              facing[f] = vector.x * n.x + vector.y * n.y + vector.z * n.z;
+              if (!(std::abs(facing[f]) > bound))
+              {
+                const glm::dvec3 e = exact(f, scratch);
+                facing[f] = vector.x * e.x + vector.y * e.y + vector.z * e.z;
+              }
+            }
+          });
+      }
+      const double* facing = this->Facing.data();
+      const double bound = SignBound(origin, this->Surface->GetPoints()->GetBounds());
+      for (auto& doubtful : this->Doubtful)
+      {
+        doubtful.clear();
+      }
       ParallelFor(0, this->Edges,
         [&](vtkIdType begin, vtkIdType end)
         {
           std::vector<vtkIdType>& found = this->Found.Local();
+          std::vector<vtkIdType>& doubtful = this->Doubtful.Local();
           if (parallel)
           {
-            FindSilhouettes<true>(
-              begin, end, x, pointIds, faceIds, flags, normals, facing, origin, found);
+            FindSilhouettes<true>(begin, end, exact.X, pointIds, faceIds, flags, normals,
+              facing, vector, 0.0, found, doubtful);
           }
           else
           {
-            FindSilhouettes<false>(
-              begin, end, x, pointIds, faceIds, flags, normals, facing, origin, found);
+            FindSilhouettes<false>(begin, end, exact.X, pointIds, faceIds, flags, normals,
+              facing, origin, bound, found, doubtful);
+          }
+        });
+      // Usually a handful, but every edge of a plane seen edge-on: in parallel.
+      std::vector<vtkIdType>& doubtful = this->AllDoubtful;
+      doubtful.clear();
+      for (auto& mine : this->Doubtful)
+      {
+        doubtful.insert(doubtful.end(), mine.begin(), mine.end());
+      }
+      ParallelFor(0, static_cast<vtkIdType>(doubtful.size()),
+        [&](vtkIdType begin, vtkIdType end)
+        {
+          const vtkIdType* first = doubtful.data() + begin;
+          const vtkIdType* last = doubtful.data() + end;
+          std::vector<vtkIdType>& found = this->Found.Local();
+          if (parallel)
+          {
+            DecideExactly<true>(first, last, exact.X, pointIds, faceIds, exact, vector, found);
+          }
+          else
+          {
+            DecideExactly<false>(first, last, exact.X, pointIds, faceIds, exact, origin, found);
           }
         });
     });

@@ -3,7 +3,10 @@
 // vtkToonCPUSilhouetteExtractor gives vtkPolyDataSilhouette's silhouette edges and
 // vtkToonPolyDataSilhouetteExtractor's lines (the same set of edges, each of the same kind)
 // on closed, open, non-manifold, creased and noisy meshes, for perspective and parallel
-// cameras and a moved prop; and it builds its per-surface arrays once, not per camera.
+// cameras and a moved prop, also where its float polygon normals cannot decide (a sheet
+// seen within 1e-9 of edge-on, folds within 1e-7 radians of the feature angle: without the
+// double normals there, these fail); and it builds its per-surface arrays once, not per
+// camera.
 // On pieces with a layer of ghost cells (vtkGhostType) both follow vtkToonEdgeExtractor's
 // ghost-cell rule: no line on an edge whose polygons are all ghosts (there the meshes without
 // their ghost array have lines), and vtkPolyDataSilhouette's silhouettes less those edges.
@@ -113,6 +116,87 @@ vtkSmartPointer<vtkPolyData> NoisySphere()
   return Topology(noisy);
 }
 
+// A sheet in the plane through the origin that holds the eye of the view "perspective, +z"
+// and the direction of "parallel, oblique", its points moved off the plane by up to 1e-9:
+// in those views every polygon is seen within 1e-9 of edge-on, closer than rounding its
+// normal to float can tell apart, so the extractor must decide them on the double normals.
+vtkSmartPointer<vtkPolyData> GrazingSheet()
+{
+  const double eye[3] = { 0.3, 0.2, 5.0 };
+  const double direction[3] = { -2.0, -1.0, 3.0 };
+  double normal[3], u[3], w[3];
+  vtkMath::Cross(eye, direction, normal);
+  vtkMath::Normalize(normal);
+  std::copy(eye, eye + 3, u);
+  vtkMath::Normalize(u);
+  vtkMath::Cross(normal, u, w);
+  vtkNew<vtkMinimalStandardRandomSequence> random;
+  random->SetSeed(5);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  const int n = 30;
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const double s = 2.0 * i / (n - 1) - 1.0;
+      const double t = 2.0 * j / (n - 1) - 1.0;
+      const double off = 1e-9 * random->GetNextRangeValue(-1.0, 1.0);
+      points->InsertNextPoint(s * u[0] + t * w[0] + off * normal[0],
+        s * u[1] + t * w[1] + off * normal[1],
+        s * u[2] + t * w[2] + off * normal[2]);
+    }
+  }
+  vtkNew<vtkCellArray> polys;
+  for (int j = 0; j + 1 < n; ++j)
+  {
+    for (int i = 0; i + 1 < n; ++i)
+    {
+      const vtkIdType a = j * n + i;
+      const vtkIdType lower[3] = { a, a + 1, a + n + 1 };
+      const vtkIdType upper[3] = { a, a + n + 1, a + n };
+      polys->InsertNextCell(3, lower);
+      polys->InsertNextCell(3, upper);
+    }
+  }
+  vtkNew<vtkPolyData> sheet;
+  sheet->SetPoints(points);
+  sheet->SetPolys(polys);
+  return Topology(sheet);
+}
+
+// A strip of quadrilaterals folded back and forth at the creases' feature angle (30 degrees)
+// give or take up to 1e-7 radians: closer than rounding the normals to float can tell apart.
+vtkSmartPointer<vtkPolyData> FoldsAtTheFeatureAngle()
+{
+  vtkNew<vtkMinimalStandardRandomSequence> random;
+  random->SetSeed(11);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  double y = 0.0, z = 0.0, heading = 0.0;
+  const int panels = 200;
+  for (int k = 0; k <= panels; ++k)
+  {
+    points->InsertNextPoint(0.0, y, z);
+    points->InsertNextPoint(1.0, y, z);
+    const double fold =
+      vtkMath::RadiansFromDegrees(30.0) + 1e-7 * random->GetNextRangeValue(-1.0, 1.0);
+    heading += k % 2 == 0 ? fold : -fold;
+    y += 0.05 * std::cos(heading);
+    z += 0.05 * std::sin(heading);
+  }
+  vtkNew<vtkCellArray> polys;
+  for (vtkIdType k = 0; k < panels; ++k)
+  {
+    const vtkIdType quad[4] = { 2 * k, 2 * k + 2, 2 * k + 3, 2 * k + 1 };
+    polys->InsertNextCell(4, quad);
+  }
+  vtkNew<vtkPolyData> strip;
+  strip->SetPoints(points);
+  strip->SetPolys(polys);
+  return Topology(strip);
+}
+
 // Three squares on one edge (a non-manifold edge), one of them wound the other way, and a
 // pair of triangles that share an edge but run the same way along it.
 vtkSmartPointer<vtkPolyData> NonManifold()
@@ -190,6 +274,8 @@ int TestToonCPUSilhouetteExtractor(int, char*[])
     meshes.emplace_back("plane", Make(plane.Get()));
     meshes.emplace_back("non-manifold squares", NonManifold());
     meshes.emplace_back("noisy sphere", NoisySphere());
+    meshes.emplace_back("sheet seen edge-on", GrazingSheet());
+    meshes.emplace_back("folds at the feature angle", FoldsAtTheFeatureAngle());
 
     // Pieces with a ghost layer: the cut (the ghost layer's outer edge) must get no line.
     using toontest::Centre;
