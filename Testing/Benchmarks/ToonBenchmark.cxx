@@ -20,12 +20,13 @@
 // a new vtkPolyDataSilhouette against a new CPU extractor's, both on a topology surface
 // without an edge table, and the CPU extractor's on one that carries it), filter
 // (vtkToonSurfaceFilter against vtkDataSetSurfaceFilter + vtkPolyDataNormals), toon-render
-// (the tool end to end on a generated file, with the child's peak memory), screen (the screen
-// outline's frame against the painter's alone at 100k, 2M and 8M triangles, and the pass's
-// own stages timed on their own: from the end of the scene's draw, finished, to the end of
-// the frame, finished, their change with the triangle count judged on their CPU time; not
-// in --quick runs unless named). --kinds keeps only
-// the named rendering kinds (plain, the baseline, is always kept): --kinds=painter for the
+// (the tool end to end on a generated file, with the child's peak memory; at 1M triangles
+// plain VTK and the silhouette again with llvmpipe in one thread, on whose peaks issue 9's
+// memory target is judged), screen (the screen outline's frame against the painter's alone
+// at 100k, 2M and 8M triangles, and the pass's own stages timed on their own: from the end
+// of the scene's draw, finished, to the end of the frame, finished, their change with the
+// triangle count judged on their CPU time; not in --quick runs unless named). --kinds keeps
+// only the named rendering kinds (plain, the baseline, is always kept): --kinds=painter for the
 // painter's rows alone. --max-triangles leaves out the surface-filter, screen and toon-render
 // rows of spheres above N triangles (the 8M ones), for a full run that must fit a time.
 // --rows keeps only the frame and first rows by triangle count (--rows=triangles) or by actor
@@ -1017,6 +1018,8 @@ std::string MakeSphereFile(const std::string& folder, vtkIdType triangles)
 /// The kind of the toon-render rows that is plain VTK alone (toon-vtk-render): the memory
 /// baseline of issue 9's target.
 constexpr const char* PlainVTKKind = "VTK alone";
+/// The triangles of the toon-render rows that issue 9's memory target names.
+constexpr double MemoryTargetTriangles = 1e6;
 
 void CompareTool(const std::string& tool, const std::string& file, double triangles,
   const std::string& name, const std::string& folder, int repetitions)
@@ -1035,6 +1038,24 @@ void CompareTool(const std::string& tool, const std::string& file, double triang
   kinds.push_back(
     { PlainVTKKind, [=]() { return std::unique_ptr<Trial>(new ToolTrial(command)); } });
   Compare("toon-render", name, triangles, kinds, repetitions);
+  if (triangles == MemoryTargetTriangles)
+  {
+    // The memory target's two kinds again with llvmpipe in one thread (LP_NUM_THREADS=0):
+    // with its threads the peaks move in steps of about 36 MiB from run to run whatever the
+    // kind (each thread's malloc arena), so the target is judged on these, which repeat to
+    // 0.1 MiB. On another OpenGL the variable does nothing.
+    const std::vector<std::string> oneThread = { "/usr/bin/env", "LP_NUM_THREADS=0" };
+    std::vector<std::string> vtk = oneThread;
+    vtk.insert(vtk.end(), command.begin(), command.end());
+    std::vector<std::string> silhouette = oneThread;
+    silhouette.insert(silhouette.end(),
+      { tool, file, "-o", folder + "/toon-bench.png", "--outline", "silhouette" });
+    Compare("toon-render", name + ", one GL thread", triangles,
+      { { PlainVTKKind, [=]() { return std::unique_ptr<Trial>(new ToolTrial(vtk)); } },
+        { "--outline silhouette",
+          [=]() { return std::unique_ptr<Trial>(new ToolTrial(silhouette)); } } },
+      repetitions);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -1178,7 +1199,8 @@ void PrintRatios(std::ostream& os)
         os << ", / VTK alone's " << Fixed(vtkPeak, 0)
            << " MiB = " << Fixed(vtkPeak > 0.0 ? peak / vtkPeak : 0.0, 3);
       }
-      if (r.Kind == "--outline silhouette" && r.X == 1e6)
+      if (r.Kind == "--outline silhouette" && r.X == MemoryTargetTriangles &&
+        r.Case.find("one GL thread") != std::string::npos)
       {
         os << "  target <= 1.00 (of VTK alone): " << (peak <= vtkPeak ? "met" : "MISSED");
       }
