@@ -145,8 +145,8 @@ int vtkToonEdgeSegmentFilter::RequestData(vtkInformation*,
     surface->ShallowCopy(input);
     vtkToonTopologySurfaceFilter::AddEdgeTable(surface);
   }
-  vtkIdTypeArray* edgePoints = vtkToonTopologySurfaceFilter::GetEdgePoints(surface);
-  vtkIdTypeArray* edgeFaces = vtkToonTopologySurfaceFilter::GetEdgeFaces(surface);
+  vtkDataArray* edgePoints = vtkToonTopologySurfaceFilter::GetEdgePoints(surface);
+  vtkDataArray* edgeFaces = vtkToonTopologySurfaceFilter::GetEdgeFaces(surface);
   vtkUnsignedCharArray* edgeFlags = vtkToonTopologySurfaceFilter::GetEdgeFlags(surface);
   if (!edgePoints || !edgeFaces || !edgeFlags)
   {
@@ -170,46 +170,49 @@ int vtkToonEdgeSegmentFilter::RequestData(vtkInformation*,
 
   // Which edges can ever be drawn, and where each one's segment goes.
   const vtkIdType edges = edgePoints->GetNumberOfTuples();
-  const vtkIdType* pointIds = edgePoints->GetPointer(0);
-  const vtkIdType* faceIds = edgeFaces->GetPointer(0);
   const unsigned char* tableFlags = edgeFlags->GetPointer(0);
   std::vector<unsigned char> flags(edges, 0);
-  vtkSMPTools::For(0,
-    edges,
-    [&](vtkIdType begin, vtkIdType end)
+  vtkToonTopologySurfaceFilter::VisitEdgeIds(edgePoints,
+    edgeFaces,
+    [&](const auto*, const auto* faceIds)
     {
-      for (vtkIdType e = begin; e < end; ++e)
-      {
-        if (tableFlags[e] & vtkToonTopologySurfaceFilter::GhostEdge)
+      vtkSMPTools::For(0,
+        edges,
+        [&](vtkIdType begin, vtkIdType end)
         {
-          // The ghost-cell rule: only ghost polygons on it, so no line of any kind.
-          flags[e] = 0;
-          continue;
-        }
-        const int count = tableFlags[e] & vtkToonTopologySurfaceFilter::FaceCountMask;
-        const vtkIdType left = faceIds[2 * e];
-        const vtkIdType right = faceIds[2 * e + 1];
-        unsigned char flag = 0;
-        if (left >= 0 && right >= 0 &&
-          !(tableFlags[e] & vtkToonTopologySurfaceFilter::OneWayEdge) && polygons[left].HasNormal &&
-          polygons[right].HasNormal)
-        {
-          flag |= SilhouetteCandidate;
-        }
-        if (count == 1)
-        {
-          flag |= Border;
-        }
-        else if (count >= 3)
-        {
-          flag |= NonManifold;
-        }
-        else if (left >= 0 && right >= 0 && polygons[left].Usable && polygons[right].Usable)
-        {
-          flag |= CreaseCandidate;
-        }
-        flags[e] = flag;
-      }
+          for (vtkIdType e = begin; e < end; ++e)
+          {
+            if (tableFlags[e] & vtkToonTopologySurfaceFilter::GhostEdge)
+            {
+              // The ghost-cell rule: only ghost polygons on it, so no line of any kind.
+              flags[e] = 0;
+              continue;
+            }
+            const int count = tableFlags[e] & vtkToonTopologySurfaceFilter::FaceCountMask;
+            const vtkIdType left = faceIds[2 * e];
+            const vtkIdType right = faceIds[2 * e + 1];
+            unsigned char flag = 0;
+            if (left >= 0 && right >= 0 &&
+              !(tableFlags[e] & vtkToonTopologySurfaceFilter::OneWayEdge) &&
+              polygons[left].HasNormal && polygons[right].HasNormal)
+            {
+              flag |= SilhouetteCandidate;
+            }
+            if (count == 1)
+            {
+              flag |= Border;
+            }
+            else if (count >= 3)
+            {
+              flag |= NonManifold;
+            }
+            else if (left >= 0 && right >= 0 && polygons[left].Usable && polygons[right].Usable)
+            {
+              flag |= CreaseCandidate;
+            }
+            flags[e] = flag;
+          }
+        });
     });
   std::vector<vtkIdType> segmentOf(edges + 1, 0);
   for (vtkIdType e = 0; e < edges; ++e)
@@ -244,68 +247,73 @@ int vtkToonEdgeSegmentFilter::RequestData(vtkInformation*,
   vtkIdType* connectivityValues = connectivity->GetPointer(0);
   offsetValues[segments] = 2 * segments;
 
-  vtkSMPTools::For(0,
-    edges,
-    [&](vtkIdType begin, vtkIdType end)
+  vtkToonTopologySurfaceFilter::VisitEdgeIds(edgePoints,
+    edgeFaces,
+    [&](const auto* pointIds, const auto* faceIds)
     {
-      for (vtkIdType e = begin; e < end; ++e)
-      {
-        if (!flags[e])
+      vtkSMPTools::For(0,
+        edges,
+        [&](vtkIdType begin, vtkIdType end)
         {
-          continue;
-        }
-        const vtkIdType s = segmentOf[e];
-        double a[3], b[3], along[3], middle[3];
-        points->GetPoint(pointIds[2 * e], a);
-        points->GetPoint(pointIds[2 * e + 1], b);
-        vtkMath::Subtract(b, a, along);
-        const bool hasLength = vtkMath::Normalize(along) > 0.0;
-        Vector outward = { 0.0, 0.0, 0.0 };
-        Vector normals[2] = { { 0.0, 0.0, 0.0 }, { 0.0, 0.0, 0.0 } };
-        for (int c = 0; c < 3; ++c)
-        {
-          middle[c] = 0.5 * (a[c] + b[c]);
-        }
-        for (int side = 0; side < 2; ++side)
-        {
-          const vtkIdType polygon = faceIds[2 * e + side];
-          if (polygon < 0)
+          for (vtkIdType e = begin; e < end; ++e)
           {
-            continue;
-          }
-          normals[side] = polygons[polygon].Normal;
-          double away[3];
-          vtkMath::Subtract(middle, polygons[polygon].Centre.data(), away);
-          const double d = vtkMath::Dot(away, along);
-          for (int c = 0; c < 3; ++c)
-          {
-            away[c] -= d * along[c];
-          }
-          if (hasLength && vtkMath::Normalize(away) > 0.0)
-          {
+            if (!flags[e])
+            {
+              continue;
+            }
+            const vtkIdType s = segmentOf[e];
+            double a[3], b[3], along[3], middle[3];
+            points->GetPoint(pointIds[2 * e], a);
+            points->GetPoint(pointIds[2 * e + 1], b);
+            vtkMath::Subtract(b, a, along);
+            const bool hasLength = vtkMath::Normalize(along) > 0.0;
+            Vector outward = { 0.0, 0.0, 0.0 };
+            Vector normals[2] = { { 0.0, 0.0, 0.0 }, { 0.0, 0.0, 0.0 } };
             for (int c = 0; c < 3; ++c)
             {
-              outward[c] += away[c];
+              middle[c] = 0.5 * (a[c] + b[c]);
             }
+            for (int side = 0; side < 2; ++side)
+            {
+              const vtkIdType polygon = faceIds[2 * e + side];
+              if (polygon < 0)
+              {
+                continue;
+              }
+              normals[side] = polygons[polygon].Normal;
+              double away[3];
+              vtkMath::Subtract(middle, polygons[polygon].Centre.data(), away);
+              const double d = vtkMath::Dot(away, along);
+              for (int c = 0; c < 3; ++c)
+              {
+                away[c] -= d * along[c];
+              }
+              if (hasLength && vtkMath::Normalize(away) > 0.0)
+              {
+                for (int c = 0; c < 3; ++c)
+                {
+                  outward[c] += away[c];
+                }
+              }
+            }
+            const double* here[2] = { a, b };
+            for (int k = 0; k < 2; ++k)
+            {
+              const vtkIdType p = 2 * s + k;
+              for (int c = 0; c < 3; ++c)
+              {
+                endValues[3 * p + c] = static_cast<float>(here[k][c]);
+                otherEnds[3 * p + c] = static_cast<float>(here[1 - k][c]);
+                normalsA[3 * p + c] = static_cast<float>(normals[0][c]);
+                normalsB[3 * p + c] = static_cast<float>(normals[1][c]);
+                outwards[3 * p + c] = static_cast<float>(outward[c]);
+              }
+              flagValues[p] = static_cast<float>(flags[e]);
+              connectivityValues[p] = p;
+            }
+            offsetValues[s] = 2 * s;
           }
-        }
-        const double* here[2] = { a, b };
-        for (int k = 0; k < 2; ++k)
-        {
-          const vtkIdType p = 2 * s + k;
-          for (int c = 0; c < 3; ++c)
-          {
-            endValues[3 * p + c] = static_cast<float>(here[k][c]);
-            otherEnds[3 * p + c] = static_cast<float>(here[1 - k][c]);
-            normalsA[3 * p + c] = static_cast<float>(normals[0][c]);
-            normalsB[3 * p + c] = static_cast<float>(normals[1][c]);
-            outwards[3 * p + c] = static_cast<float>(outward[c]);
-          }
-          flagValues[p] = static_cast<float>(flags[e]);
-          connectivityValues[p] = p;
-        }
-        offsetValues[s] = 2 * s;
-      }
+        });
     });
 
   vtkNew<vtkCellArray> lines;

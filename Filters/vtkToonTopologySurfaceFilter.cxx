@@ -65,16 +65,17 @@ struct Side
 // per point.
 constexpr vtkIdType MaximumRanges = 8;
 
-// The edge table of polygons given as offsets and connectivity (either storage width); ghosts
-// holds 1 per ghost polygon, or is null when there are none.
-template <typename S, typename Id>
+// The edge table of polygons given as offsets and connectivity (either storage width), its
+// ids written as Out (vtkTypeInt32 or vtkIdType, the type of edgePoints' and edgeFaces'
+// values); ghosts holds 1 per ghost polygon, or is null when there are none.
+template <typename S, typename Out, typename Id>
 void BuildTable(const Id* offsets,
   const Id* connectivity,
   const unsigned char* ghosts,
   vtkIdType polygons,
   vtkIdType points,
-  vtkIdTypeArray* edgePoints,
-  vtkIdTypeArray* edgeFaces,
+  vtkDataArray* edgePoints,
+  vtkDataArray* edgeFaces,
   vtkUnsignedCharArray* edgeFlags)
 {
   // The polygons in one contiguous range per thread (at most MaximumRanges), each with
@@ -199,8 +200,10 @@ void BuildTable(const Id* offsets,
     total += here;
   }
   // 4. One tuple per edge.
-  vtkIdType* pointIds = vtkToonLargeBuffer::Resize(edgePoints, 2, total);
-  vtkIdType* faceIds = vtkToonLargeBuffer::Resize(edgeFaces, 2, total);
+  Out* pointIds =
+    vtkToonLargeBuffer::Resize(vtkAOSDataArrayTemplate<Out>::FastDownCast(edgePoints), 2, total);
+  Out* faceIds =
+    vtkToonLargeBuffer::Resize(vtkAOSDataArrayTemplate<Out>::FastDownCast(edgeFaces), 2, total);
   unsigned char* flags = vtkToonLargeBuffer::Resize(edgeFlags, 1, total);
   if (!pointIds || !faceIds || !flags)
   {
@@ -244,10 +247,10 @@ void BuildTable(const Id* offsets,
             right = firstFace;
             flag |= vtkToonTopologySurfaceFilter::OneWayEdge;
           }
-          pointIds[2 * edge] = p;
-          pointIds[2 * edge + 1] = static_cast<vtkIdType>(sides[s].Other);
-          faceIds[2 * edge] = left;
-          faceIds[2 * edge + 1] = right;
+          pointIds[2 * edge] = static_cast<Out>(p);
+          pointIds[2 * edge + 1] = static_cast<Out>(sides[s].Other);
+          faceIds[2 * edge] = static_cast<Out>(left);
+          faceIds[2 * edge + 1] = static_cast<Out>(right);
           flags[edge] = flag;
           ++edge;
           s = last;
@@ -260,6 +263,14 @@ vtkDataArray* FieldArray(vtkPolyData* surface, const char* name)
 {
   vtkFieldData* field = surface ? surface->GetFieldData() : nullptr;
   return field ? field->GetArray(name) : nullptr;
+}
+
+// Whether both arrays hold Id values in one block, as VisitEdgeIds() reads them.
+template <typename Id>
+bool BothOf(vtkDataArray* a, vtkDataArray* b)
+{
+  return vtkAOSDataArrayTemplate<Id>::FastDownCast(a) &&
+    vtkAOSDataArrayTemplate<Id>::FastDownCast(b);
 }
 }
 
@@ -300,26 +311,41 @@ int vtkToonTopologySurfaceFilter::GetEdgeTableBuildCount()
 }
 
 //------------------------------------------------------------------------------
-void vtkToonTopologySurfaceFilter::AddEdgeTable(vtkPolyData* surface)
+void vtkToonTopologySurfaceFilter::AddEdgeTable(vtkPolyData* surface, bool wideIds)
 {
   if (!surface)
   {
     return;
   }
   ++EdgeTableBuilds;
-  vtkNew<vtkIdTypeArray> edgePoints;
+  vtkCellArray* polys = surface->GetPolys();
+  const vtkIdType points = surface->GetNumberOfPoints();
+  const vtkIdType polygons = polys ? polys->GetNumberOfCells() : 0;
+  const vtkIdType corners = polys ? polys->GetNumberOfConnectivityIds() : 0;
+
+  // The id arrays in 32 bits when every point id, polygon id and -1 fits (vtkCellArray's rule
+  // for its storage): at 16 bytes an edge in 64 bits they were the table's largest part.
+  const vtkIdType limit32 = std::numeric_limits<vtkTypeInt32>::max();
+  const bool narrow = !wideIds && points <= limit32 && polygons <= limit32;
+  vtkSmartPointer<vtkDataArray> edgePoints;
+  vtkSmartPointer<vtkDataArray> edgeFaces;
+  if (narrow)
+  {
+    edgePoints = vtkSmartPointer<vtkTypeInt32Array>::New();
+    edgeFaces = vtkSmartPointer<vtkTypeInt32Array>::New();
+  }
+  else
+  {
+    edgePoints = vtkSmartPointer<vtkIdTypeArray>::New();
+    edgeFaces = vtkSmartPointer<vtkIdTypeArray>::New();
+  }
   edgePoints->SetName(GetEdgePointsArrayName());
-  vtkNew<vtkIdTypeArray> edgeFaces;
   edgeFaces->SetName(GetEdgeFacesArrayName());
   vtkNew<vtkUnsignedCharArray> edgeFlags;
   edgeFlags->SetName(GetEdgeFlagsArrayName());
   edgePoints->SetNumberOfComponents(2);
   edgeFaces->SetNumberOfComponents(2);
 
-  vtkCellArray* polys = surface->GetPolys();
-  const vtkIdType points = surface->GetNumberOfPoints();
-  const vtkIdType polygons = polys ? polys->GetNumberOfCells() : 0;
-  const vtkIdType corners = polys ? polys->GetNumberOfConnectivityIds() : 0;
   if (polygons > 0 && points > 0)
   {
     // Which polygons are ghosts; none when the surface has no ghost array or no ghost polygon.
@@ -345,12 +371,13 @@ void vtkToonTopologySurfaceFilter::AddEdgeTable(vtkPolyData* surface)
       }
     }
     const unsigned char* ghostValues = ghosts.empty() ? nullptr : ghosts.data();
-    const auto build = [&](auto sideType)
+    const auto buildAs = [&](auto sideType, auto idType)
     {
       using S = decltype(sideType);
+      using Out = decltype(idType);
       if (polys->IsStorage64Bit())
       {
-        BuildTable<S>(polys->GetOffsetsArray64()->GetPointer(0),
+        BuildTable<S, Out>(polys->GetOffsetsArray64()->GetPointer(0),
           polys->GetConnectivityArray64()->GetPointer(0),
           ghostValues,
           polygons,
@@ -361,7 +388,7 @@ void vtkToonTopologySurfaceFilter::AddEdgeTable(vtkPolyData* surface)
       }
       else
       {
-        BuildTable<S>(polys->GetOffsetsArray32()->GetPointer(0),
+        BuildTable<S, Out>(polys->GetOffsetsArray32()->GetPointer(0),
           polys->GetConnectivityArray32()->GetPointer(0),
           ghostValues,
           polygons,
@@ -369,6 +396,17 @@ void vtkToonTopologySurfaceFilter::AddEdgeTable(vtkPolyData* surface)
           edgePoints,
           edgeFaces,
           edgeFlags);
+      }
+    };
+    const auto build = [&](auto sideType)
+    {
+      if (narrow)
+      {
+        buildAs(sideType, vtkTypeInt32());
+      }
+      else
+      {
+        buildAs(sideType, vtkIdType());
       }
     };
     // 32-bit sides and counters hold point ids, 2 * polygon id + 1 and side counts.
@@ -396,7 +434,7 @@ void vtkToonTopologySurfaceFilter::AddEdgeTable(vtkPolyData* surface)
     field->ShallowCopy(old);
   }
   for (vtkAbstractArray* array :
-    { static_cast<vtkAbstractArray*>(edgePoints.Get()), static_cast<vtkAbstractArray*>(edgeFaces),
+    { static_cast<vtkAbstractArray*>(edgePoints), static_cast<vtkAbstractArray*>(edgeFaces),
       static_cast<vtkAbstractArray*>(edgeFlags), static_cast<vtkAbstractArray*>(source) })
   {
     field->RemoveArray(array->GetName());
@@ -410,9 +448,10 @@ bool vtkToonTopologySurfaceFilter::HasEdgeTable(vtkPolyData* surface)
 {
   auto* source =
     vtkIdTypeArray::SafeDownCast(FieldArray(surface, GetEdgeTableSourceArrayName()));
+  vtkDataArray* points = FieldArray(surface, GetEdgePointsArrayName());
+  vtkDataArray* faces = FieldArray(surface, GetEdgeFacesArrayName());
   if (!source || source->GetNumberOfValues() != 3 ||
-    !vtkIdTypeArray::SafeDownCast(FieldArray(surface, GetEdgePointsArrayName())) ||
-    !vtkIdTypeArray::SafeDownCast(FieldArray(surface, GetEdgeFacesArrayName())) ||
+    !(BothOf<vtkTypeInt32>(points, faces) || BothOf<vtkIdType>(points, faces)) ||
     !vtkUnsignedCharArray::SafeDownCast(FieldArray(surface, GetEdgeFlagsArrayName())))
   {
     return false;
@@ -424,19 +463,15 @@ bool vtkToonTopologySurfaceFilter::HasEdgeTable(vtkPolyData* surface)
 }
 
 //------------------------------------------------------------------------------
-vtkIdTypeArray* vtkToonTopologySurfaceFilter::GetEdgePoints(vtkPolyData* surface)
+vtkDataArray* vtkToonTopologySurfaceFilter::GetEdgePoints(vtkPolyData* surface)
 {
-  return HasEdgeTable(surface)
-    ? vtkIdTypeArray::SafeDownCast(FieldArray(surface, GetEdgePointsArrayName()))
-    : nullptr;
+  return HasEdgeTable(surface) ? FieldArray(surface, GetEdgePointsArrayName()) : nullptr;
 }
 
 //------------------------------------------------------------------------------
-vtkIdTypeArray* vtkToonTopologySurfaceFilter::GetEdgeFaces(vtkPolyData* surface)
+vtkDataArray* vtkToonTopologySurfaceFilter::GetEdgeFaces(vtkPolyData* surface)
 {
-  return HasEdgeTable(surface)
-    ? vtkIdTypeArray::SafeDownCast(FieldArray(surface, GetEdgeFacesArrayName()))
-    : nullptr;
+  return HasEdgeTable(surface) ? FieldArray(surface, GetEdgeFacesArrayName()) : nullptr;
 }
 
 //------------------------------------------------------------------------------

@@ -25,15 +25,19 @@
  *
  * The edge table: arrays in the output's field data, one tuple per edge (a pair of distinct
  * point ids used by at least one polygon), edges ordered by smaller point id, then larger:
- * - GetEdgePointsArrayName() (vtkIdTypeArray, 2 components): the smaller and the larger point
- *   id.
- * - GetEdgeFacesArrayName() (vtkIdTypeArray, 2 components): the "left" polygon, the last one in
+ * - GetEdgePointsArrayName() (2 components): the smaller and the larger point id.
+ * - GetEdgeFacesArrayName() (2 components): the "left" polygon, the last one in
  *   cell order that runs along the edge from the smaller point id to the larger, and the
  *   "right" polygon, the last that runs the other way; -1 where none (vtkPolyDataSilhouette's
  *   rule, so that silhouettes computed on this table match it). A polygon is numbered by its
  *   place among the polygons (GetPolys()), not by its cell id. For an edge of exactly two
  *   polygons that both run the same way (inconsistent winding) the first slot holds the later
  *   polygon, the second the earlier, and the OneWayEdge flag is set.
+ *   The two id arrays have one type: vtkTypeInt32Array when the surface's numbers of points
+ *   and of polygons are both below 2^31 (so every id, and -1, fits), else vtkIdTypeArray, as
+ *   vtkCellArray chooses its 32- or 64-bit storage; HasEdgeTable() accepts either (and any
+ *   array of 32-bit or vtkIdType values in one contiguous block, such as a vtkIntArray that a
+ *   reader made of one). Read them with VisitEdgeIds() in C++, or as vtkDataArray.
  * - GetEdgeFlagsArrayName() (vtkUnsignedCharArray, 1 component): the number of distinct
  *   polygons on the edge in the bits of FaceCountMask (1, 2, or 3 for three or more), plus
  *   OneWayEdge, plus GhostEdge when every polygon on the edge is a ghost cell (flagged
@@ -55,9 +59,10 @@
 #define vtkToonTopologySurfaceFilter_h
 
 #include "ToonVTKFiltersToonModule.h" // For export macro
+#include "vtkAOSDataArrayTemplate.h" // For VisitEdgeIds()
 #include "vtkPolyDataAlgorithm.h"
 
-class vtkIdTypeArray;
+class vtkDataArray;
 class vtkUnsignedCharArray;
 
 class TOONVTKFILTERSTOON_EXPORT vtkToonTopologySurfaceFilter : public vtkPolyDataAlgorithm
@@ -96,22 +101,51 @@ public:
 
   /**
    * Builds the edge table of surface's polygons and stores it in surface's field data,
-   * replacing an earlier one. Counted by GetEdgeTableBuildCount().
+   * replacing an earlier one. Counted by GetEdgeTableBuildCount(). The id arrays are 32-bit
+   * when the surface's ids fit (see the class description); wideIds makes them vtkIdTypeArray
+   * whatever the sizes, with the same values (tests compare the two).
    */
-  static void AddEdgeTable(vtkPolyData* surface);
+  static void AddEdgeTable(vtkPolyData* surface, bool wideIds = false);
 
   /**
    * Whether surface carries an edge table that describes its current polygons (the counts of
-   * the source array match).
+   * the source array match, and the point and polygon arrays hold values of one id type).
    */
   static bool HasEdgeTable(vtkPolyData* surface);
 
   ///@{
-  /// The edge table's arrays, nullptr when surface has no current table.
-  static vtkIdTypeArray* GetEdgePoints(vtkPolyData* surface);
-  static vtkIdTypeArray* GetEdgeFaces(vtkPolyData* surface);
+  /**
+   * The edge table's arrays, nullptr when surface has no current table. The point and polygon
+   * arrays are vtkTypeInt32Array or vtkIdTypeArray (see the class description).
+   */
+  static vtkDataArray* GetEdgePoints(vtkPolyData* surface);
+  static vtkDataArray* GetEdgeFaces(vtkPolyData* surface);
   static vtkUnsignedCharArray* GetEdgeFlags(vtkPolyData* surface);
   ///@}
+
+#ifndef __VTK_WRAP__
+  ///@{
+  /**
+   * Calls functor(pointIds, faceIds) with the edge table's point and polygon arrays as
+   * pointers to their values, 2 per edge, of their stored type: `const vtkTypeInt32*` or
+   * `const vtkIdType*` (write the functor as a generic lambda), in the manner of
+   * vtkCellArray::Visit. Returns whether there is a table to read; without one the functor is
+   * not called. The second form takes the arrays that GetEdgePoints() and GetEdgeFaces() gave,
+   * for a caller that keeps them.
+   */
+  template <typename Functor>
+  static bool VisitEdgeIds(vtkPolyData* surface, Functor&& functor)
+  {
+    return VisitEdgeIds(GetEdgePoints(surface), GetEdgeFaces(surface), functor);
+  }
+  template <typename Functor>
+  static bool VisitEdgeIds(vtkDataArray* edgePoints, vtkDataArray* edgeFaces, Functor&& functor)
+  {
+    return VisitEdgeIdsAs<vtkTypeInt32>(edgePoints, edgeFaces, functor) ||
+      VisitEdgeIdsAs<vtkIdType>(edgePoints, edgeFaces, functor);
+  }
+  ///@}
+#endif
 
   /**
    * How many edge tables AddEdgeTable() built in this process, in all: a test reads it to
@@ -130,6 +164,23 @@ protected:
   bool MergePoints = true;
 
 private:
+#ifndef __VTK_WRAP__
+  // VisitEdgeIds() for one stored id type: false when the arrays do not both hold Id values.
+  template <typename Id, typename Functor>
+  static bool VisitEdgeIdsAs(vtkDataArray* edgePoints, vtkDataArray* edgeFaces, Functor& functor)
+  {
+    auto* points = vtkAOSDataArrayTemplate<Id>::FastDownCast(edgePoints);
+    auto* faces = vtkAOSDataArrayTemplate<Id>::FastDownCast(edgeFaces);
+    if (!points || !faces)
+    {
+      return false;
+    }
+    functor(static_cast<const Id*>(points->GetPointer(0)),
+      static_cast<const Id*>(faces->GetPointer(0)));
+    return true;
+  }
+#endif
+
   vtkToonTopologySurfaceFilter(const vtkToonTopologySurfaceFilter&) = delete;
   void operator=(const vtkToonTopologySurfaceFilter&) = delete;
 };

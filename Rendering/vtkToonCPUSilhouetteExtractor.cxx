@@ -172,14 +172,14 @@ double SignBound(const glm::dvec3& eye, const double* bounds)
 // view direction, view). Not candidates: one-way edges (vtkPolyDataSilhouette sees one polygon
 // there) and edges of ghost polygons only. An edge without two polygons, or with a polygon
 // without a normal (vtkPolyDataSilhouette's "winged" test), has a zero d1 or d2, so
-// d1 * d2 < 0 fails there.
+// d1 * d2 < 0 fails there. Id: the edge table's id type (vtkTypeInt32 or vtkIdType).
 // Edges whose decision the float normals leave in doubt go to doubtful, for
 // DecideExactly(): a loop without that work in it ran faster (a camera change at 1M
 // triangles, 3.3 ms against 3.9 with the double normals computed in the loop; 2.9 with the
 // double normals kept).
-template <bool Parallel, typename P>
-void FindSilhouettes(vtkIdType begin, vtkIdType end, const P* x, const vtkIdType* pointIds,
-  const vtkIdType* faceIds, const unsigned char* flags, const glm::vec3* normals,
+template <bool Parallel, typename P, typename Id>
+void FindSilhouettes(vtkIdType begin, vtkIdType end, const P* x, const Id* pointIds,
+  const Id* faceIds, const unsigned char* flags, const glm::vec3* normals,
   const double* facing, const glm::dvec3 view, double bound, std::vector<vtkIdType>& found,
   std::vector<vtkIdType>& doubtful)
 {
@@ -232,9 +232,9 @@ void FindSilhouettes(vtkIdType begin, vtkIdType end, const P* x, const vtkIdType
 }
 
 // FindSilhouettes() for the edges [first, last), on the double normals (exact).
-template <bool Parallel, typename P, typename Exact>
-void DecideExactly(const vtkIdType* first, const vtkIdType* last, const P* x,
-  const vtkIdType* pointIds, const vtkIdType* faceIds, const Exact& exact, const glm::dvec3 view,
+template <bool Parallel, typename P, typename Id, typename Exact>
+void DecideExactly(const vtkIdType* first, const vtkIdType* last, const P* x, const Id* pointIds,
+  const Id* faceIds, const Exact& exact, const glm::dvec3 view,
   std::vector<vtkIdType>& found)
 {
   std::vector<vtkIdType> scratch;
@@ -269,8 +269,9 @@ struct vtkToonCPUSilhouetteExtractor::Internals
   vtkMTimeType InputTime = 0;
   // The surface with its edge table: the input, or a shallow copy given a table.
   vtkSmartPointer<vtkPolyData> Surface;
-  vtkSmartPointer<vtkIdTypeArray> EdgePoints;
-  vtkSmartPointer<vtkIdTypeArray> EdgeFaces;
+  // The edge table's id arrays, of either width: read with VisitEdgeIds().
+  vtkSmartPointer<vtkDataArray> EdgePoints;
+  vtkSmartPointer<vtkDataArray> EdgeFaces;
   vtkSmartPointer<vtkUnsignedCharArray> EdgeFlags;
   // Per polygon: vtkPolygon::ComputeNormal's normal, rounded to float (see FloatRounding).
   vtkToonLargeBuffer::Pointer<glm::vec3> Normals;
@@ -381,7 +382,6 @@ void vtkToonCPUSilhouetteExtractor::Internals::BuildStatic(double featureAngle)
     return;
   }
   const double creaseCos = std::cos(vtkMath::RadiansFromDegrees(featureAngle));
-  const vtkIdType* faceIds = this->EdgeFaces->GetPointer(0);
   const unsigned char* flags = this->EdgeFlags->GetPointer(0);
   const glm::vec3* normals = this->Normals.get();
   vtkPoints* points = this->Surface->GetPoints();
@@ -419,6 +419,9 @@ void vtkToonCPUSilhouetteExtractor::Internals::BuildStatic(double featureAngle)
     }
     return glm::dot(exact(p, ids), exact(q, ids)) < creaseCos;
   };
+  vtkToonTopologySurfaceFilter::VisitEdgeIds(this->EdgePoints, this->EdgeFaces,
+    [&](const auto*, const auto* faceIds)
+    {
   ParallelFor(0, this->Edges,
     [&](vtkIdType begin, vtkIdType end)
     {
@@ -457,6 +460,7 @@ void vtkToonCPUSilhouetteExtractor::Internals::BuildStatic(double featureAngle)
       }
     });
     });
+    });
   std::vector<std::pair<vtkIdType, unsigned char>> all;
   for (auto& mine : kept)
   {
@@ -492,7 +496,6 @@ void vtkToonCPUSilhouetteExtractor::Internals::BuildSmooth(vtkPolyData* input)
   const vtkIdType pointCount = points->GetNumberOfPoints();
   const vtkIdType faces = polys->GetNumberOfCells();
   const vtkIdType edges = this->EdgePoints->GetNumberOfTuples();
-  const vtkIdType* edgePoints = this->EdgePoints->GetPointer(0);
 
   this->Points.resize(pointCount);
   this->PointNormals.assign(pointCount, glm::dvec3(0.0));
@@ -562,50 +565,54 @@ void vtkToonCPUSilhouetteExtractor::Internals::BuildSmooth(vtkPolyData* input)
 
   // Each corner's edge: the table lists edges by smaller point id, then larger, so the edges
   // of one smaller id are a sorted run.
-  std::vector<vtkIdType> runs(pointCount + 1, 0);
-  for (vtkIdType e = 0; e < edges; ++e)
-  {
-    ++runs[edgePoints[2 * e] + 1];
-  }
-  for (vtkIdType p = 0; p < pointCount; ++p)
-  {
-    runs[p + 1] += runs[p];
-  }
-  ParallelFor(0, faces,
-    [&](vtkIdType begin, vtkIdType end)
+  vtkToonTopologySurfaceFilter::VisitEdgeIds(this->EdgePoints, this->EdgeFaces,
+    [&](const auto* edgePoints, const auto*)
     {
-      for (vtkIdType f = begin; f < end; ++f)
+      std::vector<vtkIdType> runs(pointCount + 1, 0);
+      for (vtkIdType e = 0; e < edges; ++e)
       {
-        const vtkIdType first = this->PolygonOffsets[f];
-        const vtkIdType n = this->PolygonOffsets[f + 1] - first;
-        for (vtkIdType i = 0; i < n; ++i)
-        {
-          const vtkIdType a = this->PolygonPoints[first + i];
-          const vtkIdType b = this->PolygonPoints[first + (i + 1) % n];
-          vtkIdType edge = -1;
-          if (a != b)
-          {
-            const vtkIdType low = std::min(a, b);
-            const vtkIdType high = std::max(a, b);
-            vtkIdType lo = runs[low];
-            vtkIdType hi = runs[low + 1];
-            while (lo < hi)
-            {
-              const vtkIdType mid = (lo + hi) / 2;
-              if (edgePoints[2 * mid + 1] < high)
-              {
-                lo = mid + 1;
-              }
-              else
-              {
-                hi = mid;
-              }
-            }
-            edge = lo < runs[low + 1] && edgePoints[2 * lo + 1] == high ? lo : -1;
-          }
-          this->CornerEdges[first + i] = edge;
-        }
+        ++runs[edgePoints[2 * e] + 1];
       }
+      for (vtkIdType p = 0; p < pointCount; ++p)
+      {
+        runs[p + 1] += runs[p];
+      }
+      ParallelFor(0, faces,
+        [&](vtkIdType begin, vtkIdType end)
+        {
+          for (vtkIdType f = begin; f < end; ++f)
+          {
+            const vtkIdType first = this->PolygonOffsets[f];
+            const vtkIdType n = this->PolygonOffsets[f + 1] - first;
+            for (vtkIdType i = 0; i < n; ++i)
+            {
+              const vtkIdType a = this->PolygonPoints[first + i];
+              const vtkIdType b = this->PolygonPoints[first + (i + 1) % n];
+              vtkIdType edge = -1;
+              if (a != b)
+              {
+                const vtkIdType low = std::min(a, b);
+                const vtkIdType high = std::max(a, b);
+                vtkIdType lo = runs[low];
+                vtkIdType hi = runs[low + 1];
+                while (lo < hi)
+                {
+                  const vtkIdType mid = (lo + hi) / 2;
+                  if (edgePoints[2 * mid + 1] < high)
+                  {
+                    lo = mid + 1;
+                  }
+                  else
+                  {
+                    hi = mid;
+                  }
+                }
+                edge = lo < runs[low + 1] && edgePoints[2 * lo + 1] == high ? lo : -1;
+              }
+              this->CornerEdges[first + i] = edge;
+            }
+          }
+        });
     });
 
   this->Ghosts.assign(faces, 0);
@@ -683,15 +690,15 @@ void vtkToonCPUSilhouetteExtractor::Internals::ExtractSmooth(const glm::dvec3& o
 
   // One segment per pair of sign changes around each polygon, between the zeros on its
   // edges; an edge's zero is made once, by the first polygon that reaches it.
-  const vtkIdType* edgePoints = this->EdgePoints->GetPointer(0);
   std::vector<vtkIdType> touched;
   auto zeroOf = [&](vtkIdType edge)
   {
     vtkIdType& zero = this->EdgeZeros[edge];
     if (zero < 0)
     {
-      const vtkIdType a = edgePoints[2 * edge];
-      const vtkIdType b = edgePoints[2 * edge + 1];
+      // Read as double, exact for any id: a view reads few edges.
+      const vtkIdType a = static_cast<vtkIdType>(this->EdgePoints->GetComponent(edge, 0));
+      const vtkIdType b = static_cast<vtkIdType>(this->EdgePoints->GetComponent(edge, 1));
       const double ga = this->PointFacing[a];
       const double gb = this->PointFacing[b];
       const double t = ga / (ga - gb);
@@ -910,17 +917,20 @@ bool vtkToonCPUSilhouetteExtractor::Execute(vtkPolyData* input, vtkPolyData* out
   {
     offsets->SetValue(i, 2 * i);
   }
-  const vtkIdType* pointIds = internal.EdgePoints ? internal.EdgePoints->GetPointer(0) : nullptr;
   if (!smoothMode)
   {
-    for (vtkIdType i = 0; i < count; ++i)
-    {
-      const vtkIdType e = lineEdges[i];
-      connectivity->SetValue(2 * i, pointIds[2 * e]);
-      connectivity->SetValue(2 * i + 1, pointIds[2 * e + 1]);
-      kinds->SetValue(i, lineKinds[i]);
-      edgeIds->SetValue(i, e);
-    }
+    vtkToonTopologySurfaceFilter::VisitEdgeIds(internal.EdgePoints, internal.EdgeFaces,
+      [&](const auto* pointIds, const auto*)
+      {
+        for (vtkIdType i = 0; i < count; ++i)
+        {
+          const vtkIdType e = lineEdges[i];
+          connectivity->SetValue(2 * i, pointIds[2 * e]);
+          connectivity->SetValue(2 * i + 1, pointIds[2 * e + 1]);
+          kinds->SetValue(i, lineKinds[i]);
+          edgeIds->SetValue(i, e);
+        }
+      });
     output->SetPoints(points);
   }
   else
@@ -964,15 +974,19 @@ bool vtkToonCPUSilhouetteExtractor::Execute(vtkPolyData* input, vtkPolyData* out
       }
       return to;
     };
-    for (size_t l = 0; l < lineEdges.size(); ++l)
-    {
-      const vtkIdType i = smoothCount + static_cast<vtkIdType>(l);
-      const vtkIdType e = lineEdges[l];
-      connectivity->SetValue(2 * i, mapPoint(pointIds[2 * e]));
-      connectivity->SetValue(2 * i + 1, mapPoint(pointIds[2 * e + 1]));
-      kinds->SetValue(i, lineKinds[l]);
-      edgeIds->SetValue(i, e);
-    }
+    vtkToonTopologySurfaceFilter::VisitEdgeIds(internal.EdgePoints, internal.EdgeFaces,
+      [&](const auto* pointIds, const auto*)
+      {
+        for (size_t l = 0; l < lineEdges.size(); ++l)
+        {
+          const vtkIdType i = smoothCount + static_cast<vtkIdType>(l);
+          const vtkIdType e = lineEdges[l];
+          connectivity->SetValue(2 * i, mapPoint(pointIds[2 * e]));
+          connectivity->SetValue(2 * i + 1, mapPoint(pointIds[2 * e + 1]));
+          kinds->SetValue(i, lineKinds[l]);
+          edgeIds->SetValue(i, e);
+        }
+      });
     for (vtkIdType id : mapped)
     {
       internal.PointMap[id] = -1;
@@ -995,13 +1009,14 @@ void vtkToonCPUSilhouetteExtractor::Internals::ExtractEdges(const glm::dvec3& or
   std::vector<vtkIdType>& silhouettes)
 {
   const glm::vec3* normals = this->Normals.get();
-  const vtkIdType* pointIds = this->EdgePoints->GetPointer(0);
-  const vtkIdType* faceIds = this->EdgeFaces->GetPointer(0);
   const unsigned char* flags = this->EdgeFlags->GetPointer(0);
   for (auto& found : this->Found)
   {
     found.clear();
   }
+  vtkToonTopologySurfaceFilter::VisitEdgeIds(this->EdgePoints, this->EdgeFaces,
+    [&](const auto* pointIds, const auto* faceIds)
+    {
   DispatchExactNormals(this->Coordinates, this->Surface->GetPoints(), this->Surface->GetPolys(),
     [&](const auto& exact)
     {
@@ -1072,6 +1087,7 @@ void vtkToonCPUSilhouetteExtractor::Internals::ExtractEdges(const glm::dvec3& or
             DecideExactly<false>(first, last, exact.X, pointIds, faceIds, exact, origin, found);
           }
         });
+    });
     });
   size_t total = 0;
   for (auto& found : this->Found)

@@ -208,8 +208,8 @@ bool vtkToonSilhouetteLineSplitter::Split(vtkPolyData* lines,
   // Lines that name their edges in the surface's edge table need no table of their own.
   auto* lineEdgeIds = vtkIdTypeArray::SafeDownCast(
     lines->GetCellData()->GetArray(vtkToonCPUSilhouetteExtractor::GetEdgeIdArrayName()));
-  vtkIdTypeArray* tableFaces = vtkToonTopologySurfaceFilter::GetEdgeFaces(surface);
-  vtkIdTypeArray* tablePoints = vtkToonTopologySurfaceFilter::GetEdgePoints(surface);
+  vtkDataArray* tableFaces = vtkToonTopologySurfaceFilter::GetEdgeFaces(surface);
+  vtkDataArray* tablePoints = vtkToonTopologySurfaceFilter::GetEdgePoints(surface);
   const bool useTable = lineEdgeIds && tableFaces && tablePoints &&
     lines->GetPoints() == surface->GetPoints() &&
     lineEdgeIds->GetNumberOfTuples() == lines->GetNumberOfLines();
@@ -371,10 +371,11 @@ bool vtkToonSilhouetteLineSplitter::Split(vtkPolyData* lines,
     };
     if (edge >= 0)
     {
-      // The edge's two polygons in the table (the silhouette's left and right).
+      // The edge's two polygons in the table (the silhouette's left and right), read as
+      // double whichever the table's id width: exact for any id.
       for (int side = 0; side < 2; ++side)
       {
-        const vtkIdType polygon = tableFaces->GetTypedComponent(edge, side);
+        const vtkIdType polygon = static_cast<vtkIdType>(tableFaces->GetComponent(edge, side));
         if (polygon >= 0)
         {
           add(centreOf(polygon));
