@@ -40,6 +40,7 @@ vtk_add_test_cxx(ToonVTKRenderingCxxTests tests
   TestToonCPUSilhouetteExtractor.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonSmoothSilhouettes.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonEdgeSegments.cxx,NO_VALID,NO_DATA,NO_OUTPUT
+  TestToonEdgeTableWidths.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   TestToonSilhouetteStrategy.cxx,NO_VALID,NO_DATA,NO_OUTPUT
   )
 vtk_test_cxx_executable(ToonVTKRenderingCxxTests tests RENDERING_FACTORY)
