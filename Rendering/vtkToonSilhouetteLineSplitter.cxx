@@ -372,7 +372,7 @@ bool vtkToonSilhouetteLineSplitter::Split(vtkPolyData* lines,
     if (edge >= 0)
     {
       // The edge's two polygons in the table (the silhouette's left and right), read as
-      // double whichever the table's id width: exact for any id.
+      // double whichever the table's id width: exact for ids below 2^53.
       for (int side = 0; side < 2; ++side)
       {
         const vtkIdType polygon = static_cast<vtkIdType>(tableFaces->GetComponent(edge, side));
