@@ -168,6 +168,12 @@ std::vector<Result> Results;
 /// The rendering kinds asked for with --kinds (empty: all).
 std::string RenderKindsWanted;
 
+/// The triangles of each actor in the rows by actor count (--actor-triangles).
+vtkIdType TrianglesPerActor = 1000;
+
+/// The actors' triangles for which issue 9 states its many-actor target.
+constexpr vtkIdType ManyActorTargetTriangles = 2000;
+
 /**
  * Measures kinds against kinds[0] (the baseline): a warm-up run of each, then repetitions
  * rounds, each running every kind once, starting one further along every round.
@@ -1107,6 +1113,19 @@ void PrintRatios(std::ostream& os)
     {
       target = 1.05;
     }
+    else if (r.Group == "frame" && r.Kind == "painter+silhouette" &&
+      r.Case.find("triangles") != std::string::npos && r.X == 1e6)
+    {
+      // The frame with a silhouette at 1M triangles (issue 9).
+      target = 1.15;
+    }
+    else if (r.Group == "frame" && r.Kind == "painter+silhouette" &&
+      r.Case.find("actors") != std::string::npos && (r.X == 100 || r.X == 1000) &&
+      TrianglesPerActor == ManyActorTargetTriangles)
+    {
+      // 100 and 1,000 small actors of 2,000 triangles each (issue 9; --actor-triangles=2000).
+      target = 1.3;
+    }
     else if (r.Group == "view" && r.Kind == "gpu kind, host")
     {
       target = 0.01;
@@ -1263,7 +1282,6 @@ int main(int argc, char* argv[])
   bool quick = false;
   int repetitions = 5;
   vtkIdType maxTriangles = 0;
-  vtkIdType trianglesPerActor = 1000; // --actor-triangles
   std::string csv, only, rows, data = ".", tool;
   for (int i = 1; i < argc; ++i)
   {
@@ -1294,7 +1312,7 @@ int main(int argc, char* argv[])
     }
     else if (!Value(a, "--actor-triangles=").empty())
     {
-      trianglesPerActor = std::max<vtkIdType>(100, std::atoll(a + 18));
+      TrianglesPerActor = std::max<vtkIdType>(100, std::atoll(a + 18));
     }
     else if (!Value(a, "--rows=").empty())
     {
@@ -1355,7 +1373,7 @@ int main(int argc, char* argv[])
     for (const int n : Wanted(rows, "actors") ? actors : std::vector<int>{})
     {
       CompareRendering(group, std::to_string(n) + (n == 1 ? " actor" : " actors"), n,
-        trianglesPerActor, n, repetitions, quick ? 3 : 10);
+        TrianglesPerActor, n, repetitions, quick ? 3 : 10);
     }
   }
 
