@@ -318,6 +318,19 @@ struct vtkToonCPUSilhouetteExtractor::Internals
     std::vector<vtkIdType>& silhouettes);
   void ExtractSmooth(const glm::dvec3& origin, const glm::dvec3& vector, bool parallel,
     double liftEdges, SmoothLines& lines);
+
+  // Calls work(exact, pointIds, faceIds) with the surface's ExactNormals and its edge table's
+  // point and polygon ids, each of its stored type.
+  template <typename Work>
+  void DispatchSurface(Work&& work)
+  {
+    DispatchExactNormals(this->Coordinates, this->Surface->GetPoints(), this->Surface->GetPolys(),
+      [&](const auto& exact)
+      {
+        vtkToonTopologySurfaceFilter::VisitEdgeIds(this->EdgePoints, this->EdgeFaces,
+          [&](const auto* pointIds, const auto* faceIds) { work(exact, pointIds, faceIds); });
+      });
+  }
 };
 
 //------------------------------------------------------------------------------
@@ -403,63 +416,59 @@ void vtkToonCPUSilhouetteExtractor::Internals::BuildStatic(double featureAngle)
     return vtkToonEdgeSegmentFilter::ComputeUsableArea(
       points, ids->GetNumberOfIds(), ids->GetPointer(0), area);
   };
-  DispatchExactNormals(this->Coordinates, points, polys,
-    [&](const auto& exact)
+  this->DispatchSurface(
+    [&](const auto& exact, const auto*, const auto* faceIds)
     {
-  // Whether polygons p and q meet at more than the feature angle, as their double normals
-  // decide it (see FloatRounding: the dot of two rounded unit normals moves by at most twice
-  // 2^-24).
-  auto steep = [&](vtkIdType p, vtkIdType q, std::vector<vtkIdType>& ids)
-  {
-    const double dot = glm::dot(glm::dvec3(normals[p]), glm::dvec3(normals[q]));
-    const double bound = 2.0 * FloatRounding;
-    if (dot < creaseCos - bound || dot > creaseCos + bound)
-    {
-      return dot < creaseCos;
-    }
-    return glm::dot(exact(p, ids), exact(q, ids)) < creaseCos;
-  };
-  vtkToonTopologySurfaceFilter::VisitEdgeIds(this->EdgePoints, this->EdgeFaces,
-    [&](const auto*, const auto* faceIds)
-    {
-  ParallelFor(0, this->Edges,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      auto& mine = kept.Local();
-      std::vector<vtkIdType> ids;
-      for (vtkIdType e = begin; e < end; ++e)
+      // Whether polygons p and q meet at more than the feature angle, as their double normals
+      // decide it (see FloatRounding: the dot of two rounded unit normals moves by at most twice
+      // 2^-24).
+      auto steep = [&](vtkIdType p, vtkIdType q, std::vector<vtkIdType>& ids)
       {
-        if (flags[e] & vtkToonTopologySurfaceFilter::GhostEdge)
+        const double dot = glm::dot(glm::dvec3(normals[p]), glm::dvec3(normals[q]));
+        const double bound = 2.0 * FloatRounding;
+        if (dot < creaseCos - bound || dot > creaseCos + bound)
         {
-          // The ghost-cell rule: an edge of ghost polygons only is the neighbour's to draw.
-          continue;
+          return dot < creaseCos;
         }
-        const int count = flags[e] & vtkToonTopologySurfaceFilter::FaceCountMask;
-        unsigned char kind = 255;
-        if (count == 1)
+        return glm::dot(exact(p, ids), exact(q, ids)) < creaseCos;
+      };
+      ParallelFor(0, this->Edges,
+        [&](vtkIdType begin, vtkIdType end)
         {
-          kind = BorderEdge;
-        }
-        else if (count >= 3)
-        {
-          kind = NonManifoldEdge;
-        }
-        else
-        {
-          const vtkIdType p = faceIds[2 * e];
-          const vtkIdType q = faceIds[2 * e + 1];
-          if (p >= 0 && q >= 0 && steep(p, q, ids) && usable(p) && usable(q))
+          auto& mine = kept.Local();
+          std::vector<vtkIdType> ids;
+          for (vtkIdType e = begin; e < end; ++e)
           {
-            kind = CreaseEdge;
+            if (flags[e] & vtkToonTopologySurfaceFilter::GhostEdge)
+            {
+              // The ghost-cell rule: an edge of ghost polygons only is the neighbour's to draw.
+              continue;
+            }
+            const int count = flags[e] & vtkToonTopologySurfaceFilter::FaceCountMask;
+            unsigned char kind = 255;
+            if (count == 1)
+            {
+              kind = BorderEdge;
+            }
+            else if (count >= 3)
+            {
+              kind = NonManifoldEdge;
+            }
+            else
+            {
+              const vtkIdType p = faceIds[2 * e];
+              const vtkIdType q = faceIds[2 * e + 1];
+              if (p >= 0 && q >= 0 && steep(p, q, ids) && usable(p) && usable(q))
+              {
+                kind = CreaseEdge;
+              }
+            }
+            if (kind != 255)
+            {
+              mine.emplace_back(e, kind);
+            }
           }
-        }
-        if (kind != 255)
-        {
-          mine.emplace_back(e, kind);
-        }
-      }
-    });
-    });
+        });
     });
   std::vector<std::pair<vtkIdType, unsigned char>> all;
   for (auto& mine : kept)
@@ -1014,11 +1023,8 @@ void vtkToonCPUSilhouetteExtractor::Internals::ExtractEdges(const glm::dvec3& or
   {
     found.clear();
   }
-  vtkToonTopologySurfaceFilter::VisitEdgeIds(this->EdgePoints, this->EdgeFaces,
-    [&](const auto* pointIds, const auto* faceIds)
-    {
-  DispatchExactNormals(this->Coordinates, this->Surface->GetPoints(), this->Surface->GetPolys(),
-    [&](const auto& exact)
+  this->DispatchSurface(
+    [&](const auto& exact, const auto* pointIds, const auto* faceIds)
     {
       if (parallel)
       {
@@ -1087,7 +1093,6 @@ void vtkToonCPUSilhouetteExtractor::Internals::ExtractEdges(const glm::dvec3& or
             DecideExactly<false>(first, last, exact.X, pointIds, faceIds, exact, origin, found);
           }
         });
-    });
     });
   size_t total = 0;
   for (auto& found : this->Found)
