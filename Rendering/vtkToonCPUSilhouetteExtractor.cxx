@@ -166,6 +166,25 @@ double SignBound(const glm::dvec3& eye, const double* bounds)
   return std::max(FloatRounding * sum, 1e-150);
 }
 
+// v . n in vtkPolyDataSilhouette's order, for a float or a double normal n.
+template <typename N>
+double Dot(const glm::dvec3& v, const N& n)
+{
+  return v.x * n.x + v.y * n.y + v.z * n.z;
+}
+
+// vtkPolyDataSilhouette's vector from the middle of the edge between points a and b (of the
+// coordinates x) to the eye, in its order.
+template <typename P, typename Id>
+glm::dvec3 MiddleToEye(const glm::dvec3& eye, const P* x, Id a, Id b)
+{
+  const P* pa = x + 3 * a;
+  const P* pb = x + 3 * b;
+  return glm::dvec3(eye.x - ((static_cast<double>(pa[0]) + static_cast<double>(pb[0])) * 0.5),
+    eye.y - ((static_cast<double>(pa[1]) + static_cast<double>(pb[1])) * 0.5),
+    eye.z - ((static_cast<double>(pa[2]) + static_cast<double>(pb[2])) * 0.5));
+}
+
 // The silhouette edges among edges [begin, end) of the table, appended to found: those whose
 // two polygons lie on opposite sides of the viewer, as seen from the edge's middle (x, the
 // point coordinates; view, the eye) or along the view (facing, each polygon's dot with the
@@ -208,16 +227,9 @@ void FindSilhouettes(vtkIdType begin, vtkIdType end, const P* x, const Id* point
     }
     else
     {
-      // vtkPolyDataSilhouette's arithmetic, in its order.
-      const P* a = x + 3 * pointIds[2 * e];
-      const P* b = x + 3 * pointIds[2 * e + 1];
-      const double vx = view.x - ((static_cast<double>(a[0]) + static_cast<double>(b[0])) * 0.5);
-      const double vy = view.y - ((static_cast<double>(a[1]) + static_cast<double>(b[1])) * 0.5);
-      const double vz = view.z - ((static_cast<double>(a[2]) + static_cast<double>(b[2])) * 0.5);
-      const glm::vec3& l = normals[left];
-      const glm::vec3& r = normals[right];
-      d1 = vx * l.x + vy * l.y + vz * l.z;
-      d2 = vx * r.x + vy * r.y + vz * r.z;
+      const glm::dvec3 v = MiddleToEye(view, x, pointIds[2 * e], pointIds[2 * e + 1]);
+      d1 = Dot(v, normals[left]);
+      d2 = Dot(v, normals[right]);
       if (!(std::min(std::abs(d1), std::abs(d2)) > bound))
       {
         doubtful.push_back(e);
@@ -241,19 +253,10 @@ void DecideExactly(const vtkIdType* first, const vtkIdType* last, const P* x, co
   for (const vtkIdType* edge = first; edge < last; ++edge)
   {
     const vtkIdType e = *edge;
-    const glm::dvec3 l = exact(faceIds[2 * e], scratch);
-    const glm::dvec3 r = exact(faceIds[2 * e + 1], scratch);
-    double vx = view.x, vy = view.y, vz = view.z;
-    if (!Parallel)
-    {
-      const P* a = x + 3 * pointIds[2 * e];
-      const P* b = x + 3 * pointIds[2 * e + 1];
-      vx = view.x - ((static_cast<double>(a[0]) + static_cast<double>(b[0])) * 0.5);
-      vy = view.y - ((static_cast<double>(a[1]) + static_cast<double>(b[1])) * 0.5);
-      vz = view.z - ((static_cast<double>(a[2]) + static_cast<double>(b[2])) * 0.5);
-    }
-    const double d1 = vx * l.x + vy * l.y + vz * l.z;
-    const double d2 = vx * r.x + vy * r.y + vz * r.z;
+    const glm::dvec3 v =
+      Parallel ? view : MiddleToEye(view, x, pointIds[2 * e], pointIds[2 * e + 1]);
+    const double d1 = Dot(v, exact(faceIds[2 * e], scratch));
+    const double d2 = Dot(v, exact(faceIds[2 * e + 1], scratch));
     if (d1 * d2 < 0)
     {
       found.push_back(e);
@@ -705,7 +708,8 @@ void vtkToonCPUSilhouetteExtractor::Internals::ExtractSmooth(const glm::dvec3& o
     vtkIdType& zero = this->EdgeZeros[edge];
     if (zero < 0)
     {
-      // Read as double, exact for any id: a view reads few edges.
+      // Read as double (exact for ids below 2^53), whichever the table's id width: a view
+      // reads few edges.
       const vtkIdType a = static_cast<vtkIdType>(this->EdgePoints->GetComponent(edge, 0));
       const vtkIdType b = static_cast<vtkIdType>(this->EdgePoints->GetComponent(edge, 1));
       const double ga = this->PointFacing[a];
@@ -1039,12 +1043,10 @@ void vtkToonCPUSilhouetteExtractor::Internals::ExtractEdges(const glm::dvec3& or
             std::vector<vtkIdType> scratch;
             for (vtkIdType f = begin; f < end; ++f)
             {
-              const glm::vec3& n = normals[f];
-              facing[f] = vector.x * n.x + vector.y * n.y + vector.z * n.z;
+              facing[f] = Dot(vector, normals[f]);
               if (!(std::abs(facing[f]) > bound))
               {
-                const glm::dvec3 e = exact(f, scratch);
-                facing[f] = vector.x * e.x + vector.y * e.y + vector.z * e.z;
+                facing[f] = Dot(vector, exact(f, scratch));
               }
             }
           });
