@@ -264,14 +264,6 @@ vtkDataArray* FieldArray(vtkPolyData* surface, const char* name)
   vtkFieldData* field = surface ? surface->GetFieldData() : nullptr;
   return field ? field->GetArray(name) : nullptr;
 }
-
-// Whether both arrays hold Id values in one block, as VisitEdgeIds() reads them.
-template <typename Id>
-bool BothOf(vtkDataArray* a, vtkDataArray* b)
-{
-  return vtkAOSDataArrayTemplate<Id>::FastDownCast(a) &&
-    vtkAOSDataArrayTemplate<Id>::FastDownCast(b);
-}
 }
 
 //------------------------------------------------------------------------------
@@ -451,7 +443,7 @@ bool vtkToonTopologySurfaceFilter::HasEdgeTable(vtkPolyData* surface)
   vtkDataArray* points = FieldArray(surface, GetEdgePointsArrayName());
   vtkDataArray* faces = FieldArray(surface, GetEdgeFacesArrayName());
   if (!source || source->GetNumberOfValues() != 3 ||
-    !(BothOf<vtkTypeInt32>(points, faces) || BothOf<vtkIdType>(points, faces)) ||
+    !VisitEdgeIds(points, faces, [](const auto*, const auto*) {}) ||
     !vtkUnsignedCharArray::SafeDownCast(FieldArray(surface, GetEdgeFlagsArrayName())))
   {
     return false;
