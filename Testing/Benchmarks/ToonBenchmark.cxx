@@ -1024,25 +1024,33 @@ std::string MakeSphereFile(const std::string& folder, vtkIdType triangles)
 /// The kind of the toon-render rows that is plain VTK alone (toon-vtk-render): the memory
 /// baseline of issue 9's target.
 constexpr const char* PlainVTKKind = "VTK alone";
+/// The toon-render kind whose peak issue 9's memory target names.
+constexpr const char* SilhouetteToolKind = "--outline silhouette";
 /// The triangles of the toon-render rows that issue 9's memory target names.
 constexpr double MemoryTargetTriangles = 1e6;
 
 void CompareTool(const std::string& tool, const std::string& file, double triangles,
   const std::string& name, const std::string& folder, int repetitions)
 {
-  std::vector<Kind> kinds;
+  // Each kind's command line.
+  std::vector<std::pair<std::string, std::vector<std::string>>> commands;
   for (const auto& kind : ToolKinds())
   {
     std::vector<std::string> command = { tool, file, "-o", folder + "/toon-bench.png" };
     command.insert(command.end(), kind.second.begin(), kind.second.end());
-    kinds.push_back(
-      { kind.first, [=]() { return std::unique_ptr<Trial>(new ToolTrial(command)); } });
+    commands.emplace_back(kind.first, command);
   }
   // Plain VTK drawing the same file (reader, vtkPolyDataNormals, mapper, one render), built
   // with toon-bench (its path from CMake).
-  const std::vector<std::string> command = { TOON_VTK_RENDER, file, folder + "/toon-bench-vtk.png" };
-  kinds.push_back(
-    { PlainVTKKind, [=]() { return std::unique_ptr<Trial>(new ToolTrial(command)); } });
+  commands.push_back(
+    { PlainVTKKind, { TOON_VTK_RENDER, file, folder + "/toon-bench-vtk.png" } });
+  const auto kindOf = [](const std::string& kind, const std::vector<std::string>& command)
+  { return Kind{ kind, [=]() { return std::unique_ptr<Trial>(new ToolTrial(command)); } }; };
+  std::vector<Kind> kinds;
+  for (const auto& command : commands)
+  {
+    kinds.push_back(kindOf(command.first, command.second));
+  }
   Compare("toon-render", name, triangles, kinds, repetitions);
   if (triangles == MemoryTargetTriangles)
   {
@@ -1050,17 +1058,16 @@ void CompareTool(const std::string& tool, const std::string& file, double triang
     // with its threads the peaks move in steps of about 36 MiB from run to run whatever the
     // kind (each thread's malloc arena), so the target is judged on these, which repeat to
     // 0.1 MiB. On another OpenGL the variable does nothing.
-    const std::vector<std::string> oneThread = { "/usr/bin/env", "LP_NUM_THREADS=0" };
-    std::vector<std::string> vtk = oneThread;
-    vtk.insert(vtk.end(), command.begin(), command.end());
-    std::vector<std::string> silhouette = oneThread;
-    silhouette.insert(silhouette.end(),
-      { tool, file, "-o", folder + "/toon-bench.png", "--outline", "silhouette" });
-    Compare("toon-render", name + ", one GL thread", triangles,
-      { { PlainVTKKind, [=]() { return std::unique_ptr<Trial>(new ToolTrial(vtk)); } },
-        { "--outline silhouette",
-          [=]() { return std::unique_ptr<Trial>(new ToolTrial(silhouette)); } } },
-      repetitions);
+    std::vector<Kind> oneThread;
+    for (const std::string kind : { PlainVTKKind, SilhouetteToolKind }) // the baseline first
+    {
+      const auto command = std::find_if(commands.begin(), commands.end(),
+        [&](const auto& c) { return c.first == kind; });
+      std::vector<std::string> line = { "/usr/bin/env", "LP_NUM_THREADS=0" };
+      line.insert(line.end(), command->second.begin(), command->second.end());
+      oneThread.push_back(kindOf(kind, line));
+    }
+    Compare("toon-render", name + ", one GL thread", triangles, oneThread, repetitions);
   }
 }
 
@@ -1218,7 +1225,7 @@ void PrintRatios(std::ostream& os)
         os << ", / VTK alone's " << Fixed(vtkPeak, 0)
            << " MiB = " << Fixed(vtkPeak > 0.0 ? peak / vtkPeak : 0.0, 3);
       }
-      if (r.Kind == "--outline silhouette" && r.X == MemoryTargetTriangles &&
+      if (r.Kind == SilhouetteToolKind && r.X == MemoryTargetTriangles &&
         r.Case.find("one GL thread") != std::string::npos)
       {
         os << "  target <= 1.00 (of VTK alone): " << (peak <= vtkPeak ? "met" : "MISSED");
