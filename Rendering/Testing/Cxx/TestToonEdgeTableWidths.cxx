@@ -26,6 +26,7 @@
 #include "vtkToonCPUSilhouetteExtractor.h"
 #include "vtkToonEdgeSegmentFilter.h"
 #include "vtkToonSilhouetteLineSplitter.h"
+#include "vtkToonTestUtilities.h"
 #include "vtkToonTopologySurfaceFilter.h"
 #include "vtkTypeInt32Array.h"
 
@@ -40,11 +41,7 @@ namespace
 {
 using Table = vtkToonTopologySurfaceFilter;
 
-bool Check(bool condition, const std::string& what)
-{
-  std::cout << (condition ? "  ok: " : "  FAILED: ") << what << "\n";
-  return condition;
-}
+using toontest::Check;
 
 // Whether two arrays (of any types) hold the same values, tuple by tuple.
 bool SameValues(vtkDataArray* a, vtkDataArray* b)
